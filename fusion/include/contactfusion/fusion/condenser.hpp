@@ -1,0 +1,82 @@
+#pragma once
+/// @file
+/// Contact condensation (paper §III-C): from the fused space to a short list of contacts.
+
+#include <Eigen/Core>
+
+#include <optional>
+#include <string_view>
+#include <vector>
+
+#include "contactfusion/common/config_problem.hpp"
+#include "contactfusion/fusion/hypothesis_space.hpp"
+#include "contactfusion/fusion/internal/flat_key_map.hpp"
+
+namespace contactfusion::fusion {
+
+enum class CondenseMethod : std::uint8_t {
+  kThreshold = 0,  ///< one contact per evidenced voxel with H ≥ t_high, σ = 0
+  kCluster = 1,    ///< threshold at t_low, Euclidean clusters, likelihood-weighted centroid
+};
+
+std::string_view MethodName(CondenseMethod m);
+std::optional<CondenseMethod> ParseMethod(std::string_view name);
+
+struct CondenserSpec {
+  CondenseMethod method{CondenseMethod::kCluster};
+  double t_low{0.1};   ///< cluster: voxels with H ≥ t_low take part
+  double t_high{0.6};  ///< threshold: voxels with H ≥ t_high are contacts
+  /// cluster: voxels are connected when their centres are at most this many voxel sizes
+  /// apart; 1.5 connects faces and edges, not corners.
+  double connect_distance{1.5};
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("method", &method);
+    a->Visit("t_low", &t_low);
+    a->Visit("t_high", &t_high);
+    a->Visit("connect_distance", &connect_distance);
+  }
+};
+
+ConfigProblems Validate(const CondenserSpec& spec);
+
+/// A condensed contact. Frames: world (W); units: m, N.
+struct Contact {
+  Eigen::Vector3d centroid_W{Eigen::Vector3d::Zero()};  ///< c = Σ H x / Σ H
+  double sigma_m{0.0};           ///< √(Σ H ‖x − c‖² / Σ H)
+  double peak_likelihood{0.0};   ///< max H
+  double total_likelihood{0.0};  ///< Σ H
+  std::size_t voxel_count{0};
+  std::vector<SourceId> sources;     ///< every source with an entry in its voxels, sorted
+  std::optional<Eigen::Vector3d> f_W;  ///< Σ pᵢ fᵢ / Σ pᵢ over its Regular entries with force
+  std::vector<VoxelKey> voxels;      ///< its voxels, sorted
+};
+
+/// Reusable buffers of Condense (no allocation after warm-up).
+struct CondenseScratch {
+  struct Selected {
+    VoxelKey key;
+    double likelihood;
+    const Voxel* voxel;
+  };
+  std::vector<Selected> selected;
+  internal::FlatKeyMap index;
+  std::vector<int> label;
+  std::vector<std::uint32_t> queue;
+  std::vector<std::uint32_t> members;
+  struct Offset {
+    int d[3];
+  };
+  std::vector<Offset> offsets;  // neighbour offsets for offsets_for
+  double offsets_for{-1.0};
+};
+
+/// Condenses `space` into `contacts` (cleared first), sorted by total likelihood (highest
+/// first) then centroid, so equal input gives equal bytes. Support-only and Null voxels are
+/// invisible. Cost: O(n log n) in the number of selected voxels.
+/// @pre Validate(spec) is empty.
+void Condense(const CondenserSpec& spec, const HypothesisSpace& space, CondenseScratch* scratch,
+              std::vector<Contact>* contacts);
+
+}  // namespace contactfusion::fusion

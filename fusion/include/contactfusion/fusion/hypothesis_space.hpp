@@ -1,0 +1,105 @@
+#pragma once
+/// @file
+/// The hypothesis space HS of paper §III-A: voxels of a fixed size, each holding one entry
+/// per source that contributed to it. The live store is a flat hash map keyed by the
+/// OctoMap key (DESIGN.md); export to OctoMap lives in octomap_export.hpp.
+
+#include <Eigen/Core>
+
+#include <optional>
+#include <vector>
+
+#include "contactfusion/common/timestamp.hpp"
+#include "contactfusion/fusion/internal/flat_key_map.hpp"
+#include "contactfusion/fusion/types.hpp"
+#include "contactfusion/fusion/voxel_key.hpp"
+
+namespace contactfusion::fusion {
+
+/// The immutable description of a space.
+struct HypothesisSpaceSpec {
+  double voxel_size{0.005};  ///< edge length of a voxel (m), > 0
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("voxel_size", &voxel_size);
+  }
+};
+
+/// One source's contribution to one voxel.
+struct Entry {
+  Timestamp stamp;        ///< stamp of the batch it came from (expiry runs from it)
+  double likelihood{0};   ///< p in [0, 1]
+  float f_W[3]{0, 0, 0};  ///< force (N), valid iff has_force
+  SourceId source;
+  HypothesisType type{HypothesisType::kRegular};
+  bool has_force{false};
+};
+
+/// A voxel: its key and its entries, at most one per source, sorted by source id.
+struct Voxel {
+  VoxelKey key;
+  std::vector<Entry> entries;
+
+  /// Evidenced iff it holds a (live) Regular entry (DESIGN.md, Eq. 1).
+  bool IsEvidenced() const;
+  bool HasNull() const;
+  /// The type shown for the voxel: null > regular > support.
+  HypothesisType ShownType() const;
+  /// Eq. (1): H = 1 − Π(1 − pᵢ) over Regular and Support entries if evidenced; else 0
+  /// (Null voxels have H = 0).
+  double Likelihood() const;
+  /// Σ pᵢ fᵢ / Σ pᵢ over Regular entries that carry a force; nullopt when none does.
+  std::optional<Eigen::Vector3d> Force() const;
+  /// The entry of `source`, or nullptr.
+  const Entry* EntryOf(SourceId source) const;
+};
+
+/// The live store. Mutated by the Integrator (and tests); read by condensation and export.
+class HypothesisSpace {
+ public:
+  /// @throws LoadError if spec.voxel_size is not a positive finite number.
+  explicit HypothesisSpace(const HypothesisSpaceSpec& spec);
+
+  const HypothesisSpaceSpec& spec() const { return spec_; }
+  const VoxelGrid& grid() const { return grid_; }
+  /// Number of stored voxels (of any type). O(1).
+  std::size_t size() const { return map_.size(); }
+
+  /// The voxel at `key`, or nullptr. O(1).
+  const Voxel* Find(VoxelKey key) const;
+  Voxel* FindMutable(VoxelKey key);
+  /// The voxel at `key`, created empty if absent. Reuses freed voxels' storage, so a
+  /// steady state allocates nothing.
+  Voxel& FindOrInsert(VoxelKey key);
+  /// Removes the voxel at `key` (no-op if absent).
+  void Erase(VoxelKey key);
+  /// Removes every voxel.
+  void Clear();
+
+  /// Calls f(const Voxel&) for every stored voxel, in unspecified order.
+  template <class F>
+  void ForEachVoxel(F&& f) const {
+    for (const Slot& s : pool_)
+      if (s.live) f(s.voxel);
+  }
+  /// Keys of every stored voxel, sorted (the order of every deterministic output).
+  void SortedKeys(std::vector<VoxelKey>* keys) const;
+
+  /// The voxel as a §III-A hypothesis (centre, per-source likelihoods, force, type, H).
+  ContactHypothesis Describe(const Voxel& voxel) const;
+
+ private:
+  struct Slot {
+    Voxel voxel;
+    bool live{false};
+  };
+
+  HypothesisSpaceSpec spec_;
+  VoxelGrid grid_;
+  internal::FlatKeyMap map_;       // packed key -> index into pool_
+  std::vector<Slot> pool_;         // voxel storage; freed slots keep their capacity
+  std::vector<std::uint32_t> free_;
+};
+
+}  // namespace contactfusion::fusion

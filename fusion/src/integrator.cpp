@@ -1,0 +1,447 @@
+#include "contactfusion/fusion/integrator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "contactfusion/common/error.hpp"
+#include "contactfusion/common/log.hpp"
+
+namespace contactfusion::fusion {
+namespace {
+
+std::string SecondsText(Duration d) {
+  if (d == Duration::max()) return "inf";
+  std::ostringstream os;
+  os << static_cast<double>(d.count()) * 1e-9 << " s";
+  return os.str();
+}
+
+// Inserts or overwrites `source`'s entry in `voxel`, keeping entries sorted by source id.
+Entry& UpsertEntry(Voxel& voxel, SourceId source) {
+  auto it = std::lower_bound(voxel.entries.begin(), voxel.entries.end(), source,
+                             [](const Entry& e, SourceId s) { return e.source < s; });
+  if (it != voxel.entries.end() && it->source == source) return *it;
+  it = voxel.entries.insert(it, Entry{});
+  it->source = source;
+  return *it;
+}
+
+// Removes `source`'s entry from `voxel` if its stamp is `stamp`; returns whether it did.
+bool RemoveEntry(Voxel& voxel, SourceId source, Timestamp stamp) {
+  for (auto it = voxel.entries.begin(); it != voxel.entries.end(); ++it) {
+    if (it->source != source) continue;
+    if (it->stamp != stamp) return false;  // overwritten by a newer batch of the source
+    voxel.entries.erase(it);
+    return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+ConfigProblems Validate(const SourceSettings& s, const std::string& path) {
+  ConfigProblems problems;
+  if (s.ttl.count() <= 0)
+    problems.push_back({path + ".ttl", SecondsText(s.ttl), "a duration > 0 s or .inf"});
+  if (s.silence_timeout.count() <= 0)
+    problems.push_back(
+        {path + ".silence_timeout", SecondsText(s.silence_timeout), "a duration > 0 s or .inf"});
+  return problems;
+}
+
+ConfigProblems Validate(const IntegratorSpec& spec) {
+  ConfigProblems problems;
+  const double v = spec.space.voxel_size;
+  if (!(std::isfinite(v) && v >= 1e-4 && v <= 1.0)) {
+    std::ostringstream got;
+    got << v;
+    problems.push_back({"space.voxel_size", got.str(), "a voxel edge in [0.0001, 1] m"});
+  }
+  for (auto& p : Validate(spec.default_source, "default_source")) problems.push_back(p);
+  for (const auto& [name, settings] : spec.sources) {
+    if (name.empty()) problems.push_back({"sources", "an empty name", "a non-empty source name"});
+    for (auto& p : Validate(settings, "sources." + name)) problems.push_back(p);
+  }
+  return problems;
+}
+
+Integrator::Integrator(const IntegratorSpec& spec) : spec_(spec), space_(spec.space) {
+  const ConfigProblems problems = Validate(spec);
+  if (!problems.empty()) {
+    std::ostringstream os;
+    os << "invalid integrator configuration:";
+    for (const auto& p : problems) os << "\n  " << p.path << ": got " << p.got << ", expected " << p.expected;
+    throw LoadError(os.str());
+  }
+  for (const auto& [name, settings] : spec.sources) {
+    Source s;
+    s.name = name;
+    s.id = SourceId(next_id_++);
+    s.settings = settings;
+    s.type = settings.type;
+    sources_.push_back(std::move(s));
+  }
+}
+
+Integrator::Source* Integrator::FindByName(std::string_view name) {
+  for (Source& s : sources_)
+    if (s.name == name) return &s;
+  return nullptr;
+}
+
+Integrator::Source* Integrator::FindById(SourceId id) {
+  if (!id.is_valid()) return nullptr;
+  // sources_ is sorted by id.
+  auto it = std::lower_bound(sources_.begin(), sources_.end(), id,
+                             [](const Source& s, SourceId i) { return s.id < i; });
+  return it != sources_.end() && it->id == id ? &*it : nullptr;
+}
+
+std::optional<SourceId> Integrator::FindSource(std::string_view name) const {
+  for (const Source& s : sources_)
+    if (s.name == name) return s.id;
+  return std::nullopt;
+}
+
+std::string_view Integrator::SourceName(SourceId id) const {
+  for (const Source& s : sources_)
+    if (s.id == id) return s.name;
+  return {};
+}
+
+std::vector<SourceStatus> Integrator::Sources() const {
+  std::vector<SourceStatus> out;
+  for (const Source& s : sources_) {
+    SourceStatus st;
+    st.name = s.name;
+    st.id = s.id;
+    st.settings = s.settings;
+    st.type = s.type;
+    st.active = s.active;
+    st.gating = s.active && s.settings.Gates(s.type) && !s.joins_next_cycle;
+    st.last_stamp = s.last_stamp;
+    st.batches = s.batches;
+    st.rejected = s.rejected;
+    out.push_back(std::move(st));
+  }
+  return out;
+}
+
+void Integrator::Count(Source* source, RejectReason reason, std::uint64_t n, UpdateResult* result) {
+  if (n == 0) return;
+  result->rejected[reason] += n;
+  rejected_total_[reason] += n;
+  if (source != nullptr) source->rejected[reason] += n;
+  if (IsInvalidInput(reason)) {
+    std::string key = std::string(ReasonName(reason)) + "/" + (source ? source->name : std::string());
+    WarnOnce(key, "integrator: rejected input (" + std::string(ReasonName(reason)) + ") from source '" +
+                      (source ? source->name : std::string("?")) + "'");
+  }
+}
+
+void Integrator::AdvanceClock(Timestamp stamp) {
+  if (!now_ || stamp > *now_) now_ = stamp;
+  // Configured sources start their silence timer at the first record.
+  for (Source& s : sources_)
+    if (!s.plug_stamp) s.plug_stamp = *now_;
+}
+
+UpdateResult Integrator::Plug(std::string_view name, const SourceSettings& settings, Timestamp stamp) {
+  UpdateResult result;
+  if (Source* existing = FindByName(name); existing != nullptr) {
+    Count(existing, RejectReason::kAlreadyPlugged, 1, &result);
+    return result;
+  }
+  if (name.empty() || !Validate(settings, "settings").empty()) {
+    Count(nullptr, RejectReason::kInvalidSettings, 1, &result);
+    return result;
+  }
+  result.accepted = true;
+  AdvanceClock(stamp);
+  Source s;
+  s.name = std::string(name);
+  s.id = SourceId(next_id_++);
+  s.settings = settings;
+  s.type = settings.type;
+  s.plug_stamp = stamp;
+  // A source plugged while a cycle is being assembled gates from the next cycle.
+  s.joins_next_cycle = std::any_of(sources_.begin(), sources_.end(), [](const Source& o) { return o.buffered; });
+  sources_.push_back(std::move(s));
+  AfterRecord(&result);
+  return result;
+}
+
+UpdateResult Integrator::Plug(std::string_view name, Timestamp stamp) {
+  return Plug(name, spec_.default_source, stamp);
+}
+
+UpdateResult Integrator::Unplug(std::string_view name, Timestamp stamp) {
+  UpdateResult result;
+  Source* source = FindByName(name);
+  if (source == nullptr) {
+    Count(nullptr, RejectReason::kUnknownSource, 1, &result);
+    return result;
+  }
+  result.accepted = true;
+  AdvanceClock(stamp);
+  RemoveAllEntries(*source);
+  const SourceId id = source->id;
+  sources_.erase(std::remove_if(sources_.begin(), sources_.end(), [&](const Source& s) { return s.id == id; }),
+                 sources_.end());
+  AfterRecord(&result);
+  return result;
+}
+
+UpdateResult Integrator::Tick(Timestamp stamp) {
+  UpdateResult result;
+  result.accepted = true;
+  AdvanceClock(stamp);
+  AfterRecord(&result);
+  return result;
+}
+
+UpdateResult Integrator::Flush() {
+  UpdateResult result;
+  result.accepted = true;
+  if (std::any_of(sources_.begin(), sources_.end(), [](const Source& s) { return s.buffered; }))
+    FireCycle(/*partial=*/true, &result);
+  return result;
+}
+
+UpdateResult Integrator::Add(const HypothesisBatch& batch) {
+  UpdateResult result;
+  Source* source = FindById(batch.source);
+  if (source == nullptr) {
+    Count(nullptr, RejectReason::kUnknownSource, 1, &result);
+    return result;
+  }
+  if (source->last_stamp && batch.stamp <= *source->last_stamp) {
+    Count(source, RejectReason::kStaleStamp, 1, &result);
+    return result;
+  }
+  if (source->type && *source->type != batch.type) {
+    Count(source, RejectReason::kTypeMismatch, 1, &result);
+    return result;
+  }
+  result.accepted = true;
+  AdvanceClock(batch.stamp);
+  source->type = batch.type;
+  source->last_stamp = batch.stamp;
+  source->active = true;  // a valid batch reactivates a silent source
+  ++source->batches;
+  if (source->buffered) Count(source, RejectReason::kSuperseded, 1, &result);
+  MergeInto(*source, batch, &result);
+  AfterRecord(&result);
+  return result;
+}
+
+void Integrator::MergeInto(Source& source, const HypothesisBatch& batch, UpdateResult* result) {
+  // Validate, voxelise and merge in-batch hypotheses per voxel: sum capped at 1 for
+  // single-contact sources (Eq. 2 mass adds up), max otherwise. Force: likelihood-weighted.
+  source.buffer.clear();
+  merge_index_.Clear();
+  std::uint64_t nan = 0, range = 0, bounds = 0;
+  const bool sum = source.settings.single_contact;
+  for (const Hypothesis& h : batch.hypotheses) {
+    const bool force_finite = !h.f_W || h.f_W->allFinite();
+    if (!std::isfinite(h.likelihood) || !h.p_W.allFinite() || !force_finite) {
+      ++nan;
+      continue;
+    }
+    if (h.likelihood < 0.0 || h.likelihood > 1.0) {
+      ++range;
+      continue;
+    }
+    const std::optional<VoxelKey> key = space_.grid().KeyOf(h.p_W);
+    if (!key) {
+      ++bounds;
+      continue;
+    }
+    auto [index, inserted] =
+        merge_index_.Insert(key->Packed(), static_cast<std::uint32_t>(source.buffer.size()));
+    if (inserted) source.buffer.push_back(Merged{*key, 0.0, {0, 0, 0}, 0.0});
+    Merged& m = source.buffer[*index];
+    m.likelihood = sum ? std::min(1.0, m.likelihood + h.likelihood) : std::max(m.likelihood, h.likelihood);
+    if (h.f_W) {
+      for (int i = 0; i < 3; ++i) m.f_weighted[i] += h.likelihood * (*h.f_W)[i];
+      m.f_weight += h.likelihood;
+    }
+  }
+  Count(&source, RejectReason::kNan, nan, result);
+  Count(&source, RejectReason::kLikelihoodRange, range, result);
+  Count(&source, RejectReason::kOutOfBounds, bounds, result);
+  source.buffered = true;
+  source.buffer_seq = next_seq_++;
+  source.buffer_stamp = batch.stamp;
+}
+
+void Integrator::AfterRecord(UpdateResult* result) {
+  // Silence: a source goes inactive once now − last stamp ≥ silence_timeout (from its plug
+  // stamp if it never delivered).
+  for (Source& s : sources_) {
+    if (!s.active) continue;
+    const std::optional<Timestamp> ref = s.last_stamp ? s.last_stamp : s.plug_stamp;
+    if (ref && Elapsed(*ref, *now_, s.settings.silence_timeout)) s.active = false;
+  }
+  if (ShouldFire()) FireCycle(/*partial=*/false, result);
+}
+
+bool Integrator::ShouldFire() const {
+  bool any_buffered = false;
+  for (const Source& s : sources_) {
+    any_buffered = any_buffered || s.buffered;
+    const bool gates = s.active && !s.joins_next_cycle && s.settings.Gates(s.type);
+    if (gates && !s.buffered) return false;
+  }
+  return any_buffered;
+}
+
+void Integrator::FireCycle(bool partial, UpdateResult* result) {
+  ++cycles_;
+  result->cycle = true;
+  result->partial = partial;
+  result->cycle_stamp = *now_;
+  // Fuse in arrival order, so "arriving" in the Null rules means what it says.
+  fuse_order_.clear();
+  for (Source& s : sources_)
+    if (s.buffered) fuse_order_.push_back(&s);
+  std::sort(fuse_order_.begin(), fuse_order_.end(),
+            [](const Source* a, const Source* b) { return a->buffer_seq < b->buffer_seq; });
+  maybe_empty_.clear();
+  for (Source* s : fuse_order_) FuseBuffered(*s, result);
+  Expire();
+  ApplyNullRegionsToStored(result);
+  EraseIfEmpty();
+  for (Source& s : sources_) {
+    s.buffered = false;
+    s.joins_next_cycle = false;
+  }
+}
+
+void Integrator::FuseBuffered(Source& source, UpdateResult* result) {
+  if (source.settings.retention == Retention::kReplace) {
+    for (const Generation& g : source.generations) RemoveGeneration(source, g);
+    for (Generation& g : source.generations) source.spare_keys.push_back(std::move(g.keys));
+    source.generations.clear();
+  }
+  Generation generation;
+  generation.stamp = source.buffer_stamp;
+  if (!source.spare_keys.empty()) {
+    generation.keys = std::move(source.spare_keys.back());
+    source.spare_keys.pop_back();
+    generation.keys.clear();
+  }
+  const HypothesisType type = *source.type;
+  std::uint64_t in_null = 0, nulled = 0;
+  const bool regions = !null_regions_.empty();
+  for (const Merged& m : source.buffer) {
+    if (regions && type != HypothesisType::kNull && InNullRegion(space_.grid().CenterOf(m.key))) {
+      ++in_null;
+      continue;
+    }
+    Voxel* existing = space_.FindMutable(m.key);
+    if (type != HypothesisType::kNull && existing != nullptr && existing->HasNull()) {
+      ++in_null;
+      continue;
+    }
+    Voxel& voxel = existing != nullptr ? *existing : space_.FindOrInsert(m.key);
+    if (type == HypothesisType::kNull) {
+      // An arriving Null deletes the voxel's other (non-Null) entries.
+      const auto before = voxel.entries.size();
+      voxel.entries.erase(std::remove_if(voxel.entries.begin(), voxel.entries.end(),
+                                         [](const Entry& e) { return e.type != HypothesisType::kNull; }),
+                          voxel.entries.end());
+      nulled += before - voxel.entries.size();
+    }
+    Entry& e = UpsertEntry(voxel, source.id);
+    e.stamp = source.buffer_stamp;
+    e.likelihood = m.likelihood;
+    e.type = type;
+    e.has_force = m.f_weight > 0.0;
+    for (int i = 0; i < 3; ++i) e.f_W[i] = e.has_force ? static_cast<float>(m.f_weighted[i] / m.f_weight) : 0.0f;
+    generation.keys.push_back(m.key.Packed());
+  }
+  Count(&source, RejectReason::kInNull, in_null, result);
+  Count(&source, RejectReason::kNulled, nulled, result);
+  source.generations.push_back(std::move(generation));
+}
+
+void Integrator::RemoveGeneration(const Source& source, const Generation& generation) {
+  for (std::uint64_t packed : generation.keys) {
+    const VoxelKey key = VoxelKey::FromPacked(packed);
+    Voxel* voxel = space_.FindMutable(key);
+    if (voxel == nullptr) continue;  // deleted meanwhile (Null, expiry)
+    if (RemoveEntry(*voxel, source.id, generation.stamp) && voxel->entries.empty())
+      maybe_empty_.push_back(packed);
+  }
+}
+
+void Integrator::RemoveAllEntries(Source& source) {
+  maybe_empty_.clear();
+  for (const Generation& g : source.generations) RemoveGeneration(source, g);
+  source.generations.clear();
+  source.buffered = false;
+  EraseIfEmpty();
+}
+
+void Integrator::Expire() {
+  // Entries expire when now − stamp ≥ ttl; a source's generations are in stamp order.
+  for (Source& s : sources_) {
+    std::size_t expired = 0;
+    while (expired < s.generations.size() &&
+           Elapsed(s.generations[expired].stamp, *now_, s.settings.ttl)) {
+      RemoveGeneration(s, s.generations[expired]);
+      ++expired;
+    }
+    if (expired == 0) continue;
+    for (std::size_t i = 0; i < expired; ++i) s.spare_keys.push_back(std::move(s.generations[i].keys));
+    s.generations.erase(s.generations.begin(), s.generations.begin() + static_cast<std::ptrdiff_t>(expired));
+  }
+}
+
+bool Integrator::InNullRegion(const Eigen::Vector3d& p_W) const {
+  for (const auto& [name, region] : null_regions_)
+    if (region->Contains(p_W)) return true;
+  return false;
+}
+
+void Integrator::ApplyNullRegionsToStored(UpdateResult* result) {
+  if (null_regions_.empty()) return;
+  region_hits_.clear();
+  space_.ForEachVoxel([&](const Voxel& v) {
+    if (InNullRegion(space_.grid().CenterOf(v.key))) region_hits_.push_back(v.key.Packed());
+  });
+  for (std::uint64_t packed : region_hits_) {
+    Voxel* v = space_.FindMutable(VoxelKey::FromPacked(packed));
+    bool removed = false;
+    for (const Entry& e : v->entries) {
+      if (e.type == HypothesisType::kNull) continue;
+      Count(FindById(e.source), RejectReason::kNulled, 1, result);
+      removed = true;
+    }
+    if (!removed) continue;
+    v->entries.erase(std::remove_if(v->entries.begin(), v->entries.end(),
+                                    [](const Entry& e) { return e.type != HypothesisType::kNull; }),
+                     v->entries.end());
+    maybe_empty_.push_back(packed);
+  }
+}
+
+void Integrator::EraseIfEmpty() {
+  for (std::uint64_t packed : maybe_empty_) {
+    const VoxelKey key = VoxelKey::FromPacked(packed);
+    const Voxel* v = space_.Find(key);
+    if (v != nullptr && v->entries.empty()) space_.Erase(key);
+  }
+  maybe_empty_.clear();
+}
+
+void Integrator::SetNullRegion(const std::string& name, std::shared_ptr<const NullRegion> region) {
+  CF_DEMAND(region != nullptr);
+  null_regions_[name] = std::move(region);
+}
+
+void Integrator::RemoveNullRegion(const std::string& name) { null_regions_.erase(name); }
+
+}  // namespace contactfusion::fusion
