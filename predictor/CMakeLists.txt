@@ -1,1 +1,24 @@
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 QUIET CONFIG)
 
+# Configuration, offline I/O and (later) the prediction service.
+add_library(contactfusion_predictor STATIC
+  src/fuse_config.cpp
+  src/fuse_records.cpp
+  src/fuse_command.cpp)
+add_library(contactfusion::predictor ALIAS contactfusion_predictor)
+target_include_directories(contactfusion_predictor PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+target_link_libraries(contactfusion_predictor PUBLIC contactfusion_fusion yaml-cpp nlohmann_json::nlohmann_json)
+target_compile_options(contactfusion_predictor PRIVATE ${CONTACTFUSION_WARNINGS})
+install(TARGETS contactfusion_predictor EXPORT contactfusionTargets ARCHIVE DESTINATION lib)
+install(DIRECTORY include/ DESTINATION include)
+
+add_executable(contactfusion app/main.cpp)
+target_link_libraries(contactfusion PRIVATE contactfusion_predictor)
+if(TARGET CLI11::CLI11)
+  target_link_libraries(contactfusion PRIVATE CLI11::CLI11)
+endif()
+target_compile_options(contactfusion PRIVATE ${CONTACTFUSION_WARNINGS})
+install(TARGETS contactfusion RUNTIME DESTINATION bin)

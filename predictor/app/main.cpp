@@ -1,0 +1,38 @@
+// The `contactfusion` command line: one subcommand per job.
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+#include "contactfusion/common/log.hpp"
+#include "contactfusion/predictor/fuse_command.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"contactfusion: contact detection and localization by fusing contact hypotheses"};
+  app.require_subcommand(1);
+  std::string log_level = "warn";
+  app.add_option("--log-level", log_level, "trace, debug, info, warn, error or off")
+      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
+
+  contactfusion::predictor::FuseOptions fuse;
+  CLI::App* fuse_cmd = app.add_subcommand("fuse", "Fuse recorded hypothesis batches (JSON Lines) into contacts");
+  fuse_cmd->add_option("input", fuse.input, "JSON Lines input, or - for standard input")->required();
+  fuse_cmd->add_option("--config", fuse.config, "YAML configuration (see config/integrator.yaml)");
+  fuse_cmd->add_option("--output", fuse.output, "write the JSON document here instead of standard output");
+  fuse_cmd->add_flag("--voxels", fuse.voxels, "also list each cycle's voxels");
+  fuse_cmd->add_option("--octomap", fuse.octomap, "write the final space as OctoMap .bt (occupancy) or .ot (likelihood)");
+  fuse_cmd->add_option("--ply", fuse.ply, "write the final space's evidenced voxels as PLY with likelihood");
+  fuse_cmd->add_option("--set", fuse.overrides, "override a configuration key: dotted.key=value (repeatable)")
+      ->allow_extra_args(false);
+  fuse_cmd->add_flag("--flush", fuse.flush, "emit a partial cycle at end of input");
+  fuse_cmd->add_flag("--strict", fuse.strict, "an invalid hypothesis or batch is fatal (exit 2)");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  contactfusion::log().set_level(spdlog::level::from_str(log_level));
+
+  if (*fuse_cmd) return contactfusion::predictor::RunFuse(fuse, std::cin, std::cout, std::cerr);
+  return 1;
+}
