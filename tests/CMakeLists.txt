@@ -1,1 +1,49 @@
+if(CONTACTFUSION_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  enable_testing()
 
+  # One test binary per module; each file tests one header.
+  function(contactfusion_add_test_binary name)
+    add_executable(${name} ${ARGN})
+    target_link_libraries(${name} PRIVATE GTest::gtest_main)
+    target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_compile_options(${name} PRIVATE ${CONTACTFUSION_WARNINGS})
+    target_compile_definitions(${name} PRIVATE
+      CONTACTFUSION_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+      CONTACTFUSION_ROBOTS_DIR="${CONTACTFUSION_ROBOTS_DIR}")
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  endfunction()
+
+  contactfusion_add_test_binary(fusion_tests
+    fusion/voxel_key_test.cpp
+    fusion/flat_key_map_test.cpp
+    fusion/hypothesis_space_test.cpp
+    fusion/likelihood_test.cpp
+    fusion/integrator_test.cpp
+    fusion/condenser_test.cpp
+    fusion/space_export_test.cpp
+    fusion/rejection_test.cpp)
+  target_link_libraries(fusion_tests PRIVATE contactfusion_fusion)
+
+  contactfusion_add_test_binary(predictor_tests
+    predictor/fuse_config_test.cpp
+    predictor/fuse_records_test.cpp
+    predictor/fuse_command_test.cpp)
+  target_link_libraries(predictor_tests PRIVATE contactfusion_predictor)
+
+  # The command line as a user runs it, on the shipped example.
+  add_test(NAME cli.fuse_example
+    COMMAND contactfusion fuse ${PROJECT_SOURCE_DIR}/config/examples/two_contacts.jsonl
+            --config ${PROJECT_SOURCE_DIR}/config/integrator.yaml --strict)
+  set_tests_properties(cli.fuse_example PROPERTIES PASS_REGULAR_EXPRESSION "\"centroid\"")
+  add_test(NAME cli.fuse_malformed_exits_2
+    COMMAND sh -c "\"$1\" fuse \"$2\"; test $? -eq 2" sh $<TARGET_FILE:contactfusion>
+            ${PROJECT_SOURCE_DIR}/tests/predictor/data/malformed.jsonl)
+  set_tests_properties(cli.fuse_malformed_exits_2 PROPERTIES
+    PASS_REGULAR_EXPRESSION "malformed.jsonl:3: hypotheses\\[0\\]\\.p: got")
+endif()
+
+if(CONTACTFUSION_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

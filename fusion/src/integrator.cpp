@@ -66,7 +66,8 @@ ConfigProblems Validate(const IntegratorSpec& spec) {
   return problems;
 }
 
-Integrator::Integrator(const IntegratorSpec& spec) : spec_(spec), space_(spec.space) {
+namespace {
+const IntegratorSpec& Validated(const IntegratorSpec& spec) {
   const ConfigProblems problems = Validate(spec);
   if (!problems.empty()) {
     std::ostringstream os;
@@ -74,6 +75,11 @@ Integrator::Integrator(const IntegratorSpec& spec) : spec_(spec), space_(spec.sp
     for (const auto& p : problems) os << "\n  " << p.path << ": got " << p.got << ", expected " << p.expected;
     throw LoadError(os.str());
   }
+  return spec;
+}
+}  // namespace
+
+Integrator::Integrator(const IntegratorSpec& spec) : spec_(Validated(spec)), space_(spec.space) {
   for (const auto& [name, settings] : spec.sources) {
     Source s;
     s.name = name;
@@ -284,6 +290,9 @@ void Integrator::AfterRecord(UpdateResult* result) {
     const std::optional<Timestamp> ref = s.last_stamp ? s.last_stamp : s.plug_stamp;
     if (ref && Elapsed(*ref, *now_, s.settings.silence_timeout)) s.active = false;
   }
+  // Expiry follows the clock, so the space never holds an expired entry between cycles.
+  Expire();
+  EraseIfEmpty();
   if (ShouldFire()) FireCycle(/*partial=*/false, result);
 }
 
@@ -359,7 +368,7 @@ void Integrator::FuseBuffered(Source& source, UpdateResult* result) {
     e.likelihood = m.likelihood;
     e.type = type;
     e.has_force = m.f_weight > 0.0;
-    for (int i = 0; i < 3; ++i) e.f_W[i] = e.has_force ? static_cast<float>(m.f_weighted[i] / m.f_weight) : 0.0f;
+    for (int i = 0; i < 3; ++i) e.f_W[i] = e.has_force ? m.f_weighted[i] / m.f_weight : 0.0;
     generation.keys.push_back(m.key.Packed());
   }
   Count(&source, RejectReason::kInNull, in_null, result);

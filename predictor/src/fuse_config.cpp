@@ -17,6 +17,22 @@ std::vector<std::string> SplitPath(const std::string& dotted) {
   return parts;
 }
 
+// A copy of `n` without source marks, so messages say the value came from --set.
+YAML::Node WithoutMarks(const YAML::Node& n) {
+  if (n.IsScalar()) return YAML::Node(n.Scalar());
+  if (n.IsSequence()) {
+    YAML::Node out(YAML::NodeType::Sequence);
+    for (const auto& item : n) out.push_back(WithoutMarks(item));
+    return out;
+  }
+  if (n.IsMap()) {
+    YAML::Node out(YAML::NodeType::Map);
+    for (const auto& kv : n) out[kv.first.Scalar()] = WithoutMarks(kv.second);
+    return out;
+  }
+  return YAML::Node(YAML::NodeType::Null);
+}
+
 // Sets `root[a][b]…` to the YAML value of `value`, creating mappings on the way.
 void ApplyOverride(YAML::Node root, const std::string& assignment, std::vector<std::string>* errors) {
   const auto eq = assignment.find('=');
@@ -27,7 +43,7 @@ void ApplyOverride(YAML::Node root, const std::string& assignment, std::vector<s
   }
   YAML::Node value;
   try {
-    value = YAML::Load(assignment.substr(eq + 1));
+    value = WithoutMarks(YAML::Load(assignment.substr(eq + 1)));
   } catch (const YAML::Exception& e) {
     errors->push_back("--set " + assignment + ": value is not valid YAML: " + e.msg);
     return;
@@ -57,7 +73,7 @@ std::string FormatProblems(const std::string& file, const ConfigProblems& proble
     if (it != origins.end() && it->second.line > 0) {
       os << file << ':' << it->second.line << ": ";
     } else if (it != origins.end()) {
-      os << "--set " << key << ": ";
+      os << "--set ";
     } else {
       os << file << ": ";
     }

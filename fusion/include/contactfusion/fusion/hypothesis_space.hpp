@@ -30,7 +30,7 @@ struct HypothesisSpaceSpec {
 struct Entry {
   Timestamp stamp;        ///< stamp of the batch it came from (expiry runs from it)
   double likelihood{0};   ///< p in [0, 1]
-  float f_W[3]{0, 0, 0};  ///< force (N), valid iff has_force
+  double f_W[3]{0, 0, 0};  ///< force (N), valid iff has_force
   SourceId source;
   HypothesisType type{HypothesisType::kRegular};
   bool has_force{false};
@@ -66,7 +66,8 @@ class HypothesisSpace {
   /// Number of stored voxels (of any type). O(1).
   std::size_t size() const { return map_.size(); }
 
-  /// The voxel at `key`, or nullptr. O(1).
+  /// The voxel at `key`, or nullptr. O(1). Pointers and references into the space are
+  /// invalidated by any mutation (FindOrInsert, Erase, an integrator update).
   const Voxel* Find(VoxelKey key) const;
   Voxel* FindMutable(VoxelKey key);
   /// The voxel at `key`, created empty if absent. Reuses freed voxels' storage, so a

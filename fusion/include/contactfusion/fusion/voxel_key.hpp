@@ -3,13 +3,17 @@
 /// Voxel keys on OctoMap's discretisation, so OctoMap's ray and key tools apply to them.
 /// OctoMap's float types stay behind this seam.
 
+// OcTreeKey.h uses uint16_t, size_t and std::vector without including their headers
+// (OctoMap 1.9.7): include them first.
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
 #include <octomap/OcTreeKey.h>
 
 #include <Eigen/Core>
-
-#include <cmath>
-#include <cstdint>
-#include <optional>
 
 namespace contactfusion::fusion {
 

@@ -97,9 +97,9 @@ class YamlReadArchive {
 
   void Error(const YAML::Node& at, const std::string& path, const std::string& what) {
     std::ostringstream os;
-    os << file_;
-    if (at.Mark().line >= 0) os << ':' << at.Mark().line + 1;
-    os << ": " << (path.empty() ? std::string("(top level)") : path) << ": " << what;
+    if (at.Mark().is_null()) os << "--set ";  // a command-line override has no file line
+    else os << file_ << ':' << at.Mark().line + 1 << ": ";
+    os << (path.empty() ? std::string("(top level)") : path) << ": " << what;
     errors_->push_back(os.str());
   }
   static std::string Show(const YAML::Node& n) {

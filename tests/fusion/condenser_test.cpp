@@ -1,0 +1,155 @@
+#include "contactfusion/fusion/condenser.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "fusion/fusion_test_helpers.hpp"
+
+namespace contactfusion::fusion {
+namespace {
+
+using test::Cell;
+
+// A space filled directly: each cell gets one Regular entry of source 1 with likelihood p.
+struct SpaceBuilder {
+  HypothesisSpace space{HypothesisSpaceSpec{}};
+  void Put(const Eigen::Vector3d& p_W, double p, HypothesisType type = HypothesisType::kRegular,
+           std::uint32_t source = 1) {
+    Voxel& v = space.FindOrInsert(*space.grid().KeyOf(p_W));
+    Entry e;
+    e.source = SourceId(source);
+    e.likelihood = p;
+    e.type = type;
+    v.entries.push_back(e);
+  }
+};
+
+std::vector<Contact> CondenseAll(const CondenserSpec& spec, const HypothesisSpace& space) {
+  CondenseScratch scratch;
+  std::vector<Contact> contacts;
+  Condense(spec, space, &scratch, &contacts);
+  return contacts;
+}
+
+TEST(CondenserTest, ThresholdGivesOneContactPerVoxelAboveHigh) {
+  SpaceBuilder b;
+  b.Put(Cell(0, 0, 0), 0.9);
+  b.Put(Cell(1, 0, 0), 0.6);   // exactly t_high: kept
+  b.Put(Cell(2, 0, 0), 0.59);  // below
+  CondenserSpec spec;
+  spec.method = CondenseMethod::kThreshold;
+  const auto contacts = CondenseAll(spec, b.space);
+  ASSERT_EQ(contacts.size(), 2u);
+  EXPECT_TRUE(contacts[0].centroid_W.isApprox(Cell(0, 0, 0)));  // sorted by total first
+  for (const auto& c : contacts) {
+    EXPECT_EQ(c.sigma_m, 0.0);
+    EXPECT_EQ(c.voxel_count, 1u);
+  }
+}
+
+TEST(CondenserTest, ClusterSeparatesBlobsThreeCentimetresApart) {
+  SpaceBuilder b;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      b.Put(Cell(i, j, 0), 0.5);
+      b.Put(Cell(i + 6, j, 0), 0.4);  // 6 voxels = 3 cm further along x
+    }
+  const auto contacts = CondenseAll(CondenserSpec{}, b.space);
+  ASSERT_EQ(contacts.size(), 2u);
+  EXPECT_EQ(contacts[0].voxel_count, 9u);
+  EXPECT_TRUE(contacts[0].centroid_W.isApprox(Cell(1, 1, 0), 1e-12));
+  EXPECT_TRUE(contacts[1].centroid_W.isApprox(Cell(7, 1, 0), 1e-12));
+  EXPECT_NEAR(contacts[0].total_likelihood, 4.5, 1e-12);
+}
+
+// Faces and edges connect (≤ 1.5 voxel sizes); corners alone do not.
+TEST(CondenserTest, ClusterKeepsConnectedBlobWholeEdgesYesCornersNo) {
+  SpaceBuilder b;
+  // An L-shaped chain: face, face, then an edge step.
+  b.Put(Cell(0, 0, 0), 0.5);
+  b.Put(Cell(1, 0, 0), 0.5);
+  b.Put(Cell(2, 0, 0), 0.5);
+  b.Put(Cell(3, 1, 0), 0.5);  // edge neighbour of (2,0,0)
+  b.Put(Cell(4, 2, 1), 0.5);  // corner neighbour of (3,1,0): separate
+  const auto contacts = CondenseAll(CondenserSpec{}, b.space);
+  ASSERT_EQ(contacts.size(), 2u);
+  EXPECT_EQ(contacts[0].voxel_count, 4u);
+  EXPECT_EQ(contacts[1].voxel_count, 1u);
+  CondenserSpec corners;
+  corners.connect_distance = 1.8;  // √3 ≈ 1.73: corners connect too
+  EXPECT_EQ(CondenseAll(corners, b.space).size(), 1u);
+}
+
+// σ = √(Σ w‖x − c‖² / Σ w), c = Σ w x / Σ w, w = H.
+TEST(CondenserTest, SigmaAndCentroidExactForKnownCluster) {
+  SpaceBuilder b;
+  b.Put(Cell(0, 0, 0), 0.75);
+  b.Put(Cell(1, 0, 0), 0.25);
+  const auto contacts = CondenseAll(CondenserSpec{}, b.space);
+  ASSERT_EQ(contacts.size(), 1u);
+  const double d = 0.005;
+  EXPECT_NEAR(contacts[0].centroid_W.x(), Cell(0, 0, 0).x() + 0.25 * d, 1e-15);
+  EXPECT_NEAR(contacts[0].sigma_m, d * std::sqrt(0.75 * 0.0625 + 0.25 * 0.5625), 1e-15);
+  EXPECT_DOUBLE_EQ(contacts[0].peak_likelihood, 0.75);
+  EXPECT_DOUBLE_EQ(contacts[0].total_likelihood, 1.0);
+}
+
+TEST(CondenserTest, BelowLowSupportOnlyAndNullVoxelsAreInvisible) {
+  SpaceBuilder b;
+  b.Put(Cell(0, 0, 0), 0.5);
+  b.Put(Cell(1, 0, 0), 0.05);                            // below t_low: not a bridge
+  b.Put(Cell(2, 0, 0), 0.9, HypothesisType::kSupport);   // Support only: invisible
+  b.Put(Cell(3, 0, 0), 1.0, HypothesisType::kNull);      // Null: H = 0
+  b.Put(Cell(4, 0, 0), 0.5);
+  const auto contacts = CondenseAll(CondenserSpec{}, b.space);
+  ASSERT_EQ(contacts.size(), 2u);
+  EXPECT_EQ(contacts[0].voxel_count, 1u);
+  EXPECT_EQ(contacts[1].voxel_count, 1u);
+}
+
+TEST(CondenserTest, CarriesSourcesAndWeightedForce) {
+  SpaceBuilder b;
+  b.Put(Cell(0, 0, 0), 0.5, HypothesisType::kRegular, 3);
+  b.Put(Cell(0, 0, 0), 0.5, HypothesisType::kSupport, 1);
+  b.Put(Cell(1, 0, 0), 0.5, HypothesisType::kRegular, 2);
+  Voxel* v = b.space.FindMutable(*b.space.grid().KeyOf(Cell(0, 0, 0)));
+  v->entries[0].has_force = true;
+  v->entries[0].f_W[2] = 4;
+  const auto contacts = CondenseAll(CondenserSpec{}, b.space);
+  ASSERT_EQ(contacts.size(), 1u);
+  EXPECT_EQ(contacts[0].sources, (std::vector<SourceId>{SourceId(1), SourceId(2), SourceId(3)}));
+  ASSERT_TRUE(contacts[0].f_W);
+  EXPECT_TRUE(contacts[0].f_W->isApprox(Eigen::Vector3d(0, 0, 4)));
+}
+
+// Sorted by total likelihood (highest first), then centroid: independent of storage order.
+TEST(CondenserTest, OutputOrderIsIndependentOfInsertionOrder) {
+  SpaceBuilder forward, backward;
+  std::vector<std::pair<Eigen::Vector3d, double>> cells;
+  for (int i = 0; i < 20; ++i) cells.push_back({Cell(i * 3, i % 4, -i), 0.2 + 0.01 * (i % 5)});
+  for (const auto& [p, l] : cells) forward.Put(p, l);
+  for (auto it = cells.rbegin(); it != cells.rend(); ++it) backward.Put(it->first, it->second);
+  const auto a = CondenseAll(CondenserSpec{}, forward.space);
+  const auto b = CondenseAll(CondenserSpec{}, backward.space);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].centroid_W, b[i].centroid_W);
+    if (i > 0) {
+      EXPECT_GE(a[i - 1].total_likelihood, a[i].total_likelihood);
+    }
+  }
+}
+
+TEST(CondenserTest, ValidateNamesBadKeys) {
+  CondenserSpec spec;
+  spec.t_low = 0;
+  spec.connect_distance = 0.5;
+  const auto problems = Validate(spec);
+  ASSERT_EQ(problems.size(), 2u);
+  EXPECT_EQ(problems[0].path, "t_low");
+  EXPECT_EQ(problems[1].path, "connect_distance");
+}
+
+}  // namespace
+}  // namespace contactfusion::fusion
