@@ -49,8 +49,8 @@ Contact MakeContact(const HypothesisSpace& space, const CondenseScratch& s,
     c.voxels.push_back(sel.key);
     AddSources(*sel.voxel, &c.sources);
     for (const Entry& e : sel.voxel->entries) {
-      if (e.type != HypothesisType::kRegular || !e.has_force) continue;
-      force += e.likelihood * Eigen::Vector3d(e.f_W[0], e.f_W[1], e.f_W[2]);
+      if (e.type != HypothesisType::kRegular || !e.has_force()) continue;
+      force += e.likelihood * e.force();
       force_weight += e.likelihood;
     }
   }

@@ -7,18 +7,6 @@
 
 namespace contactfusion::fusion {
 
-bool Voxel::IsEvidenced() const {
-  for (const Entry& e : entries)
-    if (e.type == HypothesisType::kRegular) return true;
-  return false;
-}
-
-bool Voxel::HasNull() const {
-  for (const Entry& e : entries)
-    if (e.type == HypothesisType::kNull) return true;
-  return false;
-}
-
 HypothesisType Voxel::ShownType() const {
   if (HasNull()) return HypothesisType::kNull;
   if (IsEvidenced()) return HypothesisType::kRegular;
@@ -40,8 +28,8 @@ std::optional<Eigen::Vector3d> Voxel::Force() const {
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   double weight = 0.0;
   for (const Entry& e : entries) {
-    if (e.type != HypothesisType::kRegular || !e.has_force) continue;
-    sum += e.likelihood * Eigen::Vector3d(e.f_W[0], e.f_W[1], e.f_W[2]);
+    if (e.type != HypothesisType::kRegular || !e.has_force()) continue;
+    sum += e.likelihood * e.force();
     weight += e.likelihood;
   }
   if (weight <= 0.0) return std::nullopt;
@@ -70,11 +58,13 @@ Voxel* HypothesisSpace::FindMutable(VoxelKey key) {
   return index != nullptr ? &pool_[*index].voxel : nullptr;
 }
 
-Voxel& HypothesisSpace::FindOrInsert(VoxelKey key) {
+Voxel& HypothesisSpace::FindOrInsert(VoxelKey key) { return *FindOrInsertIndexed(key).first; }
+
+std::pair<Voxel*, std::uint32_t> HypothesisSpace::FindOrInsertIndexed(VoxelKey key) {
   const std::uint32_t candidate =
       free_.empty() ? static_cast<std::uint32_t>(pool_.size()) : free_.back();
   auto [index, inserted] = map_.Insert(key.Packed(), candidate);
-  if (!inserted) return pool_[*index].voxel;
+  if (!inserted) return {&pool_[*index].voxel, *index};
   if (free_.empty()) {
     pool_.emplace_back();
   } else {
@@ -84,7 +74,13 @@ Voxel& HypothesisSpace::FindOrInsert(VoxelKey key) {
   slot.live = true;
   slot.voxel.key = key;
   slot.voxel.entries.clear();  // keeps capacity from an earlier life
-  return slot.voxel;
+  return {&slot.voxel, candidate};
+}
+
+std::pair<Voxel*, std::uint32_t> HypothesisSpace::FindIndexed(VoxelKey key) {
+  const std::uint32_t* index = map_.Find(key.Packed());
+  if (index == nullptr) return {nullptr, 0};
+  return {&pool_[*index].voxel, *index};
 }
 
 void HypothesisSpace::Erase(VoxelKey key) {

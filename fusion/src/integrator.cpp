@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <tuple>
 
 #include "contactfusion/common/error.hpp"
 #include "contactfusion/common/log.hpp"
@@ -17,14 +18,25 @@ std::string SecondsText(Duration d) {
   return os.str();
 }
 
-// Inserts or overwrites `source`'s entry in `voxel`, keeping entries sorted by source id.
-Entry& UpsertEntry(Voxel& voxel, SourceId source) {
+// The entry of `source` in `voxel`, inserted (empty) if absent, keeping entries sorted by
+// source id; `.second` tells whether it was inserted.
+std::pair<Entry*, bool> UpsertEntry(Voxel& voxel, SourceId source) {
   auto it = std::lower_bound(voxel.entries.begin(), voxel.entries.end(), source,
                              [](const Entry& e, SourceId s) { return e.source < s; });
-  if (it != voxel.entries.end() && it->source == source) return *it;
+  if (it != voxel.entries.end() && it->source == source) return {&*it, false};
   it = voxel.entries.insert(it, Entry{});
   it->source = source;
-  return *it;
+  return {&*it, true};
+}
+
+// Adds one hypothesis of a batch into its voxel's entry for that batch.
+template <class BufferedHypothesis>
+void MergeHypothesis(Entry& e, const BufferedHypothesis& h, bool sum) {
+  e.likelihood = sum ? std::min(1.0, e.likelihood + h.likelihood) : std::max(e.likelihood, h.likelihood);
+  if (h.has_force) {
+    for (int i = 0; i < 3; ++i) e.f_sum[i] += h.likelihood * h.f_W[i];
+    e.f_weight += h.likelihood;
+  }
 }
 
 // Removes `source`'s entry from `voxel` if its stamp is `stamp`; returns whether it did.
@@ -237,18 +249,14 @@ UpdateResult Integrator::Add(const HypothesisBatch& batch) {
   source->active = true;  // a valid batch reactivates a silent source
   ++source->batches;
   if (source->buffered) Count(source, RejectReason::kSuperseded, 1, &result);
-  MergeInto(*source, batch, &result);
+  BufferBatch(*source, batch, &result);
   AfterRecord(&result);
   return result;
 }
 
-void Integrator::MergeInto(Source& source, const HypothesisBatch& batch, UpdateResult* result) {
-  // Validate, voxelise and merge in-batch hypotheses per voxel: sum capped at 1 for
-  // single-contact sources (Eq. 2 mass adds up), max otherwise. Force: likelihood-weighted.
+void Integrator::BufferBatch(Source& source, const HypothesisBatch& batch, UpdateResult* result) {
   source.buffer.clear();
-  merge_index_.Clear();
   std::uint64_t nan = 0, range = 0, bounds = 0;
-  const bool sum = source.settings.single_contact;
   for (const Hypothesis& h : batch.hypotheses) {
     const bool force_finite = !h.f_W || h.f_W->allFinite();
     if (!std::isfinite(h.likelihood) || !h.p_W.allFinite() || !force_finite) {
@@ -264,15 +272,11 @@ void Integrator::MergeInto(Source& source, const HypothesisBatch& batch, UpdateR
       ++bounds;
       continue;
     }
-    auto [index, inserted] =
-        merge_index_.Insert(key->Packed(), static_cast<std::uint32_t>(source.buffer.size()));
-    if (inserted) source.buffer.push_back(Merged{*key, 0.0, {0, 0, 0}, 0.0});
-    Merged& m = source.buffer[*index];
-    m.likelihood = sum ? std::min(1.0, m.likelihood + h.likelihood) : std::max(m.likelihood, h.likelihood);
-    if (h.f_W) {
-      for (int i = 0; i < 3; ++i) m.f_weighted[i] += h.likelihood * (*h.f_W)[i];
-      m.f_weight += h.likelihood;
-    }
+    Buffered& b = source.buffer.emplace_back();
+    b.key = *key;
+    b.likelihood = h.likelihood;
+    b.has_force = h.f_W.has_value();
+    for (int i = 0; i < 3; ++i) b.f_W[i] = b.has_force ? (*h.f_W)[i] : 0.0;
   }
   Count(&source, RejectReason::kNan, nan, result);
   Count(&source, RejectReason::kLikelihoodRange, range, result);
@@ -329,60 +333,74 @@ void Integrator::FireCycle(bool partial, UpdateResult* result) {
 }
 
 void Integrator::FuseBuffered(Source& source, UpdateResult* result) {
-  if (source.settings.retention == Retention::kReplace) {
-    for (const Generation& g : source.generations) RemoveGeneration(source, g);
-    for (Generation& g : source.generations) source.spare_keys.push_back(std::move(g.keys));
-    source.generations.clear();
-  }
   Generation generation;
-  generation.stamp = source.buffer_stamp;
-  if (!source.spare_keys.empty()) {
-    generation.keys = std::move(source.spare_keys.back());
-    source.spare_keys.pop_back();
-    generation.keys.clear();
+  const Timestamp stamp = source.buffer_stamp;
+  generation.stamp = stamp;
+  if (!source.spare_refs.empty()) {
+    generation.refs = std::move(source.spare_refs.back());
+    source.spare_refs.pop_back();
+    generation.refs.clear();
   }
   const HypothesisType type = *source.type;
-  std::uint64_t in_null = 0, nulled = 0;
+  const bool sum = source.settings.single_contact;
   const bool regions = !null_regions_.empty();
-  for (const Merged& m : source.buffer) {
-    if (regions && type != HypothesisType::kNull && InNullRegion(space_.grid().CenterOf(m.key))) {
+  std::uint64_t in_null = 0, nulled = 0;
+  for (const Buffered& h : source.buffer) {
+    if (regions && type != HypothesisType::kNull && InNullRegion(space_.grid().CenterOf(h.key))) {
       ++in_null;
       continue;
     }
-    Voxel* existing = space_.FindMutable(m.key);
-    if (type != HypothesisType::kNull && existing != nullptr && existing->HasNull()) {
+    auto [voxel, index] = space_.FindIndexed(h.key);
+    if (type != HypothesisType::kNull && voxel != nullptr && voxel->HasNull()) {
       ++in_null;
       continue;
     }
-    Voxel& voxel = existing != nullptr ? *existing : space_.FindOrInsert(m.key);
-    if (type == HypothesisType::kNull) {
-      // An arriving Null deletes the voxel's other (non-Null) entries.
-      const auto before = voxel.entries.size();
-      voxel.entries.erase(std::remove_if(voxel.entries.begin(), voxel.entries.end(),
-                                         [](const Entry& e) { return e.type != HypothesisType::kNull; }),
-                          voxel.entries.end());
-      nulled += before - voxel.entries.size();
+    if (voxel == nullptr) std::tie(voxel, index) = space_.FindOrInsertIndexed(h.key);
+    auto [e, inserted] = UpsertEntry(*voxel, source.id);
+    if (inserted || e->stamp != stamp) {
+      // First hypothesis of this batch here: it replaces the source's older entry (the
+      // newest value wins), and a Null deletes the voxel's other non-Null entries.
+      if (type == HypothesisType::kNull) {
+        const auto before = voxel->entries.size();
+        voxel->entries.erase(std::remove_if(voxel->entries.begin(), voxel->entries.end(),
+                                            [&](const Entry& o) {
+                                              return o.type != HypothesisType::kNull && o.source != source.id;
+                                            }),
+                             voxel->entries.end());
+        nulled += before - voxel->entries.size();
+      }
+      Entry& fresh = *std::find_if(voxel->entries.begin(), voxel->entries.end(),
+                                   [&](const Entry& o) { return o.source == source.id; });
+      fresh = Entry{};
+      fresh.source = source.id;
+      fresh.stamp = stamp;
+      fresh.type = type;
+      generation.refs.push_back({h.key, index});
+      MergeHypothesis(fresh, h, sum);
+    } else {
+      // In-batch merging: sum (capped at 1) for single-contact sources, max otherwise.
+      MergeHypothesis(*e, h, sum);
     }
-    Entry& e = UpsertEntry(voxel, source.id);
-    e.stamp = source.buffer_stamp;
-    e.likelihood = m.likelihood;
-    e.type = type;
-    e.has_force = m.f_weight > 0.0;
-    for (int i = 0; i < 3; ++i) e.f_W[i] = e.has_force ? m.f_weighted[i] / m.f_weight : 0.0;
-    generation.keys.push_back(m.key.Packed());
   }
   Count(&source, RejectReason::kInNull, in_null, result);
   Count(&source, RejectReason::kNulled, nulled, result);
+  if (source.settings.retention == Retention::kReplace) {
+    // Remove the previous batches' entries. Done after inserting, so voxels the new batch
+    // also covers are updated in place (their entries now carry the new stamp and are
+    // skipped) instead of being deleted and re-created.
+    for (const Generation& g : source.generations) RemoveGeneration(source, g);
+    for (Generation& g : source.generations) source.spare_refs.push_back(std::move(g.refs));
+    source.generations.clear();
+  }
   source.generations.push_back(std::move(generation));
 }
 
 void Integrator::RemoveGeneration(const Source& source, const Generation& generation) {
-  for (std::uint64_t packed : generation.keys) {
-    const VoxelKey key = VoxelKey::FromPacked(packed);
-    Voxel* voxel = space_.FindMutable(key);
+  for (const VoxelRef& ref : generation.refs) {
+    Voxel* voxel = space_.AtIndex(ref.index, ref.key);
     if (voxel == nullptr) continue;  // deleted meanwhile (Null, expiry)
     if (RemoveEntry(*voxel, source.id, generation.stamp) && voxel->entries.empty())
-      maybe_empty_.push_back(packed);
+      maybe_empty_.push_back(ref.key.Packed());
   }
 }
 
@@ -404,7 +422,7 @@ void Integrator::Expire() {
       ++expired;
     }
     if (expired == 0) continue;
-    for (std::size_t i = 0; i < expired; ++i) s.spare_keys.push_back(std::move(s.generations[i].keys));
+    for (std::size_t i = 0; i < expired; ++i) s.spare_refs.push_back(std::move(s.generations[i].refs));
     s.generations.erase(s.generations.begin(), s.generations.begin() + static_cast<std::ptrdiff_t>(expired));
   }
 }

@@ -114,8 +114,7 @@ TEST(CondenserTest, CarriesSourcesAndWeightedForce) {
   b.Put(Cell(0, 0, 0), 0.5, HypothesisType::kSupport, 1);
   b.Put(Cell(1, 0, 0), 0.5, HypothesisType::kRegular, 2);
   Voxel* v = b.space.FindMutable(*b.space.grid().KeyOf(Cell(0, 0, 0)));
-  v->entries[0].has_force = true;
-  v->entries[0].f_W[2] = 4;
+  v->entries[0].SetForce(Eigen::Vector3d(0, 0, 4));
   const auto contacts = CondenseAll(CondenserSpec{}, b.space);
   ASSERT_EQ(contacts.size(), 1u);
   EXPECT_EQ(contacts[0].sources, (std::vector<SourceId>{SourceId(1), SourceId(2), SourceId(3)}));

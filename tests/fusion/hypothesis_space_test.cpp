@@ -59,14 +59,11 @@ TEST(VoxelTest, LikelihoodFollowsEvidenceRules) {
 TEST(VoxelTest, ForceIsLikelihoodWeightedOverRegularEntries) {
   Voxel v;
   Entry a = MakeEntry(1, HypothesisType::kRegular, 0.5);
-  a.has_force = true;
-  a.f_W[0] = 2;
+  a.SetForce(Eigen::Vector3d(2, 0, 0));
   Entry b = MakeEntry(2, HypothesisType::kRegular, 0.25);
-  b.has_force = true;
-  b.f_W[1] = 4;
+  b.SetForce(Eigen::Vector3d(0, 4, 0));
   Entry s = MakeEntry(3, HypothesisType::kSupport, 0.9);
-  s.has_force = true;
-  s.f_W[2] = 100;  // Support carries no force evidence
+  s.SetForce(Eigen::Vector3d(0, 0, 100));  // Support carries no force evidence
   Entry none = MakeEntry(4, HypothesisType::kRegular, 0.9);  // no force: not in the average
   v.entries = {a, b, s, none};
   const auto f = v.Force();
@@ -82,8 +79,7 @@ TEST(HypothesisSpaceTest, DescribeHasEveryPaperField) {
   Voxel& v = space.FindOrInsert(k);
   Entry a = MakeEntry(1, HypothesisType::kRegular, 0.5);
   a.stamp = Timestamp(10);
-  a.has_force = true;
-  a.f_W[2] = -3;
+  a.SetForce(Eigen::Vector3d(0, 0, -3));
   Entry b = MakeEntry(2, HypothesisType::kSupport, 0.5);
   b.stamp = Timestamp(20);
   v.entries = {a, b};

@@ -28,12 +28,21 @@ struct HypothesisSpaceSpec {
 
 /// One source's contribution to one voxel.
 struct Entry {
-  Timestamp stamp;        ///< stamp of the batch it came from (expiry runs from it)
-  double likelihood{0};   ///< p in [0, 1]
-  double f_W[3]{0, 0, 0};  ///< force (N), valid iff has_force
+  Timestamp stamp;           ///< stamp of the batch it came from (expiry runs from it)
+  double likelihood{0};      ///< p in [0, 1], after in-batch merging
+  double f_sum[3]{0, 0, 0};  ///< Σ p f over the batch's hypotheses here that carry a force (N)
+  double f_weight{0};        ///< Σ p over those hypotheses; 0: no force
   SourceId source;
   HypothesisType type{HypothesisType::kRegular};
-  bool has_force{false};
+
+  bool has_force() const { return f_weight > 0.0; }
+  /// The entry's force fᵢ: likelihood-weighted mean of its hypotheses' forces (N).
+  Eigen::Vector3d force() const { return Eigen::Vector3d(f_sum[0], f_sum[1], f_sum[2]) / f_weight; }
+  /// Sets a single force (tests, generators that fill entries directly).
+  void SetForce(const Eigen::Vector3d& f_W) {
+    for (int i = 0; i < 3; ++i) f_sum[i] = f_W[i];
+    f_weight = 1.0;
+  }
 };
 
 /// A voxel: its key and its entries, at most one per source, sorted by source id.
@@ -42,8 +51,16 @@ struct Voxel {
   std::vector<Entry> entries;
 
   /// Evidenced iff it holds a (live) Regular entry (DESIGN.md, Eq. 1).
-  bool IsEvidenced() const;
-  bool HasNull() const;
+  bool IsEvidenced() const {
+    for (const Entry& e : entries)
+      if (e.type == HypothesisType::kRegular) return true;
+    return false;
+  }
+  bool HasNull() const {
+    for (const Entry& e : entries)
+      if (e.type == HypothesisType::kNull) return true;
+    return false;
+  }
   /// The type shown for the voxel: null > regular > support.
   HypothesisType ShownType() const;
   /// Eq. (1): H = 1 − Π(1 − pᵢ) over Regular and Support entries if evidenced; else 0
@@ -73,6 +90,18 @@ class HypothesisSpace {
   /// The voxel at `key`, created empty if absent. Reuses freed voxels' storage, so a
   /// steady state allocates nothing.
   Voxel& FindOrInsert(VoxelKey key);
+  /// The voxel at `key` and its storage index, created empty if absent. The index stays
+  /// valid for AtIndex() until the voxel is erased.
+  std::pair<Voxel*, std::uint32_t> FindOrInsertIndexed(VoxelKey key);
+  /// The voxel at `key` and its storage index; {nullptr, 0} if absent.
+  std::pair<Voxel*, std::uint32_t> FindIndexed(VoxelKey key);
+  /// The voxel stored at `index` if it is live and has `key`, else nullptr. O(1), no hashing:
+  /// the integrator remembers indices to revisit its entries cheaply.
+  Voxel* AtIndex(std::uint32_t index, VoxelKey key) {
+    if (index >= pool_.size()) return nullptr;
+    Slot& s = pool_[index];
+    return s.live && s.voxel.key == key ? &s.voxel : nullptr;
+  }
   /// Removes the voxel at `key` (no-op if absent).
   void Erase(VoxelKey key);
   /// Removes every voxel.

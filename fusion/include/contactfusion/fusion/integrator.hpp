@@ -103,15 +103,19 @@ class Integrator {
   const RejectionCounts& rejected_total() const { return rejected_total_; }
 
  private:
-  struct Merged {
+  struct Buffered {  // one validated, voxelised hypothesis
     VoxelKey key;
+    bool has_force;
     double likelihood;
-    double f_weighted[3];  // Σ p f over hypotheses with force
-    double f_weight;       // Σ p over hypotheses with force
+    double f_W[3];
+  };
+  struct VoxelRef {
+    VoxelKey key;
+    std::uint32_t index;  // storage index in the space (checked against key on use)
   };
   struct Generation {
     Timestamp stamp;
-    std::vector<std::uint64_t> keys;  // packed keys written by one batch
+    std::vector<VoxelRef> refs;  // voxels written by one batch
   };
   struct Source {
     std::string name;
@@ -122,13 +126,13 @@ class Integrator {
     std::optional<Timestamp> last_stamp;
     bool active{true};
     bool joins_next_cycle{false};
-    // The buffered batch, already validated, voxelised and merged.
+    // The buffered batch, already validated and voxelised (merged when fused).
     bool buffered{false};
     std::uint64_t buffer_seq{0};
     Timestamp buffer_stamp;
-    std::vector<Merged> buffer;
+    std::vector<Buffered> buffer;
     std::vector<Generation> generations;  // oldest first
-    std::vector<std::vector<std::uint64_t>> spare_keys;  // recycled Generation::keys
+    std::vector<std::vector<VoxelRef>> spare_refs;  // recycled Generation::refs
     std::uint64_t batches{0};
     RejectionCounts rejected;
   };
@@ -147,7 +151,7 @@ class Integrator {
   void ApplyNullRegionsToStored(UpdateResult* result);
   bool InNullRegion(const Eigen::Vector3d& p_W) const;
   void EraseIfEmpty();
-  void MergeInto(Source& source, const HypothesisBatch& batch, UpdateResult* result);
+  void BufferBatch(Source& source, const HypothesisBatch& batch, UpdateResult* result);
 
   IntegratorSpec spec_;
   HypothesisSpace space_;
@@ -159,7 +163,6 @@ class Integrator {
   std::uint64_t cycles_{0};
   RejectionCounts rejected_total_;
   // Scratch reused across calls so a steady state allocates nothing.
-  internal::FlatKeyMap merge_index_;
   std::vector<std::uint64_t> maybe_empty_;
   std::vector<std::uint64_t> region_hits_;
   std::vector<Source*> fuse_order_;

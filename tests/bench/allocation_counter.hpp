@@ -1,0 +1,9 @@
+#pragma once
+// Counts heap allocations in a benchmark binary (global operator new is replaced in
+// allocation_counter.cpp), to show that a steady-state cycle allocates nothing.
+#include <cstdint>
+
+namespace contactfusion::bench {
+/// Number of operator new calls since the process started.
+std::uint64_t AllocationCount();
+}  // namespace contactfusion::bench
