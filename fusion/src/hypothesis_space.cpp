@@ -77,12 +77,6 @@ std::pair<Voxel*, std::uint32_t> HypothesisSpace::FindOrInsertIndexed(VoxelKey k
   return {&slot.voxel, candidate};
 }
 
-std::pair<Voxel*, std::uint32_t> HypothesisSpace::FindIndexed(VoxelKey key) {
-  const std::uint32_t* index = map_.Find(key.Packed());
-  if (index == nullptr) return {nullptr, 0};
-  return {&pool_[*index].voxel, *index};
-}
-
 void HypothesisSpace::Erase(VoxelKey key) {
   const std::uint32_t* index = map_.Find(key.Packed());
   if (index == nullptr) return;

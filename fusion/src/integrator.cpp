@@ -21,29 +21,22 @@ std::string SecondsText(Duration d) {
 // The entry of `source` in `voxel`, inserted (empty) if absent, keeping entries sorted by
 // source id; `.second` tells whether it was inserted.
 std::pair<Entry*, bool> UpsertEntry(Voxel& voxel, SourceId source) {
-  auto it = std::lower_bound(voxel.entries.begin(), voxel.entries.end(), source,
-                             [](const Entry& e, SourceId s) { return e.source < s; });
+  // Linear: a voxel holds a handful of entries, and a scan predicts better than a bisection.
+  auto it = voxel.entries.begin();
+  while (it != voxel.entries.end() && it->source < source) ++it;
   if (it != voxel.entries.end() && it->source == source) return {&*it, false};
   it = voxel.entries.insert(it, Entry{});
   it->source = source;
   return {&*it, true};
 }
 
-// Adds one hypothesis of a batch into its voxel's entry for that batch.
-template <class BufferedHypothesis>
-void MergeHypothesis(Entry& e, const BufferedHypothesis& h, bool sum) {
-  e.likelihood = sum ? std::min(1.0, e.likelihood + h.likelihood) : std::max(e.likelihood, h.likelihood);
-  if (h.has_force) {
-    for (int i = 0; i < 3; ++i) e.f_sum[i] += h.likelihood * h.f_W[i];
-    e.f_weight += h.likelihood;
-  }
-}
-
 // Removes `source`'s entry from `voxel` if its stamp is `stamp`; returns whether it did.
-bool RemoveEntry(Voxel& voxel, SourceId source, Timestamp stamp) {
+// Counts a removed Null entry off `null_entries`.
+bool RemoveEntry(Voxel& voxel, SourceId source, Timestamp stamp, std::uint64_t* null_entries) {
   for (auto it = voxel.entries.begin(); it != voxel.entries.end(); ++it) {
     if (it->source != source) continue;
     if (it->stamp != stamp) return false;  // overwritten by a newer batch of the source
+    if (it->type == HypothesisType::kNull) --*null_entries;
     voxel.entries.erase(it);
     return true;
   }
@@ -351,7 +344,8 @@ void Integrator::FuseBuffered(Source& source, UpdateResult* result) {
       continue;
     }
     auto [voxel, index] = space_.FindIndexed(h.key);
-    if (type != HypothesisType::kNull && voxel != nullptr && voxel->HasNull()) {
+    // null_entries_ spares the scan of the voxel's entries when no Null entry lives anywhere.
+    if (type != HypothesisType::kNull && voxel != nullptr && null_entries_ > 0 && voxel->HasNull()) {
       ++in_null;
       continue;
     }
@@ -368,18 +362,22 @@ void Integrator::FuseBuffered(Source& source, UpdateResult* result) {
                                             }),
                              voxel->entries.end());
         nulled += before - voxel->entries.size();
+        e = &*std::find_if(voxel->entries.begin(), voxel->entries.end(),
+                           [&](const Entry& o) { return o.source == source.id; });
       }
-      Entry& fresh = *std::find_if(voxel->entries.begin(), voxel->entries.end(),
-                                   [&](const Entry& o) { return o.source == source.id; });
-      fresh = Entry{};
-      fresh.source = source.id;
-      fresh.stamp = stamp;
-      fresh.type = type;
+      if (!inserted && e->type == HypothesisType::kNull) --null_entries_;
+      if (type == HypothesisType::kNull) ++null_entries_;
+      *e = Entry{};
+      e->source = source.id;
+      e->stamp = stamp;
+      e->type = type;
       generation.refs.push_back({h.key, index});
-      MergeHypothesis(fresh, h, sum);
-    } else {
-      // In-batch merging: sum (capped at 1) for single-contact sources, max otherwise.
-      MergeHypothesis(*e, h, sum);
+    }
+    // In-batch merging: sum (capped at 1) for single-contact sources, max otherwise.
+    e->likelihood = sum ? std::min(1.0, e->likelihood + h.likelihood) : std::max(e->likelihood, h.likelihood);
+    if (h.has_force) {
+      for (int i = 0; i < 3; ++i) e->f_sum[i] += static_cast<float>(h.likelihood * h.f_W[i]);
+      e->f_weight += static_cast<float>(h.likelihood);
     }
   }
   Count(&source, RejectReason::kInNull, in_null, result);
@@ -399,7 +397,7 @@ void Integrator::RemoveGeneration(const Source& source, const Generation& genera
   for (const VoxelRef& ref : generation.refs) {
     Voxel* voxel = space_.AtIndex(ref.index, ref.key);
     if (voxel == nullptr) continue;  // deleted meanwhile (Null, expiry)
-    if (RemoveEntry(*voxel, source.id, generation.stamp) && voxel->entries.empty())
+    if (RemoveEntry(*voxel, source.id, generation.stamp, &null_entries_) && voxel->entries.empty())
       maybe_empty_.push_back(ref.key.Packed());
   }
 }

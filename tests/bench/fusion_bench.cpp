@@ -99,33 +99,35 @@ void FuseWorkload(benchmark::State& state, const Workload& w, Retention retentio
   }
   Integrator integrator(spec);
   for (int s = 0; s < kSources; ++s) ids.push_back(*integrator.FindSource("s" + std::to_string(s)));
-  std::vector<HypothesisBatch> batches(kSources);
+  // Batches built once per distinct cycle, as a generator would leave them; only the stamps
+  // change, so the timed region reads the input once, like the real loop.
+  std::vector<std::vector<HypothesisBatch>> prepared(w.cycles.size(), std::vector<HypothesisBatch>(kSources));
+  for (std::size_t c = 0; c < w.cycles.size(); ++c)
+    for (int s = 0; s < kSources; ++s) {
+      prepared[c][s].source = ids[s];
+      prepared[c][s].type = HypothesisType::kRegular;
+      prepared[c][s].hypotheses = w.cycles[c][s];
+    }
+  std::vector<HypothesisBatch>* batches_ptr = nullptr;
   std::int64_t t = 0;
   std::size_t cycle = 0;
   auto run_cycle = [&] {
-    const auto& input = w.cycles[cycle++ % w.cycles.size()];
+    batches_ptr = &prepared[cycle++ % prepared.size()];
     t += kCycleNs;
-    for (int s = 0; s < kSources; ++s) {
-      batches[s].source = ids[s];
-      batches[s].stamp = Timestamp(t);
-      batches[s].type = HypothesisType::kRegular;
-      batches[s].hypotheses = input[s];  // copy outside the timed region below
-    }
+    for (auto& b : *batches_ptr) b.stamp = Timestamp(t);
   };
   for (int i = 0; i < 40; ++i) {  // warm-up to steady state
     run_cycle();
-    for (auto& b : batches) integrator.Add(b);
+    for (auto& b : *batches_ptr) integrator.Add(b);
   }
   CycleTimes times;
   std::uint64_t allocations = 0;
   for (auto _ : state) {
-    state.PauseTiming();
     run_cycle();
-    state.ResumeTiming();
     const std::uint64_t before = contactfusion::bench::AllocationCount();
     const auto start = std::chrono::steady_clock::now();
     UpdateResult last;
-    for (auto& b : batches) last = integrator.Add(b);
+    for (auto& b : *batches_ptr) last = integrator.Add(b);
     const auto stop = std::chrono::steady_clock::now();
     allocations += contactfusion::bench::AllocationCount() - before;
     if (!last.cycle) state.SkipWithError("no cycle fired");

@@ -11,6 +11,7 @@
 
 #include "contactfusion/common/timestamp.hpp"
 #include "contactfusion/fusion/internal/flat_key_map.hpp"
+#include "contactfusion/fusion/internal/small_vector.hpp"
 #include "contactfusion/fusion/types.hpp"
 #include "contactfusion/fusion/voxel_key.hpp"
 
@@ -30,25 +31,28 @@ struct HypothesisSpaceSpec {
 struct Entry {
   Timestamp stamp;           ///< stamp of the batch it came from (expiry runs from it)
   double likelihood{0};      ///< p in [0, 1], after in-batch merging
-  double f_sum[3]{0, 0, 0};  ///< Σ p f over the batch's hypotheses here that carry a force (N)
-  double f_weight{0};        ///< Σ p over those hypotheses; 0: no force
+  float f_sum[3]{0, 0, 0};  ///< Σ p f over the batch's hypotheses here that carry a force (N)
+  float f_weight{0};        ///< Σ p over those hypotheses; 0: no force (float: 40-byte entries)
   SourceId source;
   HypothesisType type{HypothesisType::kRegular};
 
   bool has_force() const { return f_weight > 0.0; }
   /// The entry's force fᵢ: likelihood-weighted mean of its hypotheses' forces (N).
-  Eigen::Vector3d force() const { return Eigen::Vector3d(f_sum[0], f_sum[1], f_sum[2]) / f_weight; }
+  Eigen::Vector3d force() const {
+    return Eigen::Vector3d(f_sum[0], f_sum[1], f_sum[2]) / static_cast<double>(f_weight);
+  }
   /// Sets a single force (tests, generators that fill entries directly).
   void SetForce(const Eigen::Vector3d& f_W) {
-    for (int i = 0; i < 3; ++i) f_sum[i] = f_W[i];
-    f_weight = 1.0;
+    for (int i = 0; i < 3; ++i) f_sum[i] = static_cast<float>(f_W[i]);
+    f_weight = 1.0f;
   }
 };
 
-/// A voxel: its key and its entries, at most one per source, sorted by source id.
+/// A voxel: its key and its entries, at most one per source, sorted by source id. Up to
+/// four entries are stored inline.
 struct Voxel {
   VoxelKey key;
-  std::vector<Entry> entries;
+  internal::SmallVector<Entry, 6> entries;
 
   /// Evidenced iff it holds a (live) Regular entry (DESIGN.md, Eq. 1).
   bool IsEvidenced() const {
@@ -94,7 +98,11 @@ class HypothesisSpace {
   /// valid for AtIndex() until the voxel is erased.
   std::pair<Voxel*, std::uint32_t> FindOrInsertIndexed(VoxelKey key);
   /// The voxel at `key` and its storage index; {nullptr, 0} if absent.
-  std::pair<Voxel*, std::uint32_t> FindIndexed(VoxelKey key);
+  std::pair<Voxel*, std::uint32_t> FindIndexed(VoxelKey key) {
+    const std::uint32_t* index = map_.Find(key.Packed());
+    if (index == nullptr) return {nullptr, 0};
+    return {&pool_[*index].voxel, *index};
+  }
   /// The voxel stored at `index` if it is live and has `key`, else nullptr. O(1), no hashing:
   /// the integrator remembers indices to revisit its entries cheaply.
   Voxel* AtIndex(std::uint32_t index, VoxelKey key) {

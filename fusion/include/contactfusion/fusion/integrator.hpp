@@ -103,7 +103,7 @@ class Integrator {
   const RejectionCounts& rejected_total() const { return rejected_total_; }
 
  private:
-  struct Buffered {  // one validated, voxelised hypothesis
+  struct Buffered {  // one validated, voxelised hypothesis (merged when fused)
     VoxelKey key;
     bool has_force;
     double likelihood;
@@ -126,7 +126,8 @@ class Integrator {
     std::optional<Timestamp> last_stamp;
     bool active{true};
     bool joins_next_cycle{false};
-    // The buffered batch, already validated and voxelised (merged when fused).
+    // The buffered batch, validated and voxelised. In-batch merging happens when it is fused,
+    // in the space itself: a separate merge index costs more than it saves (measured).
     bool buffered{false};
     std::uint64_t buffer_seq{0};
     Timestamp buffer_stamp;
@@ -161,6 +162,7 @@ class Integrator {
   std::uint32_t next_id_{1};
   std::uint64_t next_seq_{1};
   std::uint64_t cycles_{0};
+  std::uint64_t null_entries_{0};  // live Null entries in the space
   RejectionCounts rejected_total_;
   // Scratch reused across calls so a steady state allocates nothing.
   std::vector<std::uint64_t> maybe_empty_;
