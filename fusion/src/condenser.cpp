@@ -101,6 +101,26 @@ ConfigProblems Validate(const CondenserSpec& spec) {
   return problems;
 }
 
+namespace {
+
+std::uint32_t FindRoot(std::vector<std::uint32_t>& parent, std::uint32_t i) {
+  while (parent[i] != i) {
+    parent[i] = parent[parent[i]];  // path halving
+    i = parent[i];
+  }
+  return i;
+}
+
+void Union(std::vector<std::uint32_t>& parent, std::uint32_t a, std::uint32_t b) {
+  a = FindRoot(parent, a);
+  b = FindRoot(parent, b);
+  if (a == b) return;
+  if (b < a) std::swap(a, b);
+  parent[b] = a;  // the smaller index (first in key order) stays root
+}
+
+}  // namespace
+
 void Condense(const CondenserSpec& spec, const HypothesisSpace& space, CondenseScratch* scratch,
               std::vector<Contact>* contacts) {
   contacts->clear();
@@ -112,10 +132,11 @@ void Condense(const CondenserSpec& spec, const HypothesisSpace& space, CondenseS
     if (h >= threshold && h > 0.0) s.selected.push_back({v.key, h, &v});
   });
   std::sort(s.selected.begin(), s.selected.end(),
-            [](const auto& a, const auto& b) { return a.key < b.key; });
+            [](const auto& a, const auto& b) { return a.key.Packed() < b.key.Packed(); });
+  const auto n = static_cast<std::uint32_t>(s.selected.size());
 
   if (spec.method == CondenseMethod::kThreshold) {
-    for (std::uint32_t i = 0; i < s.selected.size(); ++i) {
+    for (std::uint32_t i = 0; i < n; ++i) {
       s.members.assign(1, i);
       contacts->push_back(MakeContact(space, s, s.members));
     }
@@ -123,36 +144,74 @@ void Condense(const CondenserSpec& spec, const HypothesisSpace& space, CondenseS
     return;
   }
 
-  // Flood fill over the selected voxels (the 5 mm voxel flood fill of PITFALLS.md).
+  // Euclidean clustering (the paper's PCL step) as union-find over voxel neighbours: each
+  // voxel looks only at the "forward" half of its neighbourhood, in a dense local grid when
+  // the selection's bounding box is small, else in a hash index.
   if (s.offsets_for != spec.connect_distance) {
-    s.offsets = NeighbourOffsets(spec.connect_distance);
+    s.offsets.clear();
+    for (const Offset& o : NeighbourOffsets(spec.connect_distance))
+      if (o.d[0] > 0 || (o.d[0] == 0 && (o.d[1] > 0 || (o.d[1] == 0 && o.d[2] > 0)))) s.offsets.push_back(o);
     s.offsets_for = spec.connect_distance;
   }
-  s.index.Clear();
-  for (std::uint32_t i = 0; i < s.selected.size(); ++i) s.index.Insert(s.selected[i].key.Packed(), i);
-  s.label.assign(s.selected.size(), -1);
-  int next_label = 0;
-  for (std::uint32_t seed = 0; seed < s.selected.size(); ++seed) {
-    if (s.label[seed] >= 0) continue;
-    s.queue.assign(1, seed);
-    s.label[seed] = next_label;
-    s.members.clear();
-    for (std::size_t head = 0; head < s.queue.size(); ++head) {
-      const std::uint32_t cur = s.queue[head];
-      s.members.push_back(cur);
-      for (const auto& o : s.offsets) {
-        const std::optional<VoxelKey> n = Shift(s.selected[cur].key, o);
-        if (!n) continue;
-        const std::uint32_t* j = s.index.Find(n->Packed());
-        if (j == nullptr || s.label[*j] >= 0) continue;
-        s.label[*j] = next_label;
-        s.queue.push_back(*j);
+  s.parent.resize(n);
+  for (std::uint32_t i = 0; i < n; ++i) s.parent[i] = i;
+  if (n > 0) {
+    int lo[3] = {65535, 65535, 65535}, hi[3] = {0, 0, 0};
+    for (const auto& sel : s.selected)
+      for (int a = 0; a < 3; ++a) {
+        lo[a] = std::min<int>(lo[a], sel.key.k[a]);
+        hi[a] = std::max<int>(hi[a], sel.key.k[a]);
       }
+    const std::int64_t dims[3] = {hi[0] - lo[0] + 1, hi[1] - lo[1] + 1, hi[2] - lo[2] + 1};
+    const std::int64_t volume = dims[0] * dims[1] * dims[2];
+    if (volume <= std::max<std::int64_t>(1 << 20, 16 * std::int64_t{n})) {
+      if (s.grid.size() < static_cast<std::size_t>(volume)) s.grid.assign(static_cast<std::size_t>(volume), 0);
+      auto cell = [&](int x, int y, int z) { return (std::int64_t{x - lo[0]} * dims[1] + (y - lo[1])) * dims[2] + (z - lo[2]); };
+      for (std::uint32_t i = 0; i < n; ++i) {
+        const auto& k = s.selected[i].key.k;
+        s.grid[static_cast<std::size_t>(cell(k[0], k[1], k[2]))] = i + 1;
+      }
+      for (std::uint32_t i = 0; i < n; ++i) {
+        const auto& k = s.selected[i].key.k;
+        for (const Offset& o : s.offsets) {
+          const int x = k[0] + o.d[0], y = k[1] + o.d[1], z = k[2] + o.d[2];
+          if (x > hi[0] || y < lo[1] || y > hi[1] || z < lo[2] || z > hi[2]) continue;
+          const std::uint32_t j = s.grid[static_cast<std::size_t>(cell(x, y, z))];
+          if (j != 0) Union(s.parent, i, j - 1);
+        }
+      }
+      for (const auto& sel : s.selected) s.grid[static_cast<std::size_t>(cell(sel.key.k[0], sel.key.k[1], sel.key.k[2]))] = 0;
+    } else {
+      s.index.Clear();
+      for (std::uint32_t i = 0; i < n; ++i) s.index.Insert(s.selected[i].key.Packed(), i);
+      for (std::uint32_t i = 0; i < n; ++i)
+        for (const Offset& o : s.offsets) {
+          const std::optional<VoxelKey> nb = Shift(s.selected[i].key, o);
+          if (!nb) continue;
+          if (const std::uint32_t* j = s.index.Find(nb->Packed())) Union(s.parent, i, *j);
+        }
     }
-    // Sum in key order so the result does not depend on the traversal.
-    std::sort(s.members.begin(), s.members.end());
+  }
+
+  // Members of each cluster in key order (the selection is sorted), so sums do not depend
+  // on any traversal order.
+  s.label.assign(n, -1);
+  s.cluster_start.clear();
+  int clusters = 0;
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const std::uint32_t root = FindRoot(s.parent, i);
+    if (s.label[root] < 0) s.label[root] = clusters++;
+    s.label[i] = s.label[root];
+  }
+  s.cluster_start.assign(static_cast<std::size_t>(clusters) + 1, 0);
+  for (std::uint32_t i = 0; i < n; ++i) ++s.cluster_start[static_cast<std::size_t>(s.label[i]) + 1];
+  for (int c = 0; c < clusters; ++c) s.cluster_start[c + 1] += s.cluster_start[c];
+  s.queue.assign(s.cluster_start.begin(), s.cluster_start.end() - 1);  // fill cursor per cluster
+  s.ordered.resize(n);
+  for (std::uint32_t i = 0; i < n; ++i) s.ordered[s.queue[static_cast<std::size_t>(s.label[i])]++] = i;
+  for (int c = 0; c < clusters; ++c) {
+    s.members.assign(s.ordered.begin() + s.cluster_start[c], s.ordered.begin() + s.cluster_start[c + 1]);
     contacts->push_back(MakeContact(space, s, s.members));
-    ++next_label;
   }
   std::sort(contacts->begin(), contacts->end(), ContactOrder);
 }

@@ -140,6 +140,21 @@ TEST(CondenserTest, OutputOrderIsIndependentOfInsertionOrder) {
   }
 }
 
+// Far-apart contacts take the hash-index path instead of the dense grid; same rules.
+TEST(CondenserTest, WidelySpreadSelectionClustersTheSame) {
+  SpaceBuilder b;
+  for (const auto& base : {Eigen::Vector3i(0, 0, 0), Eigen::Vector3i(2000, 2000, 2000)}) {
+    b.Put(Cell(base.x(), base.y(), base.z()), 0.5);
+    b.Put(Cell(base.x() + 1, base.y() + 1, base.z()), 0.5);      // edge: connected
+    b.Put(Cell(base.x() + 3, base.y() + 2, base.z() + 1), 0.5);  // 2 voxels off: separate
+  }
+  const auto contacts = CondenseAll(CondenserSpec{}, b.space);
+  ASSERT_EQ(contacts.size(), 4u);
+  EXPECT_EQ(contacts[0].voxel_count, 2u);
+  EXPECT_EQ(contacts[1].voxel_count, 2u);
+  EXPECT_TRUE(contacts[0].centroid_W.isApprox((Cell(0, 0, 0) + Cell(1, 1, 0)) / 2));
+}
+
 TEST(CondenserTest, ValidateNamesBadKeys) {
   CondenserSpec spec;
   spec.t_low = 0;

@@ -60,11 +60,12 @@ struct CondenseScratch {
     double likelihood;
     const Voxel* voxel;
   };
-  std::vector<Selected> selected;
-  internal::FlatKeyMap index;
+  std::vector<Selected> selected;   // voxels above threshold, sorted by key
+  std::vector<std::uint32_t> parent;  // union-find over `selected`
+  std::vector<std::uint32_t> grid;    // dense neighbour lookup (index + 1; kept zeroed)
+  internal::FlatKeyMap index;         // sparse neighbour lookup
   std::vector<int> label;
-  std::vector<std::uint32_t> queue;
-  std::vector<std::uint32_t> members;
+  std::vector<std::uint32_t> cluster_start, queue, ordered, members;
   struct Offset {
     int d[3];
   };
