@@ -23,7 +23,8 @@ if(CONTACTFUSION_BUILD_TESTS)
     fusion/integrator_test.cpp
     fusion/condenser_test.cpp
     fusion/space_export_test.cpp
-    fusion/rejection_test.cpp)
+    fusion/rejection_test.cpp
+    fusion/models_path_test.cpp)
   target_link_libraries(fusion_tests PRIVATE contactfusion_fusion)
 
   contactfusion_add_test_binary(predictor_tests

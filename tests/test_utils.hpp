@@ -18,3 +18,36 @@
           << "message: " << e.what() << "\n  regex: " << (pattern);                         \
     }                                                                                     \
   } while (0)
+
+#include <cstdlib>
+#include <filesystem>
+
+namespace contactfusion::test {
+
+/// The path of a third-party robot model file under CONTACTFUSION_ROBOTS_DIR (CMake option,
+/// default ../shared/robots), or empty when it is absent.
+inline std::string FindRobotModel(const std::string& relative) {
+  const std::filesystem::path path = std::filesystem::path(CONTACTFUSION_ROBOTS_DIR) / relative;
+  return std::filesystem::exists(path) ? path.string() : std::string();
+}
+
+inline bool ModelsRequired() {
+  const char* require = std::getenv("CONTACTFUSION_REQUIRE_MODELS");
+  return require != nullptr && std::string(require) == "1";
+}
+
+}  // namespace contactfusion::test
+
+/// Declares `var` as the path of a robot model file; where the models folder is absent the
+/// test is skipped with a message, or fails under CONTACTFUSION_REQUIRE_MODELS=1.
+#define CF_ROBOT_MODEL(var, relative)                                                         \
+  const std::string var = ::contactfusion::test::FindRobotModel(relative);                   \
+  if (var.empty()) {                                                                          \
+    if (::contactfusion::test::ModelsRequired()) {                                           \
+      FAIL() << "robot model " << CONTACTFUSION_ROBOTS_DIR << "/" << (relative)               \
+             << " is missing and CONTACTFUSION_REQUIRE_MODELS=1";                             \
+    } else {                                                                                  \
+      GTEST_SKIP() << "robot model " << CONTACTFUSION_ROBOTS_DIR << "/" << (relative)         \
+                   << " not found (configure with -DCONTACTFUSION_ROBOTS_DIR=...)";           \
+    }                                                                                         \
+  }
