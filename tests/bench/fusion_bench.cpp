@@ -265,6 +265,8 @@ int main(int argc, char** argv) {
   };
   ratio("BM_FuseBlobs", "BM_OcTreeUpdateNodeBlobs");
   ratio("BM_FuseBlobs", "BM_OcTreeUpdateNodeBlobsUnsaturated");
+  ratio("BM_FuseBlobsAccumulate", "BM_OcTreeUpdateNodeBlobs");
+  ratio("BM_FuseBlobsAccumulate", "BM_OcTreeUpdateNodeBlobsUnsaturated");
   ratio("BM_FuseCube", "BM_OcTreeUpdateNodeCube");
   if (p50.count("BM_Condense5000"))
     std::printf("  %-38s %8.1f / %8.1f us per condensation of 5,000 voxels\n", "BM_Condense5000", p50["BM_Condense5000"],
