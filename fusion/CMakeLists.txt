@@ -15,6 +15,6 @@ target_include_directories(contactfusion_fusion PUBLIC
 target_include_directories(contactfusion_fusion SYSTEM PUBLIC ${OCTOMAP_INCLUDE_DIRS})
 target_link_libraries(contactfusion_fusion PUBLIC contactfusion_common Eigen3::Eigen octomap octomath)
 target_compile_options(contactfusion_fusion PRIVATE ${CONTACTFUSION_WARNINGS})
-set_target_properties(contactfusion_fusion PROPERTIES POSITION_INDEPENDENT_CODE ON)
+set_target_properties(contactfusion_fusion PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME fusion)
 install(TARGETS contactfusion_fusion EXPORT contactfusionTargets ARCHIVE DESTINATION lib)
 install(DIRECTORY include/ DESTINATION include)

@@ -12,6 +12,7 @@ target_include_directories(contactfusion_predictor PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(contactfusion_predictor PUBLIC contactfusion_fusion yaml-cpp nlohmann_json::nlohmann_json)
 target_compile_options(contactfusion_predictor PRIVATE ${CONTACTFUSION_WARNINGS})
+set_target_properties(contactfusion_predictor PROPERTIES EXPORT_NAME predictor)
 install(TARGETS contactfusion_predictor EXPORT contactfusionTargets ARCHIVE DESTINATION lib)
 install(DIRECTORY include/ DESTINATION include)
 
