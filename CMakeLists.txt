@@ -20,8 +20,11 @@ set(CONTACTFUSION_WARNINGS -Wall -Wextra)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(octomap REQUIRED)
 find_package(spdlog REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 
 add_subdirectory(fusion)
+add_subdirectory(scene)
 add_subdirectory(predictor)
 
 if(CONTACTFUSION_BUILD_TESTS)

@@ -1,5 +1,3 @@
-find_package(yaml-cpp REQUIRED)
-find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 QUIET CONFIG)
 
 # Configuration, offline I/O and (later) the prediction service.

@@ -27,6 +27,11 @@ if(CONTACTFUSION_BUILD_TESTS)
     fusion/models_path_test.cpp)
   target_link_libraries(fusion_tests PRIVATE contactfusion_fusion)
 
+  contactfusion_add_test_binary(scene_tests
+    scene/urdf_loader_test.cpp
+    scene/kinematics_test.cpp)
+  target_link_libraries(scene_tests PRIVATE contactfusion_scene nlohmann_json::nlohmann_json)
+
   contactfusion_add_test_binary(predictor_tests
     predictor/fuse_config_test.cpp
     predictor/fuse_records_test.cpp

@@ -1,0 +1,54 @@
+#pragma once
+/// @file
+/// Geometry of robot links and objects: primitives and triangle meshes, in their own frame
+/// (metres).
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace contactfusion::scene {
+
+/// A triangle mesh in its own frame (m). Triangles index `vertices`, counter-clockwise seen
+/// from outside where the source file is consistent.
+struct TriangleMesh {
+  std::vector<Eigen::Vector3d> vertices;
+  std::vector<Eigen::Vector3i> triangles;
+
+  /// Axis-aligned bounds; both zero for an empty mesh.
+  Eigen::AlignedBox3d Bounds() const;
+};
+
+/// One shape: a box (full extents `size`), a cylinder along z (`radius`, `length`), a sphere
+/// (`radius`) or a mesh (scaled by `scale` when loaded).
+struct Geometry {
+  enum class Kind { kBox, kCylinder, kSphere, kMesh };
+  Kind kind{Kind::kBox};
+  Eigen::Vector3d size{Eigen::Vector3d::Zero()};  ///< box: full extents (m)
+  double radius{0.0};                             ///< cylinder, sphere (m)
+  double length{0.0};                             ///< cylinder (m)
+  std::shared_ptr<const TriangleMesh> mesh;       ///< mesh, already scaled
+  std::string mesh_uri;                           ///< mesh: as written in the model
+  std::string mesh_path;                          ///< mesh: the file it was loaded from
+  Eigen::Vector3d scale{Eigen::Vector3d::Ones()};  ///< mesh: applied at load
+
+  static Geometry Box(const Eigen::Vector3d& size);
+  static Geometry Cylinder(double radius, double length);
+  static Geometry Sphere(double radius);
+  static Geometry Mesh(std::shared_ptr<const TriangleMesh> mesh, std::string path = {});
+
+  /// Bounds in the shape's own frame.
+  Eigen::AlignedBox3d Bounds() const;
+  const char* KindName() const;
+};
+
+/// A shape placed in a body frame: X_BS is the pose of the shape S in the body B.
+struct PlacedGeometry {
+  Geometry geometry;
+  Eigen::Isometry3d X_BS{Eigen::Isometry3d::Identity()};
+};
+
+}  // namespace contactfusion::scene

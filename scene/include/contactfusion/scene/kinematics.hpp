@@ -1,0 +1,52 @@
+#pragma once
+/// @file
+/// Forward kinematics and point Jacobians of a RobotModel (the Data half of Model/Data).
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <string>
+#include <vector>
+
+#include "contactfusion/scene/robot_model.hpp"
+
+namespace contactfusion::scene {
+
+/// The state computed by ForwardKinematics; sized once for its model, reused per call.
+struct KinematicsData {
+  explicit KinematicsData(const RobotModel& model);
+  Eigen::VectorXd q;                   ///< configuration (dim model.num_positions())
+  std::vector<double> joint_value;     ///< per joint, mimics resolved (rad or m; 0 for fixed)
+  std::vector<Eigen::Isometry3d> X_WL;  ///< pose of each link in the world
+  Eigen::Isometry3d X_WB{Eigen::Isometry3d::Identity()};  ///< base (root link) pose
+};
+
+/// Why a joint state was refused.
+struct JointStateError {
+  enum class Kind { kUnknownJoint, kNotFinite, kSizeMismatch, kMimicJoint };
+  Kind kind;
+  std::string joint;  ///< the offending name, when there is one
+  std::string Message() const;
+};
+
+/// Writes named joint positions into q (others keep their value). Never throws.
+/// @return the first problem found, with q unchanged; std::nullopt on success.
+std::optional<JointStateError> SetJointPositions(const RobotModel& model, const std::vector<std::string>& names,
+                                                 const std::vector<double>& values, Eigen::VectorXd* q);
+
+/// Computes every link pose for configuration `q` and base pose X_WB. O(links).
+/// @pre q.size() == model.num_positions() and q is finite.
+void ForwardKinematics(const RobotModel& model, const Eigen::Isometry3d& X_WB, const Eigen::VectorXd& q,
+                       KinematicsData* data);
+
+/// The geometric Jacobian of point P fixed in link `link` (p_LP in the link frame, m):
+/// rows 0–2 map q̇ to P's linear velocity, rows 3–5 to the link's angular velocity, both in
+/// the world frame; columns follow q (mimic joints add to their master's column).
+/// @pre ForwardKinematics ran on `data`.
+Eigen::Matrix<double, 6, Eigen::Dynamic> PointJacobian(const RobotModel& model, const KinematicsData& data, int link,
+                                                       const Eigen::Vector3d& p_LP);
+
+/// Moves `q` into the joint limits (revolute, prismatic); continuous joints are free.
+void ClampToLimits(const RobotModel& model, Eigen::VectorXd* q);
+
+}  // namespace contactfusion::scene

@@ -1,0 +1,38 @@
+#pragma once
+/// @file
+/// Mesh files through assimp (STL ascii/binary, OBJ, DAE) and resolution of mesh URIs.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "contactfusion/scene/geometry.hpp"
+
+namespace contactfusion::scene {
+
+/// Loads a mesh file into metres with z up, scaled by `scale`. Keeps only triangles (line
+/// and point elements of real OBJ files are dropped); a missing material file is ignored.
+/// DAE: the file's `<unit meter>` and `<up_axis>` are read and applied here (assimp's own
+/// up-axis rotation is switched off).
+/// @throws LoadError naming the file when it cannot be read or has no triangles.
+std::shared_ptr<const TriangleMesh> LoadMesh(const std::string& path,
+                                             const Eigen::Vector3d& scale = Eigen::Vector3d::Ones());
+
+/// Where to look for `package://NAME/rest`, `file://…` and relative mesh URIs.
+struct MeshSearch {
+  std::string model_dir;                  ///< folder of the URDF that names the mesh
+  std::vector<std::string> package_paths;  ///< configured folders, each holding packages
+  /// Also split CONTACTFUSION_PACKAGE_PATH and ROS_PACKAGE_PATH (colon-separated).
+  bool use_environment{true};
+};
+
+/// The candidate files for `uri`, in the order they are tried: for package://NAME/rest,
+/// every search path P as P/NAME/rest (and P/rest if P itself is the package NAME), then
+/// model_dir/NAME/rest, then model_dir/rest; `file://` absolute paths; other relative paths
+/// against model_dir.
+std::vector<std::string> MeshCandidates(const std::string& uri, const MeshSearch& search);
+
+/// The first existing candidate. @throws LoadError listing every path tried.
+std::string ResolveMeshUri(const std::string& uri, const MeshSearch& search);
+
+}  // namespace contactfusion::scene
