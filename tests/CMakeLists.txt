@@ -28,6 +28,7 @@ if(CONTACTFUSION_BUILD_TESTS)
   target_link_libraries(fusion_tests PRIVATE contactfusion_fusion)
 
   contactfusion_add_test_binary(scene_tests
+    scene/mesh_loader_test.cpp
     scene/urdf_loader_test.cpp
     scene/kinematics_test.cpp)
   target_link_libraries(scene_tests PRIVATE contactfusion_scene nlohmann_json::nlohmann_json)
