@@ -36,7 +36,8 @@ if(CONTACTFUSION_BUILD_TESTS)
   contactfusion_add_test_binary(predictor_tests
     predictor/fuse_config_test.cpp
     predictor/fuse_records_test.cpp
-    predictor/fuse_command_test.cpp)
+    predictor/fuse_command_test.cpp
+    predictor/robot_config_yaml_test.cpp)
   target_link_libraries(predictor_tests PRIVATE contactfusion_predictor)
 
   # The command line as a user runs it, on the shipped example.
@@ -47,6 +48,13 @@ if(CONTACTFUSION_BUILD_TESTS)
   add_test(NAME cli.fuse_malformed_exits_2
     COMMAND sh -c "\"$1\" fuse \"$2\"; test $? -eq 2" sh $<TARGET_FILE:contactfusion>
             ${PROJECT_SOURCE_DIR}/tests/predictor/data/malformed.jsonl)
+  add_test(NAME cli.inspect_builtin
+    COMMAND contactfusion inspect ${PROJECT_SOURCE_DIR}/config/robots/builtin.yaml --joints joint2=0.5,joint4=1.2)
+  set_tests_properties(cli.inspect_builtin PROPERTIES PASS_REGULAR_EXPRESSION "\"name\": \"finger3_distal\"")
+  add_test(NAME cli.inspect_unknown_joint_exits_2
+    COMMAND sh -c "\"$1\" inspect \"$2\" --joints elbow=1; test $? -eq 2" sh $<TARGET_FILE:contactfusion>
+            ${PROJECT_SOURCE_DIR}/config/robots/builtin.yaml)
+  set_tests_properties(cli.inspect_unknown_joint_exits_2 PROPERTIES PASS_REGULAR_EXPRESSION "unknown joint 'elbow'")
   set_tests_properties(cli.fuse_malformed_exits_2 PROPERTIES
     PASS_REGULAR_EXPRESSION "malformed.jsonl:3: hypotheses\\[0\\]\\.p: got")
 endif()

@@ -5,6 +5,7 @@
 
 #include "contactfusion/common/log.hpp"
 #include "contactfusion/predictor/fuse_command.hpp"
+#include "contactfusion/predictor/inspect_command.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"contactfusion: contact detection and localization by fusing contact hypotheses"};
@@ -26,6 +27,12 @@ int main(int argc, char** argv) {
   fuse_cmd->add_flag("--flush", fuse.flush, "emit a partial cycle at end of input");
   fuse_cmd->add_flag("--strict", fuse.strict, "an invalid hypothesis or batch is fatal (exit 2)");
 
+  contactfusion::predictor::InspectOptions inspect;
+  CLI::App* inspect_cmd = app.add_subcommand("inspect", "Print what a URDF or robot config loads to (JSON)");
+  inspect_cmd->add_option("robot", inspect.robot, "ROBOT.urdf or ROBOT.yaml (config/robots/)")->required();
+  inspect_cmd->add_option("--joints", inspect.joints, "joint positions: name=value,name=value (rad, m)");
+  inspect_cmd->add_option("--package-path", inspect.package_paths, "a folder holding packages for package:// URIs");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -34,5 +41,6 @@ int main(int argc, char** argv) {
   contactfusion::log().set_level(spdlog::level::from_str(log_level));
 
   if (*fuse_cmd) return contactfusion::predictor::RunFuse(fuse, std::cin, std::cout, std::cerr);
+  if (*inspect_cmd) return contactfusion::predictor::RunInspect(inspect, std::cout, std::cerr);
   return 1;
 }

@@ -7,6 +7,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <Eigen/Core>
+
 #include <cmath>
 #include <limits>
 #include <map>
@@ -176,6 +178,29 @@ class YamlReadArchive {
     Read(n, path, &inner);
     if (errors_->size() == before) *v = inner;
   }
+  void Read(const YAML::Node& n, const std::string& path, Eigen::Vector3d* v) {
+    Eigen::Vector3d parsed;
+    bool ok = n.IsSequence() && n.size() == 3;
+    for (std::size_t i = 0; ok && i < 3; ++i) ok = n[i].IsScalar() && YAML::convert<double>::decode(n[i], parsed[i]);
+    if (!ok) {
+      Error(n, path, "got " + Show(n) + ", expected a list of three numbers");
+      return;
+    }
+    *v = parsed;
+  }
+  template <class T>
+  void Read(const YAML::Node& n, const std::string& path, std::vector<T>* v) {
+    if (!n.IsSequence()) {
+      Error(n, path, "got " + Show(n) + ", expected a list");
+      return;
+    }
+    v->clear();
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      T item{};
+      Read(n[i], path + "[" + std::to_string(i) + "]", &item);
+      v->push_back(std::move(item));
+    }
+  }
   template <class T>
   void Read(const YAML::Node& n, const std::string& path, std::map<std::string, T>* v) {
     if (!n.IsMap()) {
@@ -252,6 +277,21 @@ class YamlWriteArchive {
   static std::optional<YAML::Node> ToNode(const std::optional<T>& v) {
     if (!v) return std::nullopt;
     return ToNode(*v);
+  }
+  static std::optional<YAML::Node> ToNode(const Eigen::Vector3d& v) {
+    YAML::Node n(YAML::NodeType::Sequence);
+    for (int i = 0; i < 3; ++i) n.push_back(*ToNode(v[i]));
+    n.SetStyle(YAML::EmitterStyle::Flow);
+    return n;
+  }
+  template <class T>
+  static std::optional<YAML::Node> ToNode(const std::vector<T>& v) {
+    YAML::Node n(YAML::NodeType::Sequence);
+    for (const auto& item : v) {
+      std::optional<YAML::Node> child = ToNode(item);
+      if (child) n.push_back(*child);
+    }
+    return n;
   }
   template <class T>
   static std::optional<YAML::Node> ToNode(const std::map<std::string, T>& v) {

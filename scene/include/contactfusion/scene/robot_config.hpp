@@ -1,0 +1,179 @@
+#pragma once
+/// @file
+/// A robot as users describe it: one or more URDFs and how they compose (a hand attached to
+/// an arm's flange with an offset), the base pose, and the sensors. The YAML reading lives
+/// with the other configuration (predictor/robot_config_yaml.hpp); the structs and the
+/// building live here.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "contactfusion/common/config_problem.hpp"
+#include "contactfusion/scene/robot_model.hpp"
+
+namespace contactfusion::scene {
+
+/// A pose written as translation (m) and roll-pitch-yaw (rad, URDF convention:
+/// R = Rz(yaw) Ry(pitch) Rx(roll)).
+struct PoseConfig {
+  Eigen::Vector3d xyz{Eigen::Vector3d::Zero()};
+  Eigen::Vector3d rpy{Eigen::Vector3d::Zero()};
+  Eigen::Isometry3d ToIsometry() const;
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("xyz", &xyz);
+    a->Visit("rpy", &rpy);
+  }
+};
+
+/// One URDF of the robot. The first is the root; each later one is attached to a link of
+/// the robot built so far.
+struct UrdfPartConfig {
+  std::string file;        ///< path, relative to the robot config's folder
+  std::string attach_to;   ///< parent link (empty for the first URDF)
+  PoseConfig offset;       ///< pose of this URDF's root link in the parent link
+  std::string joint_name;  ///< name of the fixed joint created (default: "<attach_to>_to_<root>")
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("file", &file);
+    a->Visit("attach_to", &attach_to);
+    a->Visit("offset", &offset);
+    a->Visit("joint_name", &joint_name);
+  }
+};
+
+/// A wrist force-torque sensor: its frame S on `link` (X_LS). The wrench convention is
+/// DESIGN.md's: what the environment exerts on the hand, in S, at S's origin.
+struct ForceTorqueConfig {
+  std::string link;
+  PoseConfig pose;
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("link", &link);
+    a->Visit("pose", &pose);
+  }
+};
+
+/// A tactile pad (like tactile_toolbox's taxel arrays): its frame P on `link`, centred on the
+/// array, x along columns, y along rows, z the outward surface normal.
+struct TactilePadConfig {
+  std::string name;
+  std::string link;
+  PoseConfig pose;
+  int rows{6};
+  int cols{14};
+  double pitch{0.0034};      ///< taxel spacing (m)
+  double full_scale{1.0};    ///< sensor units of a full-scale reading (Eq. 4 floor)
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("name", &name);
+    a->Visit("link", &link);
+    a->Visit("pose", &pose);
+    a->Visit("rows", &rows);
+    a->Visit("cols", &cols);
+    a->Visit("pitch", &pitch);
+    a->Visit("full_scale", &full_scale);
+  }
+};
+
+/// A depth camera: optical frame C (z forward, x right, y down) on `link`, or in the world
+/// when `link` is empty; pinhole intrinsics in pixels.
+struct DepthCameraConfig {
+  std::string link;
+  PoseConfig pose;
+  int width{320};
+  int height{240};
+  double fx{262.5}, fy{262.5};
+  double cx{159.5}, cy{119.5};
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("link", &link);
+    a->Visit("pose", &pose);
+    a->Visit("width", &width);
+    a->Visit("height", &height);
+    a->Visit("fx", &fx);
+    a->Visit("fy", &fy);
+    a->Visit("cx", &cx);
+    a->Visit("cy", &cy);
+  }
+};
+
+/// A passively compliant joint (e.g. a finger's distal joint).
+struct CompliantJointConfig {
+  std::string joint;
+  double stiffness{0.5};  ///< N·m/rad (revolute) or N/m (prismatic)
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("joint", &joint);
+    a->Visit("stiffness", &stiffness);
+  }
+};
+
+struct RobotConfig {
+  std::vector<UrdfPartConfig> urdfs;
+  PoseConfig base_pose;                     ///< pose of the root link in the world
+  std::vector<std::string> package_paths;   ///< for package:// URIs, relative to the config
+  std::optional<ForceTorqueConfig> force_torque;
+  std::vector<TactilePadConfig> tactile_pads;
+  std::optional<DepthCameraConfig> depth_camera;
+  std::vector<CompliantJointConfig> compliant_joints;
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("urdfs", &urdfs);
+    a->Visit("base_pose", &base_pose);
+    a->Visit("package_paths", &package_paths);
+    a->Visit("force_torque", &force_torque);
+    a->Visit("tactile_pads", &tactile_pads);
+    a->Visit("depth_camera", &depth_camera);
+    a->Visit("compliant_joints", &compliant_joints);
+  }
+};
+
+/// Problems that need no files (counts, ranges), with dotted paths.
+ConfigProblems Validate(const RobotConfig& config);
+
+/// A tactile pad resolved against the model.
+struct TactilePad {
+  std::string name;
+  int link{-1};
+  Eigen::Isometry3d X_LP{Eigen::Isometry3d::Identity()};
+  int rows{0}, cols{0};
+  double pitch{0}, full_scale{1};
+  /// Centre of taxel (row, col) in the pad frame (m); row-major index = row · cols + col.
+  Eigen::Vector3d TaxelInPad(int row, int col) const;
+};
+
+struct DepthCamera {
+  int link{-1};  ///< −1: fixed in the world
+  Eigen::Isometry3d X_LC{Eigen::Isometry3d::Identity()};
+  int width{0}, height{0};
+  double fx{0}, fy{0}, cx{0}, cy{0};
+};
+
+/// The robot ready to use: model, base pose and resolved sensors.
+struct Robot {
+  RobotModel model;
+  Eigen::Isometry3d X_WB{Eigen::Isometry3d::Identity()};
+  std::optional<std::pair<int, Eigen::Isometry3d>> force_torque;  ///< link, X_LS
+  std::vector<TactilePad> tactile_pads;
+  std::optional<DepthCamera> depth_camera;
+  std::vector<std::pair<int, double>> compliant_joints;  ///< joint index, stiffness
+};
+
+/// Loads and composes the URDFs and resolves the sensors. `config_dir` resolves relative
+/// paths; `source` names the config in messages.
+/// @throws LoadError naming the config key and the missing link or joint.
+Robot BuildRobot(const RobotConfig& config, const std::string& config_dir, const std::string& source);
+
+}  // namespace contactfusion::scene

@@ -1,0 +1,146 @@
+#include "contactfusion/scene/robot_config.hpp"
+
+#include <filesystem>
+#include <sstream>
+
+#include "contactfusion/common/error.hpp"
+#include "contactfusion/scene/urdf_loader.hpp"
+
+namespace contactfusion::scene {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string Resolve(const std::string& path, const std::string& dir) {
+  const fs::path p(path);
+  return p.is_absolute() ? p.string() : (fs::path(dir) / p).lexically_normal().string();
+}
+
+std::string Text(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+
+int RequireLink(const RobotModel& m, const std::string& name, const std::string& where) {
+  const auto link = m.FindLink(name);
+  if (!link) {
+    std::string names;
+    for (const auto& l : m.links()) names += (names.empty() ? "" : ", ") + l.name;
+    CF_THROW_UNLESS(false, where, ": link '", name, "' is not in the robot (links: ", names, ")");
+  }
+  return *link;
+}
+
+}  // namespace
+
+Eigen::Isometry3d PoseConfig::ToIsometry() const {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+                Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
+                   .toRotationMatrix();
+  X.translation() = xyz;
+  return X;
+}
+
+Eigen::Vector3d TactilePad::TaxelInPad(int row, int col) const {
+  return Eigen::Vector3d((col - (cols - 1) / 2.0) * pitch, (row - (rows - 1) / 2.0) * pitch, 0.0);
+}
+
+ConfigProblems Validate(const RobotConfig& c) {
+  ConfigProblems p;
+  if (c.urdfs.empty()) p.push_back({"urdfs", "none", "at least one URDF"});
+  for (std::size_t i = 0; i < c.urdfs.size(); ++i) {
+    const std::string at = "urdfs[" + std::to_string(i) + "]";
+    if (c.urdfs[i].file.empty()) p.push_back({at + ".file", "nothing", "a URDF path"});
+    if (i == 0 && !c.urdfs[i].attach_to.empty()) p.push_back({at + ".attach_to", c.urdfs[i].attach_to, "nothing for the first (root) URDF"});
+    if (i > 0 && c.urdfs[i].attach_to.empty()) p.push_back({at + ".attach_to", "nothing", "the link this URDF is attached to"});
+  }
+  for (std::size_t i = 0; i < c.tactile_pads.size(); ++i) {
+    const auto& t = c.tactile_pads[i];
+    const std::string at = "tactile_pads[" + std::to_string(i) + "]";
+    if (t.rows < 1) p.push_back({at + ".rows", std::to_string(t.rows), "an integer >= 1"});
+    if (t.cols < 1) p.push_back({at + ".cols", std::to_string(t.cols), "an integer >= 1"});
+    if (!(t.pitch > 0)) p.push_back({at + ".pitch", Text(t.pitch), "a spacing > 0 m"});
+    if (!(t.full_scale > 0)) p.push_back({at + ".full_scale", Text(t.full_scale), "a value > 0 (sensor units)"});
+  }
+  if (c.depth_camera) {
+    const auto& d = *c.depth_camera;
+    if (d.width < 1 || d.height < 1) p.push_back({"depth_camera.width", std::to_string(d.width) + "x" + std::to_string(d.height), "a positive image size"});
+    if (!(d.fx > 0 && d.fy > 0)) p.push_back({"depth_camera.fx", Text(d.fx) + ", " + Text(d.fy), "focal lengths > 0 px"});
+  }
+  for (std::size_t i = 0; i < c.compliant_joints.size(); ++i)
+    if (!(c.compliant_joints[i].stiffness > 0))
+      p.push_back({"compliant_joints[" + std::to_string(i) + "].stiffness", Text(c.compliant_joints[i].stiffness), "a stiffness > 0"});
+  return p;
+}
+
+Robot BuildRobot(const RobotConfig& config, const std::string& config_dir, const std::string& source) {
+  const ConfigProblems problems = Validate(config);
+  if (!problems.empty()) {
+    std::string m = source + ": invalid robot configuration:";
+    for (const auto& p : problems) m += "\n  " + p.path + ": got " + p.got + ", expected " + p.expected;
+    throw LoadError(m);
+  }
+  UrdfOptions options;
+  for (const auto& p : config.package_paths) options.package_paths.push_back(Resolve(p, config_dir));
+  Robot robot;
+  for (std::size_t i = 0; i < config.urdfs.size(); ++i) {
+    const UrdfPartConfig& part = config.urdfs[i];
+    RobotModel model = LoadUrdf(Resolve(part.file, config_dir), options);
+    if (i == 0) {
+      robot.model = std::move(model);
+      continue;
+    }
+    const std::string joint = part.joint_name.empty()
+                                  ? part.attach_to + "_to_" + model.links()[model.root_link()].name
+                                  : part.joint_name;
+    try {
+      robot.model.Attach(model, part.attach_to, part.offset.ToIsometry(), joint);
+    } catch (const LoadError& e) {
+      throw LoadError(source + ": urdfs[" + std::to_string(i) + "].attach_to: " + e.what());
+    }
+  }
+  robot.X_WB = config.base_pose.ToIsometry();
+  const RobotModel& m = robot.model;
+  if (config.force_torque) {
+    robot.force_torque = std::make_pair(RequireLink(m, config.force_torque->link, source + ": force_torque.link"),
+                                        config.force_torque->pose.ToIsometry());
+  }
+  for (std::size_t i = 0; i < config.tactile_pads.size(); ++i) {
+    const auto& t = config.tactile_pads[i];
+    TactilePad pad;
+    pad.name = t.name.empty() ? "pad" + std::to_string(i) : t.name;
+    pad.link = RequireLink(m, t.link, source + ": tactile_pads[" + std::to_string(i) + "].link");
+    pad.X_LP = t.pose.ToIsometry();
+    pad.rows = t.rows;
+    pad.cols = t.cols;
+    pad.pitch = t.pitch;
+    pad.full_scale = t.full_scale;
+    robot.tactile_pads.push_back(pad);
+  }
+  if (config.depth_camera) {
+    const auto& d = *config.depth_camera;
+    DepthCamera cam;
+    cam.link = d.link.empty() ? -1 : RequireLink(m, d.link, source + ": depth_camera.link");
+    cam.X_LC = d.pose.ToIsometry();
+    cam.width = d.width;
+    cam.height = d.height;
+    cam.fx = d.fx;
+    cam.fy = d.fy;
+    cam.cx = d.cx;
+    cam.cy = d.cy;
+    robot.depth_camera = cam;
+  }
+  for (std::size_t i = 0; i < config.compliant_joints.size(); ++i) {
+    const auto& c = config.compliant_joints[i];
+    const auto j = m.FindJoint(c.joint);
+    CF_THROW_UNLESS(j.has_value(), source, ": compliant_joints[", i, "].joint: joint '", c.joint, "' is not in the robot");
+    CF_THROW_UNLESS(m.joints()[*j].q_index >= 0, source, ": compliant_joints[", i, "].joint: joint '", c.joint,
+                    "' is fixed or a mimic");
+    robot.compliant_joints.emplace_back(*j, c.stiffness);
+  }
+  return robot;
+}
+
+}  // namespace contactfusion::scene
