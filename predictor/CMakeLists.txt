@@ -6,7 +6,8 @@ add_library(contactfusion_predictor STATIC
   src/fuse_records.cpp
   src/fuse_command.cpp
   src/robot_config_yaml.cpp
-  src/inspect_command.cpp)
+  src/inspect_command.cpp
+  src/scene_config_yaml.cpp)
 add_library(contactfusion::predictor ALIAS contactfusion_predictor)
 target_include_directories(contactfusion_predictor PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)

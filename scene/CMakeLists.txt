@@ -12,7 +12,10 @@ add_library(contactfusion_scene STATIC
   src/robot_model.cpp
   src/urdf_loader.cpp
   src/kinematics.cpp
-  src/robot_config.cpp)
+  src/robot_config.cpp
+  src/collision_world.cpp
+  src/ray_caster.cpp
+  src/object_config.cpp)
 add_library(contactfusion::scene ALIAS contactfusion_scene)
 target_include_directories(contactfusion_scene PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)

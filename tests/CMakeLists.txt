@@ -30,8 +30,10 @@ if(CONTACTFUSION_BUILD_TESTS)
   contactfusion_add_test_binary(scene_tests
     scene/mesh_loader_test.cpp
     scene/urdf_loader_test.cpp
-    scene/kinematics_test.cpp)
-  target_link_libraries(scene_tests PRIVATE contactfusion_scene nlohmann_json::nlohmann_json)
+    scene/kinematics_test.cpp
+    scene/collision_world_test.cpp
+    scene/ray_caster_test.cpp)
+  target_link_libraries(scene_tests PRIVATE contactfusion_scene contactfusion_predictor nlohmann_json::nlohmann_json)
 
   contactfusion_add_test_binary(predictor_tests
     predictor/fuse_config_test.cpp

@@ -1,0 +1,60 @@
+#pragma once
+/// @file
+/// Objects and environment around the robot as users describe them (a mesh file or a
+/// primitive, and a pose). YAML reading: predictor/scene_config_yaml.hpp.
+
+#include <string>
+#include <vector>
+
+#include "contactfusion/scene/geometry.hpp"
+#include "contactfusion/scene/robot_config.hpp"
+
+namespace contactfusion::scene {
+
+/// One object: exactly one of `mesh`, `box`, `cylinder` (radius, length) or `sphere`.
+struct ObjectConfig {
+  std::string name;
+  std::string mesh;                                 ///< path, relative to the config's folder
+  Eigen::Vector3d mesh_scale{Eigen::Vector3d::Ones()};
+  std::vector<double> box;                          ///< full extents [x, y, z] (m)
+  std::vector<double> cylinder;                     ///< [radius, length] (m), along z
+  double sphere{0.0};                               ///< radius (m)
+  PoseConfig pose;                                  ///< pose of the object frame in the world
+  bool environment{false};                          ///< e.g. the table: never a contact target
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("name", &name);
+    a->Visit("mesh", &mesh);
+    a->Visit("mesh_scale", &mesh_scale);
+    a->Visit("box", &box);
+    a->Visit("cylinder", &cylinder);
+    a->Visit("sphere", &sphere);
+    a->Visit("pose", &pose);
+    a->Visit("environment", &environment);
+  }
+};
+
+struct SceneObjectsConfig {
+  std::vector<ObjectConfig> objects;
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("objects", &objects);
+  }
+};
+
+/// An object ready to use.
+struct SceneObject {
+  std::string name;
+  std::vector<PlacedGeometry> shapes;  ///< in the object frame
+  Eigen::Isometry3d X_WO{Eigen::Isometry3d::Identity()};
+  bool environment{false};
+};
+
+/// Loads meshes and checks each object. @throws LoadError naming `source`, the object and
+/// the key (missing mesh file, no or several geometries, bad dimensions).
+std::vector<SceneObject> BuildObjects(const SceneObjectsConfig& config, const std::string& config_dir,
+                                      const std::string& source);
+
+}  // namespace contactfusion::scene

@@ -1,0 +1,52 @@
+#include "contactfusion/scene/object_config.hpp"
+
+#include <filesystem>
+
+#include "contactfusion/common/error.hpp"
+#include "contactfusion/scene/mesh_loader.hpp"
+
+namespace contactfusion::scene {
+
+std::vector<SceneObject> BuildObjects(const SceneObjectsConfig& config, const std::string& config_dir,
+                                      const std::string& source) {
+  std::vector<SceneObject> out;
+  for (std::size_t i = 0; i < config.objects.size(); ++i) {
+    const ObjectConfig& c = config.objects[i];
+    const std::string where = source + ": objects[" + std::to_string(i) + "]" + (c.name.empty() ? "" : " ('" + c.name + "')");
+    CF_THROW_UNLESS(!c.name.empty(), where, ".name: expected a name");
+    for (const auto& o : out) CF_THROW_UNLESS(o.name != c.name, where, ".name: '", c.name, "' is used twice");
+    const int kinds = !c.mesh.empty() + !c.box.empty() + !c.cylinder.empty() + (c.sphere > 0);
+    CF_THROW_UNLESS(kinds == 1, where, ": expected exactly one of mesh, box, cylinder, sphere (got ", kinds, ")");
+    SceneObject obj;
+    obj.name = c.name;
+    obj.X_WO = c.pose.ToIsometry();
+    obj.environment = c.environment;
+    PlacedGeometry shape;
+    if (!c.mesh.empty()) {
+      const std::filesystem::path p(c.mesh);
+      const std::string path = p.is_absolute() ? p.string() : (std::filesystem::path(config_dir) / p).lexically_normal().string();
+      try {
+        shape.geometry = Geometry::Mesh(LoadMesh(path, c.mesh_scale), path);
+      } catch (const LoadError& e) {
+        throw LoadError(where + ".mesh: " + e.what());
+      }
+      shape.geometry.mesh_uri = c.mesh;
+      shape.geometry.scale = c.mesh_scale;
+    } else if (!c.box.empty()) {
+      CF_THROW_UNLESS(c.box.size() == 3 && c.box[0] > 0 && c.box[1] > 0 && c.box[2] > 0, where,
+                      ".box: expected three extents > 0 (m)");
+      shape.geometry = Geometry::Box({c.box[0], c.box[1], c.box[2]});
+    } else if (!c.cylinder.empty()) {
+      CF_THROW_UNLESS(c.cylinder.size() == 2 && c.cylinder[0] > 0 && c.cylinder[1] > 0, where,
+                      ".cylinder: expected [radius, length] > 0 (m)");
+      shape.geometry = Geometry::Cylinder(c.cylinder[0], c.cylinder[1]);
+    } else {
+      shape.geometry = Geometry::Sphere(c.sphere);
+    }
+    obj.shapes.push_back(shape);
+    out.push_back(std::move(obj));
+  }
+  return out;
+}
+
+}  // namespace contactfusion::scene
