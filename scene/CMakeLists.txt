@@ -15,7 +15,8 @@ add_library(contactfusion_scene STATIC
   src/robot_config.cpp
   src/collision_world.cpp
   src/ray_caster.cpp
-  src/object_config.cpp)
+  src/object_config.cpp
+  src/scene_mirror.cpp)
 add_library(contactfusion::scene ALIAS contactfusion_scene)
 target_include_directories(contactfusion_scene PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)

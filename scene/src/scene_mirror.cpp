@@ -1,0 +1,117 @@
+#include "contactfusion/scene/scene_mirror.hpp"
+
+#include <Eigen/Eigenvalues>
+
+#include <random>
+#include <sstream>
+
+namespace contactfusion::scene {
+
+std::optional<std::string> CheckCovariance(const Matrix6d& c) {
+  if (!c.allFinite()) return std::string("covariance has non-finite entries");
+  const double scale = std::max(1e-300, c.cwiseAbs().maxCoeff());
+  if ((c - c.transpose()).cwiseAbs().maxCoeff() > 1e-9 * scale) return std::string("covariance is not symmetric");
+  Eigen::SelfAdjointEigenSolver<Matrix6d> eig(c);
+  const double smallest = eig.eigenvalues().minCoeff();
+  if (smallest < -1e-12 * scale) {
+    std::ostringstream os;
+    os << "covariance is not positive semi-definite (smallest eigenvalue " << smallest << ")";
+    return os.str();
+  }
+  return std::nullopt;
+}
+
+SceneMirror::SceneMirror(Robot robot, std::vector<SceneObject> objects)
+    : robot_(std::move(robot)), objects_(std::move(objects)), kinematics_(robot_.model) {
+  collision_ = std::make_unique<CollisionWorld>(robot_.model);
+  rays_ = std::make_unique<RayCaster>();
+  rays_->AddRobot(robot_.model);
+  for (const auto& o : objects_) {
+    collision_->AddObject(o.name, o.shapes, o.X_WO, o.environment);
+    rays_->AddObject(o.name, o.shapes, o.X_WO);
+    PoseEstimate e;
+    e.X_WO = o.X_WO;
+    estimates_.push_back(e);
+  }
+  ForwardKinematics(robot_.model, robot_.X_WB, Eigen::VectorXd::Zero(robot_.model.num_positions()), &kinematics_);
+  collision_->SetRobotPoses(kinematics_);
+  rays_->SetRobotPoses(kinematics_);
+  Publish();
+}
+
+std::optional<int> SceneMirror::FindObject(const std::string& name) const {
+  for (std::size_t i = 0; i < objects_.size(); ++i)
+    if (objects_[i].name == name) return static_cast<int>(i);
+  return std::nullopt;
+}
+
+std::optional<MirrorError> SceneMirror::SetJointPositions(const std::vector<std::string>& names,
+                                                          const std::vector<double>& values, Timestamp stamp) {
+  Eigen::VectorXd q = kinematics_.q;
+  if (auto e = scene::SetJointPositions(robot_.model, names, values, &q)) return MirrorError{e->Message()};
+  return SetConfiguration(q, stamp);
+}
+
+std::optional<MirrorError> SceneMirror::SetConfiguration(const Eigen::VectorXd& q, Timestamp stamp) {
+  if (q.size() != robot_.model.num_positions()) return MirrorError{"configuration has the wrong size"};
+  if (!q.allFinite()) return MirrorError{"configuration is not finite"};
+  ForwardKinematics(robot_.model, robot_.X_WB, q, &kinematics_);
+  joint_stamp_ = stamp;
+  collision_->SetRobotPoses(kinematics_);
+  rays_->SetRobotPoses(kinematics_);
+  Publish();
+  return std::nullopt;
+}
+
+std::optional<MirrorError> SceneMirror::SetObjectEstimate(int object, const PoseEstimate& estimate) {
+  if (object < 0 || object >= static_cast<int>(objects_.size()))
+    return MirrorError{"unknown object index " + std::to_string(object)};
+  if (!estimate.X_WO.matrix().allFinite()) return MirrorError{"object '" + objects_[object].name + "': pose is not finite"};
+  const Eigen::Matrix3d R = estimate.X_WO.linear();
+  if ((R * R.transpose() - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-6 || R.determinant() < 0)
+    return MirrorError{"object '" + objects_[object].name + "': rotation is not orthonormal"};
+  if (auto why = CheckCovariance(estimate.covariance)) return MirrorError{"object '" + objects_[object].name + "': " + *why};
+  estimates_[object] = estimate;
+  collision_->SetObjectPose(object, estimate.X_WO);
+  rays_->SetObjectPose(object, estimate.X_WO);
+  Publish();
+  return std::nullopt;
+}
+
+std::vector<Eigen::Isometry3d> SceneMirror::SampleObjectPoses(int object, int count, std::uint64_t seed) const {
+  const PoseEstimate& e = estimates_.at(object);
+  // δ = V √Λ z: valid for singular (PSD) covariances too.
+  Eigen::SelfAdjointEigenSolver<Matrix6d> eig(e.covariance);
+  const Eigen::Matrix<double, 6, 1> sd = eig.eigenvalues().cwiseMax(0.0).cwiseSqrt();
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  std::vector<Eigen::Isometry3d> out;
+  out.reserve(static_cast<std::size_t>(count));
+  for (int k = 0; k < count; ++k) {
+    Eigen::Matrix<double, 6, 1> z;
+    for (int i = 0; i < 6; ++i) z[i] = normal(rng);
+    const Eigen::Matrix<double, 6, 1> d = eig.eigenvectors() * sd.cwiseProduct(z);
+    Eigen::Isometry3d X = e.X_WO;
+    X.translation() += d.head<3>();
+    const Eigen::Vector3d w = d.tail<3>();
+    if (w.norm() > 0) X.linear() = Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix() * e.X_WO.linear();
+    out.push_back(X);
+  }
+  return out;
+}
+
+void SceneMirror::Publish() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  ++published_.version;
+  published_.q = kinematics_.q;
+  published_.joint_stamp = joint_stamp_;
+  published_.X_WL = kinematics_.X_WL;
+  published_.objects = estimates_;
+}
+
+MirrorSnapshot SceneMirror::Snapshot() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return published_;
+}
+
+}  // namespace contactfusion::scene
