@@ -275,6 +275,7 @@ PROXIMAL = (0.07, 0.024, 0.02)  # length, width, thickness
 DISTAL = (0.056, 0.024, 0.018)  # long enough for a 6 x 14 pad at 3.4 mm (20.4 x 47.6 mm)
 FINGER_BASE_R = 0.028           # finger base radius on the palm top
 PAD = {"rows": 6, "cols": 14, "pitch": 0.0034}
+KNUCKLE_H = 0.022                # finger base block on the palm top
 
 
 def write_hand():
@@ -287,7 +288,8 @@ def write_hand():
     pl, pw, pt = PROXIMAL
     dl, dw, dt = DISTAL
     for name, xyz, yaw in fingers:
-        s += link(f"{name}_knuckle", [("box", (0.02, 0.026, 0.012), (0, 0, 0.006))], mass=0.05, com=(0, 0, 0.006), size=(0.02, 0.026, 0.012))
+        s += link(f"{name}_knuckle", [("box", (0.03, 0.03, KNUCKLE_H), (0, 0, KNUCKLE_H / 2))], mass=0.05,
+                  com=(0, 0, KNUCKLE_H / 2), size=(0.03, 0.03, KNUCKLE_H))
         # phalanges extend along +z of their joint frames; they flex about y towards -x (closing)
         s += link(f"{name}_proximal", [("box", (pt, pw, pl), (0, 0, pl / 2))], mass=0.08, com=(0, 0, pl / 2), size=(pt, pw, pl))
         s += link(f"{name}_distal", [("box", (dt, dw, dl), (0, 0, dl / 2))], mass=0.05, com=(0, 0, dl / 2), size=(dt, dw, dl))
@@ -298,7 +300,7 @@ def write_hand():
             mimic = None if name == "finger1" else ("finger1_spread", -1)
             s += joint(f"{name}_spread", "revolute", "palm", f"{name}_knuckle", xyz=xyz, rpy=(0, 0, yaw),
                        axis=(0, 0, sign), limit=(0.0, math.pi / 2, 2, 2), mimic=mimic)
-        s += joint(f"{name}_proximal_joint", "revolute", f"{name}_knuckle", f"{name}_proximal", xyz=(0, 0, 0.012),
+        s += joint(f"{name}_proximal_joint", "revolute", f"{name}_knuckle", f"{name}_proximal", xyz=(0, 0, KNUCKLE_H),
                    axis=(0, -1, 0), limit=(-0.2, 2.4, 5, 2))
         s += joint(f"{name}_distal_joint", "revolute", f"{name}_proximal", f"{name}_distal", xyz=(0, 0, pl),
                    axis=(0, -1, 0), limit=(-0.5, 1.6, 2, 2))

@@ -1,5 +1,6 @@
 find_package(urdfdom REQUIRED)
 find_package(assimp REQUIRED)
+find_package(ZLIB REQUIRED)
 find_package(fcl 0.7 REQUIRED)
 find_package(PkgConfig REQUIRED)
 # Bullet in double precision only (PITFALLS.md: find_package(Bullet) picks the float build).
@@ -16,14 +17,16 @@ add_library(contactfusion_scene STATIC
   src/collision_world.cpp
   src/ray_caster.cpp
   src/object_config.cpp
-  src/scene_mirror.cpp)
+  src/scene_mirror.cpp
+  src/png_writer.cpp
+  src/scene_renderer.cpp)
 add_library(contactfusion::scene ALIAS contactfusion_scene)
 target_include_directories(contactfusion_scene PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_include_directories(contactfusion_scene SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(contactfusion_scene
   PUBLIC contactfusion_common Eigen3::Eigen fcl PkgConfig::BULLET64
-  PRIVATE ${urdfdom_LIBRARIES} assimp::assimp)
+  PRIVATE ${urdfdom_LIBRARIES} assimp::assimp ZLIB::ZLIB)
 target_compile_options(contactfusion_scene PRIVATE ${CONTACTFUSION_WARNINGS})
 set_target_properties(contactfusion_scene PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME scene)
 install(TARGETS contactfusion_scene EXPORT contactfusionTargets ARCHIVE DESTINATION lib)

@@ -5,7 +5,7 @@
 set -euo pipefail
 
 packages=(
-  build-essential cmake pkg-config git python3
+  build-essential cmake pkg-config git python3 zlib1g-dev
   libeigen3-dev liboctomap-dev libfcl-dev libccd-dev
   libbullet-dev libbullet-extras-dev
   libassimp-dev liburdfdom-dev liburdfdom-headers-dev libyaml-cpp-dev

@@ -16,4 +16,4 @@ objects:
     pose: {xyz: [0.68, 0.0, 0.75], rpy: [0, 0, 0]}
   - name: sprayer
     mesh: ../../meshes/sprayer.dae      # a sprayer bottle, 24.5 cm tall (DAE in mm, Y up)
-    pose: {xyz: [0.62, -0.24, 0.75], rpy: [0, 0, 2.6]}
+    pose: {xyz: [0.62, -0.24, 0.75], rpy: [0, 0, -1.2]}

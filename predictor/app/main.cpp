@@ -6,6 +6,7 @@
 #include "contactfusion/common/log.hpp"
 #include "contactfusion/predictor/fuse_command.hpp"
 #include "contactfusion/predictor/inspect_command.hpp"
+#include "contactfusion/predictor/render_command.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"contactfusion: contact detection and localization by fusing contact hypotheses"};
@@ -33,6 +34,18 @@ int main(int argc, char** argv) {
   inspect_cmd->add_option("--joints", inspect.joints, "joint positions: name=value,name=value (rad, m)");
   inspect_cmd->add_option("--package-path", inspect.package_paths, "a folder holding packages for package:// URIs");
 
+  contactfusion::predictor::RenderOptions render;
+  CLI::App* render_cmd = app.add_subcommand("render", "Draw the robot and objects to a PNG by ray casting (Bullet)");
+  render_cmd->add_option("--robot", render.robot, "robot config or URDF (default: the built-in robot)");
+  render_cmd->add_option("--objects", render.objects, "object list YAML (default: the built-in objects; none: no objects)");
+  render_cmd->add_option("--joints", render.joints, "joint positions name=value,... (default: the built-in ready pose)");
+  render_cmd->add_option("--output", render.output, "colour PNG; OUTPUT_ids.png and OUTPUT_ids.json are written beside it");
+  render_cmd->add_option("--width", render.width, "pixels");
+  render_cmd->add_option("--height", render.height, "pixels");
+  render_cmd->add_option("--eye", render.eye, "camera position x y z (m)")->expected(3);
+  render_cmd->add_option("--target", render.target, "point looked at x y z (m)")->expected(3);
+  render_cmd->add_option("--fov", render.fov_deg, "vertical field of view (deg)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -42,5 +55,6 @@ int main(int argc, char** argv) {
 
   if (*fuse_cmd) return contactfusion::predictor::RunFuse(fuse, std::cin, std::cout, std::cerr);
   if (*inspect_cmd) return contactfusion::predictor::RunInspect(inspect, std::cout, std::cerr);
+  if (*render_cmd) return contactfusion::predictor::RunRender(render, std::cout, std::cerr);
   return 1;
 }

@@ -18,17 +18,17 @@
   </link>
   <link name="finger1_knuckle">
     <visual>
-      <origin xyz="0 0 0.006" rpy="0 0 0"/>
-      <geometry><box size="0.02 0.026 0.012"/></geometry>
+      <origin xyz="0 0 0.011" rpy="0 0 0"/>
+      <geometry><box size="0.03 0.03 0.022"/></geometry>
     </visual>
     <collision>
-      <origin xyz="0 0 0.006" rpy="0 0 0"/>
-      <geometry><box size="0.02 0.026 0.012"/></geometry>
+      <origin xyz="0 0 0.011" rpy="0 0 0"/>
+      <geometry><box size="0.03 0.03 0.022"/></geometry>
     </collision>
     <inertial>
-      <origin xyz="0 0 0.006"/>
+      <origin xyz="0 0 0.011"/>
       <mass value="0.05"/>
-      <inertia ixx="0.000003" ixy="0" ixz="0" iyy="0.000002" iyz="0" izz="0.000004"/>
+      <inertia ixx="0.000006" ixy="0" ixz="0" iyy="0.000006" iyz="0" izz="0.000008"/>
     </inertial>
   </link>
   <link name="finger1_proximal">
@@ -71,7 +71,7 @@
   <joint name="finger1_proximal_joint" type="revolute">
     <parent link="finger1_knuckle"/>
     <child link="finger1_proximal"/>
-    <origin xyz="0 0 0.012" rpy="0 0 0"/>
+    <origin xyz="0 0 0.022" rpy="0 0 0"/>
     <axis xyz="0 -1 0"/>
     <limit lower="-0.2" upper="2.4" effort="5" velocity="2"/>
   </joint>
@@ -84,17 +84,17 @@
   </joint>
   <link name="finger2_knuckle">
     <visual>
-      <origin xyz="0 0 0.006" rpy="0 0 0"/>
-      <geometry><box size="0.02 0.026 0.012"/></geometry>
+      <origin xyz="0 0 0.011" rpy="0 0 0"/>
+      <geometry><box size="0.03 0.03 0.022"/></geometry>
     </visual>
     <collision>
-      <origin xyz="0 0 0.006" rpy="0 0 0"/>
-      <geometry><box size="0.02 0.026 0.012"/></geometry>
+      <origin xyz="0 0 0.011" rpy="0 0 0"/>
+      <geometry><box size="0.03 0.03 0.022"/></geometry>
     </collision>
     <inertial>
-      <origin xyz="0 0 0.006"/>
+      <origin xyz="0 0 0.011"/>
       <mass value="0.05"/>
-      <inertia ixx="0.000003" ixy="0" ixz="0" iyy="0.000002" iyz="0" izz="0.000004"/>
+      <inertia ixx="0.000006" ixy="0" ixz="0" iyy="0.000006" iyz="0" izz="0.000008"/>
     </inertial>
   </link>
   <link name="finger2_proximal">
@@ -138,7 +138,7 @@
   <joint name="finger2_proximal_joint" type="revolute">
     <parent link="finger2_knuckle"/>
     <child link="finger2_proximal"/>
-    <origin xyz="0 0 0.012" rpy="0 0 0"/>
+    <origin xyz="0 0 0.022" rpy="0 0 0"/>
     <axis xyz="0 -1 0"/>
     <limit lower="-0.2" upper="2.4" effort="5" velocity="2"/>
   </joint>
@@ -151,17 +151,17 @@
   </joint>
   <link name="finger3_knuckle">
     <visual>
-      <origin xyz="0 0 0.006" rpy="0 0 0"/>
-      <geometry><box size="0.02 0.026 0.012"/></geometry>
+      <origin xyz="0 0 0.011" rpy="0 0 0"/>
+      <geometry><box size="0.03 0.03 0.022"/></geometry>
     </visual>
     <collision>
-      <origin xyz="0 0 0.006" rpy="0 0 0"/>
-      <geometry><box size="0.02 0.026 0.012"/></geometry>
+      <origin xyz="0 0 0.011" rpy="0 0 0"/>
+      <geometry><box size="0.03 0.03 0.022"/></geometry>
     </collision>
     <inertial>
-      <origin xyz="0 0 0.006"/>
+      <origin xyz="0 0 0.011"/>
       <mass value="0.05"/>
-      <inertia ixx="0.000003" ixy="0" ixz="0" iyy="0.000002" iyz="0" izz="0.000004"/>
+      <inertia ixx="0.000006" ixy="0" ixz="0" iyy="0.000006" iyz="0" izz="0.000008"/>
     </inertial>
   </link>
   <link name="finger3_proximal">
@@ -202,7 +202,7 @@
   <joint name="finger3_proximal_joint" type="revolute">
     <parent link="finger3_knuckle"/>
     <child link="finger3_proximal"/>
-    <origin xyz="0 0 0.012" rpy="0 0 0"/>
+    <origin xyz="0 0 0.022" rpy="0 0 0"/>
     <axis xyz="0 -1 0"/>
     <limit lower="-0.2" upper="2.4" effort="5" velocity="2"/>
   </joint>

@@ -1,0 +1,61 @@
+#include "contactfusion/predictor/render_command.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+#include <sstream>
+
+namespace contactfusion::predictor {
+namespace {
+
+std::string Slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::uint32_t U32(const std::string& s, std::size_t at) {
+  return (std::uint32_t(std::uint8_t(s[at])) << 24) | (std::uint32_t(std::uint8_t(s[at + 1])) << 16) |
+         (std::uint32_t(std::uint8_t(s[at + 2])) << 8) | std::uint32_t(std::uint8_t(s[at + 3]));
+}
+
+// The default view shows every link, finger and object of the built-in scene (≥ 200 px each).
+TEST(RenderCommandTest, DefaultViewShowsEveryBody) {
+  RenderOptions o;
+  o.output = ::testing::TempDir() + "scene.png";
+  std::ostringstream out, err;
+  ASSERT_EQ(RunRender(o, out, err), 0) << err.str();
+  const std::string png = Slurp(o.output);
+  ASSERT_GT(png.size(), 1000u);
+  EXPECT_EQ(png.substr(1, 3), "PNG");
+  EXPECT_EQ(U32(png, 16), 1280u);  // IHDR width, height
+  EXPECT_EQ(U32(png, 20), 960u);
+  const std::string ids = Slurp(::testing::TempDir() + "scene_ids.png");
+  EXPECT_EQ(ids[24], 16);  // 16-bit grey
+  std::ifstream legend_file(::testing::TempDir() + "scene_ids.json");
+  const auto legend = nlohmann::json::parse(legend_file);
+  int links = 0, objects = 0;
+  for (const auto& b : legend["bodies"]) {
+    EXPECT_GE(b["pixels"].get<int>(), 200) << b["name"];
+    (b["kind"] == "link" ? links : objects) += 1;
+  }
+  EXPECT_EQ(links, 20);   // every link with geometry (the camera link has none)
+  EXPECT_EQ(objects, 4);  // table, box, cylinder, sprayer
+}
+
+TEST(RenderCommandTest, BadJointsAndSizeExitTwo) {
+  RenderOptions o;
+  o.output = ::testing::TempDir() + "bad.png";
+  o.joints = "wrist=1";
+  std::ostringstream out, err;
+  EXPECT_EQ(RunRender(o, out, err), 2);
+  EXPECT_NE(err.str().find("unknown joint 'wrist'"), std::string::npos) << err.str();
+  o.joints.clear();
+  o.width = 3;
+  EXPECT_EQ(RunRender(o, out, err), 2);
+}
+
+}  // namespace
+}  // namespace contactfusion::predictor
