@@ -19,7 +19,8 @@ add_library(contactfusion_scene STATIC
   src/object_config.cpp
   src/scene_mirror.cpp
   src/png_writer.cpp
-  src/scene_renderer.cpp)
+  src/scene_renderer.cpp
+  src/sphere_model.cpp)
 add_library(contactfusion::scene ALIAS contactfusion_scene)
 target_include_directories(contactfusion_scene PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
