@@ -1,0 +1,173 @@
+// Benchmarks of the scene layer on the built-in robot and objects, each against a baseline
+// in the same binary. Run: ./build/tests/bench/contactfusion_scene_bench
+
+#include <benchmark/benchmark.h>
+#include <fcl/fcl.h>
+
+#include <chrono>
+#include <cstdio>
+#include <map>
+#include <string>
+
+#include "contactfusion/predictor/robot_config_yaml.hpp"
+#include "contactfusion/predictor/scene_config_yaml.hpp"
+#include "contactfusion/scene/collision_world.hpp"
+#include "contactfusion/scene/kinematics.hpp"
+#include "contactfusion/scene/ray_caster.hpp"
+#include "contactfusion/scene/sphere_model.hpp"
+
+namespace contactfusion::scene {
+namespace {
+
+const std::string kSource = CONTACTFUSION_SOURCE_DIR;
+
+struct Fixture {
+  Robot robot = predictor::LoadRobot(kSource + "/config/robots/builtin.yaml");
+  std::vector<SceneObject> objects = predictor::LoadObjects(kSource + "/config/scenes/builtin_objects.yaml");
+  int palm = *robot.model.FindLink("palm");
+};
+
+Fixture& Shared() {
+  static Fixture f;
+  return f;
+}
+
+Eigen::VectorXd Pose(const RobotModel& m, int i) {
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(m.num_positions());
+  q[1] = 0.75 + 0.001 * (i % 100);
+  q[3] = 1.45;
+  q[5] = 0.4;
+  return q;
+}
+
+// FK of all links + the hand's point Jacobian + FCL and Bullet transform updates.
+void BM_KinematicsAndWorldUpdate(benchmark::State& state) {
+  Fixture& f = Shared();
+  KinematicsData data(f.robot.model);
+  CollisionWorld fcl_world(f.robot.model);
+  RayCaster bullet;
+  bullet.AddRobot(f.robot.model);
+  int i = 0;
+  for (auto _ : state) {
+    ForwardKinematics(f.robot.model, f.robot.X_WB, Pose(f.robot.model, i++), &data);
+    auto J = PointJacobian(f.robot.model, data, f.palm, Eigen::Vector3d(0, 0, 0.07));
+    benchmark::DoNotOptimize(J.data());
+    fcl_world.SetRobotPoses(data);
+    bullet.SetRobotPoses(data);
+  }
+}
+
+// Baseline: the same with the Jacobian by central differences of FK (what one writes first).
+void BM_KinematicsFiniteDifferenceJacobian(benchmark::State& state) {
+  Fixture& f = Shared();
+  KinematicsData data(f.robot.model), plus(f.robot.model), minus(f.robot.model);
+  CollisionWorld fcl_world(f.robot.model);
+  RayCaster bullet;
+  bullet.AddRobot(f.robot.model);
+  const Eigen::Vector3d p(0, 0, 0.07);
+  int i = 0;
+  for (auto _ : state) {
+    const Eigen::VectorXd q = Pose(f.robot.model, i++);
+    ForwardKinematics(f.robot.model, f.robot.X_WB, q, &data);
+    Eigen::Matrix<double, 3, Eigen::Dynamic> J(3, q.size());
+    for (int k = 0; k < q.size(); ++k) {
+      Eigen::VectorXd a = q, b = q;
+      a[k] += 1e-6;
+      b[k] -= 1e-6;
+      ForwardKinematics(f.robot.model, f.robot.X_WB, a, &plus);
+      ForwardKinematics(f.robot.model, f.robot.X_WB, b, &minus);
+      J.col(k) = (plus.X_WL[f.palm] * p - minus.X_WL[f.palm] * p) / 2e-6;
+    }
+    benchmark::DoNotOptimize(J.data());
+    fcl_world.SetRobotPoses(data);
+    bullet.SetRobotPoses(data);
+  }
+}
+
+// Scene update (FK + FCL) and robot-vs-objects contacts with the broadphase, the hand
+// pressing on the cylinder.
+void ContactQuery(benchmark::State& state, bool broadphase) {
+  Fixture& f = Shared();
+  CollisionWorld world(f.robot.model);
+  for (const auto& o : f.objects) world.AddObject(o.name, o.shapes, o.X_WO, o.environment);
+  KinematicsData data(f.robot.model);
+  ForwardKinematics(f.robot.model, f.robot.X_WB, Pose(f.robot.model, 0), &data);
+  Eigen::Isometry3d X = f.objects[2].X_WO;
+  X.translation() = data.X_WL[f.palm] * Eigen::Vector3d(0, 0, 0.1);
+  world.SetObjectPose(2, X);
+  ContactResult result;
+  std::size_t contacts = 0;
+  int i = 0;
+  for (auto _ : state) {
+    ForwardKinematics(f.robot.model, f.robot.X_WB, Pose(f.robot.model, i++), &data);
+    world.SetRobotPoses(data);
+    if (broadphase) {
+      world.RobotContacts({}, &result);
+      contacts = result.contacts.size();
+    } else {
+      contacts = 0;  // every link-object pair's distance, no broadphase
+      for (const auto& d : world.Distances()) contacts += d.distance == 0.0;
+    }
+    benchmark::DoNotOptimize(contacts);
+  }
+  state.counters["contacts"] = static_cast<double>(contacts);
+}
+void BM_SceneUpdateAndContacts(benchmark::State& s) { ContactQuery(s, true); }
+void BM_SceneUpdateAllPairDistances(benchmark::State& s) { ContactQuery(s, false); }
+
+// Sphere model: distances of 1,000 points near the hand to the robot surface.
+void BM_SphereModelDistances(benchmark::State& state) {
+  Fixture& f = Shared();
+  SphereModel model(f.robot.model);
+  KinematicsData data(f.robot.model);
+  ForwardKinematics(f.robot.model, f.robot.X_WB, Pose(f.robot.model, 0), &data);
+  model.Update(data);
+  std::vector<Eigen::Vector3d> points;
+  for (int k = 0; k < 1000; ++k)
+    points.push_back(data.X_WL[f.palm] * Eigen::Vector3d(0.1 * std::sin(k), 0.1 * std::cos(3 * k), 0.05 + 0.1 * std::sin(7 * k)));
+  std::vector<double> out;
+  for (auto _ : state) {
+    model.SignedDistances(points, 0.05, &out);
+    benchmark::DoNotOptimize(out.data());
+  }
+  state.counters["ns_per_point"] =
+      benchmark::Counter(1000.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+BENCHMARK(BM_KinematicsAndWorldUpdate)->Unit(benchmark::kMicrosecond)->MinTime(0.5);
+BENCHMARK(BM_KinematicsFiniteDifferenceJacobian)->Unit(benchmark::kMicrosecond)->MinTime(0.5);
+BENCHMARK(BM_SceneUpdateAndContacts)->Unit(benchmark::kMicrosecond)->MinTime(0.5);
+BENCHMARK(BM_SceneUpdateAllPairDistances)->Unit(benchmark::kMicrosecond)->MinTime(0.5);
+BENCHMARK(BM_SphereModelDistances)->Unit(benchmark::kMicrosecond)->MinTime(0.5);
+
+class Summary : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    ConsoleReporter::ReportRuns(runs);
+    for (const Run& r : runs) {
+      std::string name = r.benchmark_name();
+      us[name.substr(0, name.find('/'))] = r.GetAdjustedRealTime();
+    }
+  }
+  std::map<std::string, double> us;
+};
+
+}  // namespace
+}  // namespace contactfusion::scene
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  contactfusion::scene::Summary summary;
+  benchmark::RunSpecifiedBenchmarks(&summary);
+  auto& us = summary.us;
+  std::printf("\nSummary (mean per call, this machine; targets: update <= 10 us, contacts <= 200 us)\n");
+  for (const auto& [name, t] : us) std::printf("  %-40s %9.2f us\n", name.c_str(), t);
+  if (us.count("BM_KinematicsAndWorldUpdate") && us.count("BM_KinematicsFiniteDifferenceJacobian"))
+    std::printf("  ratio finite-difference / analytic Jacobian path = %.1fx\n",
+                us["BM_KinematicsFiniteDifferenceJacobian"] / us["BM_KinematicsAndWorldUpdate"]);
+  if (us.count("BM_SceneUpdateAndContacts") && us.count("BM_SceneUpdateAllPairDistances"))
+    std::printf("  ratio all-pair distances / broadphase contacts = %.1fx\n",
+                us["BM_SceneUpdateAllPairDistances"] / us["BM_SceneUpdateAndContacts"]);
+  benchmark::Shutdown();
+  return 0;
+}
