@@ -199,6 +199,25 @@ def shape_xml(kind, dims, xyz=(0, 0, 0), rpy=(0, 0, 0)):
             f"    <collision>\n      {origin}\n      <geometry>{g}</geometry>\n    </collision>\n")
 
 
+def look_at_rpy(eye, target):
+    """URDF rpy of an optical frame (z forward, x right, y down) at `eye` looking at `target`."""
+    z = [t - e for t, e in zip(target, eye)]
+    n = math.sqrt(sum(c * c for c in z))
+    z = [c / n for c in z]
+    down = [0.0, 0.0, -1.0]
+    dz = sum(a * b for a, b in zip(down, z))
+    y = [d - dz * c for d, c in zip(down, z)]
+    n = math.sqrt(sum(c * c for c in y))
+    y = [c / n for c in y]
+    x = [y[1] * z[2] - y[2] * z[1], y[2] * z[0] - y[0] * z[2], y[0] * z[1] - y[1] * z[0]]
+    # R = [x y z] as columns; R = Rz(yaw) Ry(pitch) Rx(roll)
+    r20, r21, r22 = x[2], y[2], z[2]
+    pitch = math.asin(-r20)
+    roll = math.atan2(r21, r22)
+    yaw = math.atan2(x[1], x[0])
+    return (roll, pitch, yaw)
+
+
 def link(name, shapes=(), mass=None, com=(0, 0, 0), size=(0.05, 0.05, 0.05)):
     body = "".join(shape_xml(*s) for s in shapes)
     if mass:
@@ -227,6 +246,7 @@ UPPER_ARM = 0.45
 FOREARM = 0.48
 WRIST_TO_FLANGE = 0.08
 ARM_BASE_XYZ = (0.0, 0.0, 1.0)  # on top of the torso pedestal
+WORKSPACE_CENTRE = (0.65, 0.0, 0.82)  # the objects on the table (config/scenes/builtin_objects.yaml)
 
 
 def write_arm():
@@ -236,8 +256,9 @@ def write_arm():
                         ("box", (0.12, 0.12, 0.40), (-0.05, 0.25, 1.2))],
               mass=40, com=(0, 0, 0.5), size=(0.3, 0.36, 1.0))
     s += link("head_camera")  # optical frame: z forward, x right, y down
-    s += joint("head_camera_mount", "fixed", "torso", "head_camera", xyz=(0.02, 0.25, 1.45),
-               rpy=(-math.pi / 2 - 0.9, 0, -math.pi / 2))
+    camera = (0.02, 0.25, 1.45)  # above the head block, looking at the middle of the table
+    s += joint("head_camera_mount", "fixed", "torso", "head_camera", xyz=camera,
+               rpy=look_at_rpy(camera, WORKSPACE_CENTRE))
     arm_limit = (-2.9, 2.9, 60, 1.5)
     parts = [
         ("base", "box", (0.16, 0.16, 0.10), (0, 0, 0.05), 3.0),

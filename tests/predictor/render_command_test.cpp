@@ -59,3 +59,41 @@ TEST(RenderCommandTest, BadJointsAndSizeExitTwo) {
 
 }  // namespace
 }  // namespace contactfusion::predictor
+
+#include "contactfusion/predictor/scene_config_yaml.hpp"
+#include "contactfusion/predictor/robot_config_yaml.hpp"
+#include "contactfusion/scene/kinematics.hpp"
+#include "contactfusion/scene/scene_renderer.hpp"
+
+namespace contactfusion::predictor {
+namespace {
+
+// The built-in depth camera on the head looks at the workspace: every object is in view.
+TEST(RenderCommandTest, HeadCameraSeesTheObjects) {
+  const std::string src = CONTACTFUSION_SOURCE_DIR;
+  const scene::Robot robot = LoadRobot(src + "/config/robots/builtin.yaml");
+  const auto objects = LoadObjects(src + "/config/scenes/builtin_objects.yaml");
+  ASSERT_TRUE(robot.depth_camera);
+  scene::KinematicsData d(robot.model);
+  scene::ForwardKinematics(robot.model, robot.X_WB, Eigen::VectorXd::Zero(robot.model.num_positions()), &d);
+  const Eigen::Isometry3d X_WC = d.X_WL[robot.depth_camera->link] * robot.depth_camera->X_LC;
+  scene::RayCaster caster;
+  caster.AddRobot(robot.model, true);
+  caster.SetRobotPoses(d);
+  for (const auto& o : objects) caster.AddObject(o.name, o.shapes, o.X_WO);
+  scene::RenderView view;
+  view.eye = X_WC.translation();
+  view.target = X_WC * Eigen::Vector3d(0, 0, 1);
+  view.up = -X_WC.linear().col(1);  // optical y points down
+  view.width = robot.depth_camera->width;
+  view.height = robot.depth_camera->height;
+  view.vertical_fov_deg = 2 * std::atan(0.5 * view.height / robot.depth_camera->fy) * 180 / M_PI;
+  const scene::RenderResult r = scene::Render(caster, view);
+  for (int o = 1; o <= 3; ++o) {
+    const auto id = scene::BodyIdValue({scene::BodyRef::Kind::kObject, o});
+    EXPECT_GT(std::count(r.ids.begin(), r.ids.end(), id), 500) << objects[o].name;
+  }
+}
+
+}  // namespace
+}  // namespace contactfusion::predictor

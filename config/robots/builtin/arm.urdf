@@ -29,7 +29,7 @@
   <joint name="head_camera_mount" type="fixed">
     <parent link="torso"/>
     <child link="head_camera"/>
-    <origin xyz="0.02 0.25 1.45" rpy="-2.470796 0 -1.570796"/>
+    <origin xyz="0.02 0.25 1.45" rpy="-2.319668 0 -1.948563"/>
   </joint>
   <link name="base">
     <visual>
