@@ -23,6 +23,8 @@ find_package(spdlog REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
+include(cmake/ContactfusionLibrary.cmake)
+
 add_subdirectory(fusion)
 add_subdirectory(scene)
 add_subdirectory(predictor)

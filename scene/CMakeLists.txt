@@ -7,7 +7,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(BULLET64 REQUIRED IMPORTED_TARGET bullet-float64)
 
 # Robot models, kinematics, geometry, collision and ray casts: no dependency on fusion/.
-add_library(contactfusion_scene STATIC
+contactfusion_library(contactfusion_scene scene
   src/geometry.cpp
   src/mesh_loader.cpp
   src/robot_model.cpp
@@ -21,14 +21,7 @@ add_library(contactfusion_scene STATIC
   src/png_writer.cpp
   src/scene_renderer.cpp
   src/sphere_model.cpp)
-add_library(contactfusion::scene ALIAS contactfusion_scene)
-target_include_directories(contactfusion_scene PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_include_directories(contactfusion_scene SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(contactfusion_scene
   PUBLIC contactfusion_common Eigen3::Eigen fcl PkgConfig::BULLET64
   PRIVATE ${urdfdom_LIBRARIES} assimp::assimp ZLIB::ZLIB)
-target_compile_options(contactfusion_scene PRIVATE ${CONTACTFUSION_WARNINGS})
-set_target_properties(contactfusion_scene PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME scene)
-install(TARGETS contactfusion_scene EXPORT contactfusionTargets ARCHIVE DESTINATION lib)
-install(DIRECTORY include/ DESTINATION include)

@@ -4,7 +4,7 @@
 #include <sstream>
 
 #include "contactfusion/common/error.hpp"
-#include "contactfusion/predictor/yaml_archive.hpp"
+#include "contactfusion/predictor/yaml_file.hpp"
 
 namespace contactfusion::predictor {
 namespace {
@@ -87,15 +87,7 @@ std::string FormatProblems(const std::string& file, const ConfigProblems& proble
 FuseConfig LoadFuseConfig(const std::string& path, const std::vector<std::string>& overrides) {
   YAML::Node root;
   const std::string file = path.empty() ? std::string("(defaults)") : path;
-  if (!path.empty()) {
-    std::ifstream in(path);
-    CF_THROW_UNLESS(in.good(), path, ": cannot open the configuration file");
-    try {
-      root = YAML::Load(in);
-    } catch (const YAML::Exception& e) {
-      CF_THROW_UNLESS(false, path, ":", e.mark.line + 1, ": not valid YAML: ", e.msg);
-    }
-  }
+  if (!path.empty()) root = LoadYamlFile(path, "configuration file");
   if (!root.IsDefined() || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
   std::vector<std::string> errors;
   for (const std::string& o : overrides) ApplyOverride(root, o, &errors);

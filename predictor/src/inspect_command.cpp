@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "contactfusion/common/error.hpp"
+#include "contactfusion/predictor/joint_assignments.hpp"
 #include "contactfusion/predictor/robot_config_yaml.hpp"
 #include "contactfusion/scene/kinematics.hpp"
 
@@ -21,24 +22,6 @@ Json Rows(const Eigen::Matrix3d& R) {
   Json rows = Json::array();
   for (int i = 0; i < 3; ++i) rows.push_back(Json::array({R(i, 0), R(i, 1), R(i, 2)}));
   return rows;
-}
-
-// "a=0.1,b=-2" → names and values; throws LoadError on a malformed item.
-void ParseJoints(const std::string& text, std::vector<std::string>* names, std::vector<double>* values) {
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    if (item.empty()) continue;
-    const auto eq = item.find('=');
-    CF_THROW_UNLESS(eq != std::string::npos && eq > 0, "--joints: '", item, "': expected name=value");
-    char* end = nullptr;
-    const std::string number = item.substr(eq + 1);
-    const double v = std::strtod(number.c_str(), &end);
-    CF_THROW_UNLESS(!number.empty() && end != nullptr && *end == '\0', "--joints: '", item, "': '", number,
-                    "' is not a number");
-    names->push_back(item.substr(0, eq));
-    values->push_back(v);
-  }
 }
 
 Json ShapeJson(const scene::PlacedGeometry& s) {
@@ -71,7 +54,7 @@ int RunInspect(const InspectOptions& options, std::ostream& out, std::ostream& e
     const scene::RobotModel& m = robot.model;
     std::vector<std::string> names;
     std::vector<double> values;
-    ParseJoints(options.joints, &names, &values);
+    ParseJointAssignments(options.joints, &names, &values);
     Eigen::VectorXd q = Eigen::VectorXd::Zero(m.num_positions());
     if (auto e = scene::SetJointPositions(m, names, values, &q)) throw LoadError("--joints: " + e->Message());
     scene::KinematicsData data(m);

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "contactfusion/common/error.hpp"
+#include "contactfusion/predictor/joint_assignments.hpp"
 #include "contactfusion/predictor/robot_config_yaml.hpp"
 #include "contactfusion/predictor/scene_config_yaml.hpp"
 #include "contactfusion/scene/kinematics.hpp"
@@ -33,22 +34,6 @@ std::string WithSuffix(const std::string& path, const std::string& suffix, const
   return (p.parent_path() / (p.stem().string() + suffix + ext)).string();
 }
 
-void ParseJointList(const std::string& text, std::vector<std::string>* names, std::vector<double>* values) {
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    if (item.empty()) continue;
-    const auto eq = item.find('=');
-    CF_THROW_UNLESS(eq != std::string::npos && eq > 0, "--joints: '", item, "': expected name=value");
-    char* end = nullptr;
-    const std::string number = item.substr(eq + 1);
-    const double v = std::strtod(number.c_str(), &end);
-    CF_THROW_UNLESS(!number.empty() && *end == '\0', "--joints: '", item, "': '", number, "' is not a number");
-    names->push_back(item.substr(0, eq));
-    values->push_back(v);
-  }
-}
-
 }  // namespace
 
 int RunRender(const RenderOptions& options, std::ostream& out, std::ostream& err) {
@@ -64,7 +49,7 @@ int RunRender(const RenderOptions& options, std::ostream& out, std::ostream& err
 
     std::vector<std::string> names;
     std::vector<double> values;
-    ParseJointList(options.joints.empty() && builtin ? std::string(kReadyPose) : options.joints, &names, &values);
+    ParseJointAssignments(options.joints.empty() && builtin ? std::string(kReadyPose) : options.joints, &names, &values);
     Eigen::VectorXd q = Eigen::VectorXd::Zero(robot.model.num_positions());
     if (auto e = scene::SetJointPositions(robot.model, names, values, &q)) throw LoadError("--joints: " + e->Message());
     scene::KinematicsData data(robot.model);

@@ -4,7 +4,7 @@
 #include <fstream>
 
 #include "contactfusion/common/error.hpp"
-#include "contactfusion/predictor/yaml_archive.hpp"
+#include "contactfusion/predictor/yaml_file.hpp"
 
 namespace contactfusion::predictor {
 namespace {
@@ -21,24 +21,10 @@ struct RobotConfigFile {
 }  // namespace
 
 scene::RobotConfig LoadRobotConfig(const std::string& path) {
-  std::ifstream in(path);
-  CF_THROW_UNLESS(in.good(), path, ": cannot open the robot configuration");
-  YAML::Node root;
-  try {
-    root = YAML::Load(in);
-  } catch (const YAML::Exception& e) {
-    CF_THROW_UNLESS(false, path, ":", e.mark.line + 1, ": not valid YAML: ", e.msg);
-  }
+  const YAML::Node root = LoadYamlFile(path, "robot configuration");
   CF_THROW_UNLESS(root.IsMap() && root["robot"], path, ": expected a top-level key 'robot'");
-  std::vector<std::string> errors;
-  YamlReadArchive outer(root, path, "", &errors, nullptr);
   RobotConfigFile file;
-  outer.Accept(&file);
-  if (!errors.empty()) {
-    std::string m;
-    for (const auto& e : errors) m += (m.empty() ? "" : "\n") + e;
-    throw LoadError(m);
-  }
+  ReadStrict(root, path, &file);
   return file.robot;
 }
 
