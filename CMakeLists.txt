@@ -27,6 +27,7 @@ include(cmake/ContactfusionLibrary.cmake)
 
 add_subdirectory(fusion)
 add_subdirectory(scene)
+add_subdirectory(fusion/generators)
 add_subdirectory(predictor)
 
 if(CONTACTFUSION_BUILD_TESTS)

@@ -6,6 +6,7 @@
 #include <BulletCollision/NarrowPhaseCollision/btPointCollector.h>
 #include <BulletCollision/NarrowPhaseCollision/btVoronoiSimplexSolver.h>
 
+#include <algorithm>
 #include <limits>
 
 #include "contactfusion/common/error.hpp"
@@ -86,12 +87,14 @@ RayCaster::~RayCaster() {
       for (auto& b : bodies) impl_->world.removeCollisionObject(b.object.get());
 }
 
-void RayCaster::AddRobot(const RobotModel& model, bool visual) {
+void RayCaster::AddRobot(const RobotModel& model, bool visual, const std::vector<int>* links) {
   CF_THROW_UNLESS(impl_->links.empty(), "RayCaster: a robot was added already");
   impl_->links.resize(model.links().size());
-  for (std::size_t l = 0; l < model.links().size(); ++l)
+  for (std::size_t l = 0; l < model.links().size(); ++l) {
+    if (links != nullptr && std::find(links->begin(), links->end(), static_cast<int>(l)) == links->end()) continue;
     for (const auto& s : visual ? model.links()[l].visuals : model.links()[l].collisions)
       impl_->links[l].push_back(impl_->MakeBody(s, Eigen::Isometry3d::Identity(), BodyRef::Kind::kLink, static_cast<int>(l)));
+  }
 }
 
 int RayCaster::AddObject(const std::string& name, const std::vector<PlacedGeometry>& shapes, const Eigen::Isometry3d& X_WO) {

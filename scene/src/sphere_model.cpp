@@ -136,13 +136,21 @@ struct Decomposer {
 
 }  // namespace
 
-SphereModel::SphereModel(const RobotModel& model, const SphereModelSpec& spec) : spec_(spec) {
+SphereModel::SphereModel(const RobotModel& model, const SphereModelSpec& spec)
+    : SphereModel(model, [&] {
+        std::vector<int> all(model.links().size());
+        for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
+        return all;
+      }(), spec) {}
+
+SphereModel::SphereModel(const RobotModel& model, const std::vector<int>& selected, const SphereModelSpec& spec)
+    : spec_(spec) {
   CF_THROW_UNLESS(spec.max_deviation > 0 && spec.max_deviation < 0.1, "SphereModel: max_deviation: got ",
                   spec.max_deviation, ", expected (0, 0.1) m");
   CF_THROW_UNLESS(spec.grid_cell > 0, "SphereModel: grid_cell: got ", spec.grid_cell, ", expected > 0 m");
   links_.resize(model.links().size());
-  for (std::size_t l = 0; l < model.links().size(); ++l) {
-    LinkModel& link = links_[l];
+  for (int l : selected) {
+    LinkModel& link = links_.at(static_cast<std::size_t>(l));
     // Corners of a box are the worst case: r(√3 − 1) ≤ deviation.
     Decomposer d{spec.max_deviation, spec.max_deviation / (std::sqrt(3.0) - 1.0), 0.0, &link.spheres};
     for (const PlacedGeometry& s : model.links()[l].collisions) {

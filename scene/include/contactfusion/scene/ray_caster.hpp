@@ -45,8 +45,9 @@ class RayCaster {
   RayCaster(const RayCaster&) = delete;
   RayCaster& operator=(const RayCaster&) = delete;
 
-  /// Adds the collision shapes of every link (`visual`: the visual shapes instead).
-  void AddRobot(const RobotModel& model, bool visual = false);
+  /// Adds the collision shapes of every link (`visual`: the visual shapes instead); with
+  /// `links`, only those links (e.g. the hand).
+  void AddRobot(const RobotModel& model, bool visual = false, const std::vector<int>* links = nullptr);
   /// Adds an object at X_WO; returns its index.
   int AddObject(const std::string& name, const std::vector<PlacedGeometry>& shapes, const Eigen::Isometry3d& X_WO);
   void SetObjectPose(int object, const Eigen::Isometry3d& X_WO);

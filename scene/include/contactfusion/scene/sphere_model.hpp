@@ -39,6 +39,8 @@ class SphereModel {
   /// samples on their triangles (inner side from the winding): a mesh's deep interior is not
   /// modelled. @throws LoadError for an invalid spec.
   SphereModel(const RobotModel& model, const SphereModelSpec& spec = {});
+  /// The same for a subset of links only (e.g. the hand); other links have no spheres.
+  SphereModel(const RobotModel& model, const std::vector<int>& links, const SphereModelSpec& spec = {});
 
   const SphereModelSpec& spec() const { return spec_; }
   /// Spheres of one link, in its frame.
