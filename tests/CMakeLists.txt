@@ -38,7 +38,10 @@ if(CONTACTFUSION_BUILD_TESTS)
   target_link_libraries(scene_tests PRIVATE contactfusion_scene contactfusion_predictor nlohmann_json::nlohmann_json)
 
   contactfusion_add_test_binary(generators_tests
-    generators/force_torque_generator_test.cpp)
+    generators/force_torque_generator_test.cpp
+    generators/tactile_generator_test.cpp
+    generators/finger_pose_generator_test.cpp
+    generators/motion_support_generator_test.cpp)
   target_link_libraries(generators_tests PRIVATE contactfusion_generators contactfusion_predictor)
 
   contactfusion_add_test_binary(predictor_tests

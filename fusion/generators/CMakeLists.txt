@@ -2,5 +2,8 @@
 contactfusion_library(contactfusion_generators generators
   src/batch_builder.cpp
   src/hand_model.cpp
-  src/force_torque_generator.cpp)
+  src/force_torque_generator.cpp
+  src/tactile_generator.cpp
+  src/finger_pose_generator.cpp
+  src/motion_support_generator.cpp)
 target_link_libraries(contactfusion_generators PUBLIC contactfusion_fusion contactfusion_scene)

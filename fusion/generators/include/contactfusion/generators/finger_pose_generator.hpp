@@ -1,0 +1,50 @@
+#pragma once
+/// @file
+/// Finger-pose hypothesis generator (paper §V-E; single-contact per finger): a compliant
+/// finger joint deflected from its reference beyond a threshold puts uniform hypotheses on
+/// the surface of the phalanx it carries, on the side a push must have come from.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "contactfusion/common/timestamp.hpp"
+#include "contactfusion/fusion/types.hpp"
+#include "contactfusion/generators/batch_builder.hpp"
+#include "contactfusion/scene/kinematics.hpp"
+#include "contactfusion/scene/robot_config.hpp"
+#include "contactfusion/scene/surface_samples.hpp"
+
+namespace contactfusion::generators {
+
+struct FingerPoseConfig {
+  double deflection_threshold{0.02};  ///< rad (or m)
+};
+
+class FingerPoseGenerator {
+ public:
+  /// Uses the robot config's compliant joints. @pre `robot` outlives the generator.
+  FingerPoseGenerator(const scene::Robot& robot, const FingerPoseConfig& config, const fusion::VoxelGrid& grid);
+
+  /// Captures the reference positions (call after commanding the fingers).
+  void Reset(const scene::KinematicsData& data);
+  /// Hypotheses for the deflected joints of `data`; Σ p = 1 per deflected finger.
+  /// @return a reason for non-finite joint values, with nothing emitted.
+  std::optional<std::string> Generate(Timestamp stamp, const scene::KinematicsData& data, fusion::HypothesisBatch* batch);
+
+ private:
+  struct Finger {
+    int joint;
+    int q_index;
+    int link;  // the phalanx the joint carries
+    std::vector<scene::SurfacePoint> samples;
+    double reference{0};
+  };
+  const scene::Robot* robot_;
+  FingerPoseConfig config_;
+  BatchBuilder builder_;
+  std::vector<Finger> fingers_;
+  std::vector<fusion::Hypothesis> scratch_;
+};
+
+}  // namespace contactfusion::generators

@@ -1,0 +1,50 @@
+#pragma once
+/// @file
+/// Motion-support generator (paper §V-F, Eq. 8; Support, binary): the joint velocity by least
+/// squares over a short window (encoder noise makes a two-sample difference useless at
+/// 1 kHz), the hand predicted at t + horizon, and Support on the hand surface at the
+/// predicted pose where the surface faces the motion (n · v̂ ≥ cos 60°).
+
+#include <deque>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "contactfusion/common/timestamp.hpp"
+#include "contactfusion/fusion/types.hpp"
+#include "contactfusion/generators/batch_builder.hpp"
+#include "contactfusion/generators/hand_model.hpp"
+
+namespace contactfusion::generators {
+
+struct MotionSupportConfig {
+  double window{0.05};      ///< s, least-squares window
+  double horizon{0.05};     ///< s, how far ahead the hand is predicted
+  double likelihood{0.3};   ///< the paper's value
+  double min_speed{0.002};  ///< m/s: slower surface points give no Support
+  double max_angle_deg{60};
+};
+
+class MotionSupportGenerator {
+ public:
+  /// @pre `hand` outlives the generator.
+  MotionSupportGenerator(HandModel* hand, const MotionSupportConfig& config, const fusion::VoxelGrid& grid);
+
+  /// Records a joint state (configuration vector). Refused: wrong size, non-finite, or not
+  /// newer than the previous one.
+  std::optional<std::string> AddJointState(Timestamp stamp, const Eigen::VectorXd& q);
+  /// Support at the predicted pose for the newest state (empty with fewer than 3 states in
+  /// the window or no motion).
+  void Generate(fusion::HypothesisBatch* batch);
+  /// The least-squares joint velocity over the window (rad/s, m/s), for tests and logs.
+  Eigen::VectorXd Velocity() const;
+
+ private:
+  HandModel* hand_;
+  MotionSupportConfig config_;
+  BatchBuilder builder_;
+  std::deque<std::pair<Timestamp, Eigen::VectorXd>> history_;
+  scene::KinematicsData now_, ahead_;
+};
+
+}  // namespace contactfusion::generators

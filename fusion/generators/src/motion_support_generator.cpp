@@ -1,0 +1,77 @@
+#include "contactfusion/generators/motion_support_generator.hpp"
+
+#include <cmath>
+
+namespace contactfusion::generators {
+
+MotionSupportGenerator::MotionSupportGenerator(HandModel* hand, const MotionSupportConfig& config,
+                                               const fusion::VoxelGrid& grid)
+    : hand_(hand), config_(config), builder_(grid), now_(hand->robot().model), ahead_(hand->robot().model) {}
+
+std::optional<std::string> MotionSupportGenerator::AddJointState(Timestamp stamp, const Eigen::VectorXd& q) {
+  if (q.size() != hand_->robot().model.num_positions()) return std::string("size: configuration has the wrong size");
+  if (!q.allFinite()) return std::string("nan: configuration is not finite");
+  if (!history_.empty() && stamp <= history_.back().first) return std::string("stale_stamp: joint state not newer");
+  history_.emplace_back(stamp, q);
+  const auto window = static_cast<std::int64_t>(config_.window * 1e9);
+  while (history_.size() > 2 && stamp.ns() - history_.front().first.ns() > window) history_.pop_front();
+  return std::nullopt;
+}
+
+Eigen::VectorXd MotionSupportGenerator::Velocity() const {
+  const int n = hand_->robot().model.num_positions();
+  if (history_.size() < 3) return Eigen::VectorXd::Zero(n);
+  // Least-squares slope of q(t) per joint, t relative to the newest stamp.
+  const std::int64_t t0 = history_.back().first.ns();
+  double st = 0, stt = 0;
+  Eigen::VectorXd sq = Eigen::VectorXd::Zero(n), stq = Eigen::VectorXd::Zero(n);
+  for (const auto& [stamp, q] : history_) {
+    const double t = static_cast<double>(stamp.ns() - t0) * 1e-9;
+    st += t;
+    stt += t * t;
+    sq += q;
+    stq += t * q;
+  }
+  const double m = static_cast<double>(history_.size());
+  const double den = m * stt - st * st;
+  if (den <= 0) return Eigen::VectorXd::Zero(n);
+  return (m * stq - st * sq) / den;
+}
+
+void MotionSupportGenerator::Generate(fusion::HypothesisBatch* batch) {
+  batch->hypotheses.clear();
+  batch->type = fusion::HypothesisType::kSupport;
+  if (history_.empty()) return;
+  batch->stamp = history_.back().first;
+  if (history_.size() < 3) return;
+  const scene::Robot& robot = hand_->robot();
+  const Eigen::VectorXd v = Velocity();
+  // Fitted position now (the regression line at t = 0), and Eq. (8) at the horizon.
+  const std::int64_t t0 = history_.back().first.ns();
+  double st = 0;
+  Eigen::VectorXd sq = Eigen::VectorXd::Zero(v.size());
+  for (const auto& [stamp, q] : history_) {
+    st += static_cast<double>(stamp.ns() - t0) * 1e-9;
+    sq += q;
+  }
+  const double m = static_cast<double>(history_.size());
+  const Eigen::VectorXd q_now = sq / m - v * (st / m);
+  scene::ForwardKinematics(robot.model, robot.X_WB, q_now, &now_);
+  scene::ForwardKinematics(robot.model, robot.X_WB, q_now + config_.horizon * v, &ahead_);
+  const double cos_max = std::cos(config_.max_angle_deg * M_PI / 180.0);
+  builder_.Clear();
+  for (int l : hand_->links()) {
+    for (const auto& s : hand_->samples(l)) {
+      const Eigen::Vector3d p_ahead = ahead_.X_WL[l] * s.p_L;
+      const Eigen::Vector3d velocity = (p_ahead - now_.X_WL[l] * s.p_L) / config_.horizon;
+      const double speed = velocity.norm();
+      if (speed < config_.min_speed) continue;
+      const Eigen::Vector3d n = ahead_.X_WL[l].linear() * s.n_L;
+      if (n.dot(velocity / speed) < cos_max) continue;  // not facing the motion
+      builder_.Add(p_ahead, config_.likelihood);
+    }
+  }
+  builder_.Build(/*single_contact=*/false, 0.0, &batch->hypotheses);
+}
+
+}  // namespace contactfusion::generators
