@@ -41,7 +41,8 @@ if(CONTACTFUSION_BUILD_TESTS)
     generators/force_torque_generator_test.cpp
     generators/tactile_generator_test.cpp
     generators/finger_pose_generator_test.cpp
-    generators/motion_support_generator_test.cpp)
+    generators/motion_support_generator_test.cpp
+    generators/range_generator_test.cpp)
   target_link_libraries(generators_tests PRIVATE contactfusion_generators contactfusion_predictor)
 
   contactfusion_add_test_binary(predictor_tests

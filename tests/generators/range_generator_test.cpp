@@ -1,0 +1,101 @@
+#include "contactfusion/generators/range_generator.hpp"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+
+#include "contactfusion/scene/collision_world.hpp"
+#include "contactfusion/scene/object_config.hpp"
+#include "contactfusion/scene/scene_renderer.hpp"
+#include "generators/generator_test_helpers.hpp"
+
+namespace contactfusion::generators {
+namespace {
+
+using test::BuiltinRobot;
+using test::Centroid;
+using test::ReadyPose;
+
+// A depth image of the robot (and an optional plate) from the robot's own depth camera,
+// rendered by ray casting: depth along the optical axis, 0 where nothing is hit.
+DepthImage Depth(const scene::Robot& robot, const scene::KinematicsData& d, const std::vector<scene::SceneObject>& objects) {
+  scene::RayCaster caster;
+  caster.AddRobot(robot.model);
+  caster.SetRobotPoses(d);
+  for (const auto& o : objects) caster.AddObject(o.name, o.shapes, o.X_WO);
+  const auto& cam = *robot.depth_camera;
+  const Eigen::Isometry3d X_WC = d.X_WL[cam.link] * cam.X_LC;
+  scene::RenderView view;
+  view.eye = X_WC.translation();
+  view.target = X_WC * Eigen::Vector3d(0, 0, 1);
+  view.up = -X_WC.linear().col(1);
+  view.width = cam.width;
+  view.height = cam.height;
+  view.vertical_fov_deg = 2 * std::atan(0.5 * cam.height / cam.fy) * 180 / M_PI;
+  const scene::RenderResult r = scene::Render(caster, view);
+  DepthImage image;
+  image.width = cam.width;
+  image.height = cam.height;
+  image.depth = r.depth;
+  return image;
+}
+
+class RangeGeneratorTest : public ::testing::Test {
+ protected:
+  RangeGeneratorTest() : data_(BuiltinRobot().model), spheres_(BuiltinRobot().model), grid_(0.005) {
+    scene::ForwardKinematics(BuiltinRobot().model, BuiltinRobot().X_WB, ReadyPose(BuiltinRobot().model), &data_);
+    spheres_.Update(data_);
+  }
+  scene::KinematicsData data_;
+  scene::SphereModel spheres_;
+  fusion::VoxelGrid grid_;
+};
+
+TEST_F(RangeGeneratorTest, PlaneTouchingAFingertipGivesHypothesesAtTheTouchOnly) {
+  const scene::Robot& robot = BuiltinRobot();
+  // A 6 × 6 × 1 cm plate whose face touches the tip of finger 1 distal phalanx.
+  const int tip_link = *robot.model.FindLink("finger1_distal");
+  const Eigen::Isometry3d& X_WT = data_.X_WL[tip_link];
+  const Eigen::Vector3d tip = X_WT * Eigen::Vector3d(0, 0, 0.056);
+  scene::SceneObject plate;
+  plate.name = "plate";
+  plate.shapes.push_back({scene::Geometry::Box({0.06, 0.06, 0.01}), Eigen::Isometry3d::Identity()});
+  plate.X_WO = X_WT;
+  plate.X_WO.translation() = tip + X_WT.linear().col(2) * 0.005;
+  RangeGenerator gen(robot, &spheres_, {}, grid_);
+  fusion::HypothesisBatch batch;
+  ASSERT_FALSE(gen.Generate(Depth(robot, data_, {plate}), data_, &batch));
+  ASSERT_FALSE(batch.hypotheses.empty());
+  EXPECT_GT(gen.stats().robot, 100);  // the hand seen by the camera is removed
+  scene::CollisionWorld world(robot.model);
+  world.SetRobotPoses(data_);
+  for (const auto& h : batch.hypotheses) {
+    EXPECT_LT((h.p_W - tip).norm(), 0.06) << "a hypothesis away from the touch";
+    EXPECT_GT(world.DistanceToRobot(h.p_W), 0.002) << "a hypothesis on the robot";
+  }
+  EXPECT_LT((Centroid(batch) - tip).norm(), 0.04);
+}
+
+TEST_F(RangeGeneratorTest, RobotAloneGivesNothing) {
+  RangeGenerator gen(BuiltinRobot(), &spheres_, {}, grid_);
+  fusion::HypothesisBatch batch;
+  ASSERT_FALSE(gen.Generate(Depth(BuiltinRobot(), data_, {}), data_, &batch));
+  EXPECT_TRUE(batch.hypotheses.empty());
+  EXPECT_GT(gen.stats().robot, 100);
+}
+
+TEST_F(RangeGeneratorTest, ImageSizeMismatchIsRejected) {
+  RangeGenerator gen(BuiltinRobot(), &spheres_, {}, grid_);
+  DepthImage image;
+  image.width = 160;
+  image.height = 120;
+  image.depth.assign(160 * 120, 1.0f);
+  fusion::HypothesisBatch batch;
+  const auto why = gen.Generate(image, data_, &batch);
+  ASSERT_TRUE(why);
+  EXPECT_NE(why->find("image_size: got 160x120"), std::string::npos) << *why;
+  EXPECT_TRUE(batch.hypotheses.empty());
+}
+
+}  // namespace
+}  // namespace contactfusion::generators
