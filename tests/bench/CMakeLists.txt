@@ -8,3 +8,8 @@ add_executable(contactfusion_scene_bench scene_bench.cpp)
 target_link_libraries(contactfusion_scene_bench PRIVATE contactfusion_scene contactfusion_predictor benchmark::benchmark)
 target_compile_options(contactfusion_scene_bench PRIVATE ${CONTACTFUSION_WARNINGS})
 target_compile_definitions(contactfusion_scene_bench PRIVATE CONTACTFUSION_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(contactfusion_generators_bench generators_bench.cpp)
+target_link_libraries(contactfusion_generators_bench PRIVATE contactfusion_generators contactfusion_predictor benchmark::benchmark)
+target_compile_options(contactfusion_generators_bench PRIVATE ${CONTACTFUSION_WARNINGS})
+target_compile_definitions(contactfusion_generators_bench PRIVATE CONTACTFUSION_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -67,16 +67,22 @@ void ForceTorqueGenerator::PaperLines(const Wrench& w, const Eigen::Isometry3d& 
     for (const auto& s : hand_->samples(l)) box_S.extend(X_WS.inverse() * (data.X_WL[l] * s.p_L));
   box_S.min().array() -= config_.surface_distance;
   box_S.max().array() += config_.surface_distance;
-  const double step = grid_.voxel_size() / 2;
   const double min_component = 0.05 * f.norm();  // an axis with almost no force gives no line
+  // Points every half voxel along the line; the sphere query runs once per voxel.
+  std::optional<fusion::VoxelKey> last;
   auto consider = [&](const Eigen::Vector3d& p_S) {
     if (!box_S.contains(p_S)) return;
     const Eigen::Vector3d p_W = X_WS * p_S;
+    const auto key = grid_.KeyOf(p_W);
+    if (!key || (last && *last == *key)) return;
+    last = key;
     if (std::abs(hand_->spheres().SignedDistance(p_W, 2 * config_.surface_distance)) <= config_.surface_distance)
       builder_.Add(p_W, 1.0, f_W);
   };
   for (int axis = 0; axis < 3; ++axis) {
     if (std::abs(f[axis]) < min_component) continue;
+    const double step = 0.5 * grid_.voxel_size() * std::abs(f[axis]) / f.norm();
+    last.reset();
     for (double s = box_S.min()[axis]; s <= box_S.max()[axis]; s += step) {
       Eigen::Vector3d p;
       if (axis == 0) {  // x given: y = (fy x − τz)/fx, z = (τy + fz x)/fx

@@ -1,0 +1,188 @@
+// Per-reading cost of the sensor hypothesis generators on the built-in robot.
+// Run: ./build/tests/bench/contactfusion_generators_bench
+
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <cstdio>
+#include <map>
+#include <random>
+#include <string>
+
+#include "contactfusion/generators/finger_pose_generator.hpp"
+#include "contactfusion/generators/force_torque_generator.hpp"
+#include "contactfusion/generators/motion_support_generator.hpp"
+#include "contactfusion/generators/range_generator.hpp"
+#include "contactfusion/generators/tactile_generator.hpp"
+#include "contactfusion/predictor/robot_config_yaml.hpp"
+#include "contactfusion/predictor/scene_config_yaml.hpp"
+#include "contactfusion/scene/scene_renderer.hpp"
+
+namespace contactfusion::generators {
+namespace {
+
+const std::string kSource = CONTACTFUSION_SOURCE_DIR;
+
+struct Fixture {
+  scene::Robot robot = predictor::LoadRobot(kSource + "/config/robots/builtin.yaml");
+  std::vector<scene::SceneObject> objects = predictor::LoadObjects(kSource + "/config/scenes/builtin_objects.yaml");
+  fusion::VoxelGrid grid{0.005};
+  HandModel hand{robot, 0.005};  // samples at the voxel size, as the service builds it
+  scene::KinematicsData data{robot.model};
+  Fixture() {
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(robot.model.num_positions());
+    scene::SetJointPositions(robot.model, {"joint2", "joint4", "joint6", "joint7"}, {0.75, 1.45, 0.4, 0.6}, &q);
+    scene::ForwardKinematics(robot.model, robot.X_WB, q, &data);
+  }
+  // A wrench of a 4 N push on the outside of finger 1's distal phalanx.
+  WrenchReading Wrench() const {
+    const int l = *robot.model.FindLink("finger1_distal");
+    const Eigen::Vector3d p = data.X_WL[l] * Eigen::Vector3d(0.009, 0, 0.03);
+    const Eigen::Vector3d f = data.X_WL[l].linear() * Eigen::Vector3d(-4, 0, 0);
+    const Eigen::Isometry3d X_WS = hand.SensorPose(data);
+    WrenchReading r;
+    r.force_S = X_WS.linear().transpose() * f;
+    r.torque_S = (X_WS.inverse() * p).cross(r.force_S);
+    return r;
+  }
+};
+
+Fixture& F() {
+  static Fixture f;
+  return f;
+}
+
+struct Timer {
+  std::vector<double> us;
+  void Report(benchmark::State& s) {
+    std::sort(us.begin(), us.end());
+    s.counters["p50_us"] = us[us.size() / 2];
+    s.counters["p99_us"] = us[std::min(us.size() - 1, us.size() * 99 / 100)];
+  }
+};
+
+template <class Fn>
+void Measure(benchmark::State& state, Fn&& fn) {
+  Timer t;
+  for (auto _ : state) {
+    const auto a = std::chrono::steady_clock::now();
+    fn();
+    t.us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - a).count());
+  }
+  t.Report(state);
+}
+
+void ForceTorque(benchmark::State& state, ForceTorqueMethod method) {
+  ForceTorqueConfig c;
+  c.method = method;
+  c.gravity_W.setZero();
+  ForceTorqueGenerator gen(&F().hand, c, F().grid);
+  const WrenchReading r = F().Wrench();
+  fusion::HypothesisBatch batch;
+  Measure(state, [&] { gen.Generate(r, F().data, &batch); });
+  state.counters["hypotheses"] = static_cast<double>(batch.hypotheses.size());
+}
+void BM_ForceTorqueLineOfAction(benchmark::State& s) { ForceTorque(s, ForceTorqueMethod::kLineOfAction); }
+void BM_ForceTorquePaperLines(benchmark::State& s) { ForceTorque(s, ForceTorqueMethod::kPaperLines); }
+
+void BM_Tactile(benchmark::State& state) {
+  TactileGenerator gen(F().robot, {}, F().grid);
+  TactileReading r;
+  for (const auto& pad : F().robot.tactile_pads) r.pads.emplace_back(pad.rows * pad.cols, 0.0);
+  for (int i = 20; i < 30; ++i) r.pads[0][i] = 0.5;
+  fusion::HypothesisBatch batch;
+  Measure(state, [&] { gen.Generate(r, F().data, &batch); });
+}
+
+void BM_FingerPose(benchmark::State& state) {
+  FingerPoseGenerator gen(F().robot, {}, F().grid);
+  gen.Reset(F().data);
+  scene::KinematicsData d = F().data;
+  d.q[F().robot.model.joints()[*F().robot.model.FindJoint("finger2_distal_joint")].q_index] += 0.1;
+  fusion::HypothesisBatch batch;
+  Measure(state, [&] { gen.Generate(Timestamp(1), d, &batch); });
+}
+
+void BM_MotionSupport(benchmark::State& state) {
+  MotionSupportGenerator gen(&F().hand, {}, F().grid);
+  Eigen::VectorXd q = F().data.q;
+  std::int64_t t = 0;
+  for (int i = 0; i < 50; ++i) {
+    q[0] += 2e-4;
+    gen.AddJointState(Timestamp(t += 1000000), q);
+  }
+  fusion::HypothesisBatch batch;
+  Measure(state, [&] {
+    q[0] += 2e-4;
+    gen.AddJointState(Timestamp(t += 1000000), q);
+    gen.Generate(&batch);
+  });
+}
+
+void Range(benchmark::State& state, int stride) {
+  Fixture& f = F();
+  static scene::SphereModel spheres(f.robot.model);
+  spheres.Update(f.data);
+  scene::RayCaster caster;
+  caster.AddRobot(f.robot.model);
+  caster.SetRobotPoses(f.data);
+  for (const auto& o : f.objects) caster.AddObject(o.name, o.shapes, o.X_WO);
+  const auto& cam = *f.robot.depth_camera;
+  const Eigen::Isometry3d X_WC = f.data.X_WL[cam.link] * cam.X_LC;
+  scene::RenderView view;
+  view.eye = X_WC.translation();
+  view.target = X_WC * Eigen::Vector3d(0, 0, 1);
+  view.up = -X_WC.linear().col(1);
+  view.width = cam.width;
+  view.height = cam.height;
+  view.vertical_fov_deg = 2 * std::atan(0.5 * cam.height / cam.fy) * 180 / M_PI;
+  DepthImage image;
+  image.width = cam.width;
+  image.height = cam.height;
+  image.depth = scene::Render(caster, view).depth;
+  RangeConfig c;
+  c.stride = stride;
+  RangeGenerator gen(f.robot, &spheres, c, f.grid);
+  fusion::HypothesisBatch batch;
+  Measure(state, [&] { gen.Generate(image, f.data, &batch); });
+  state.counters["robot_px"] = gen.stats().robot;
+  state.counters["hypotheses"] = static_cast<double>(batch.hypotheses.size());
+}
+void BM_Range320x240(benchmark::State& s) { Range(s, 1); }
+
+BENCHMARK(BM_ForceTorqueLineOfAction)->Unit(benchmark::kMicrosecond)->MinTime(0.5);
+BENCHMARK(BM_ForceTorquePaperLines)->Unit(benchmark::kMicrosecond)->MinTime(0.5);
+BENCHMARK(BM_Tactile)->Unit(benchmark::kMicrosecond)->MinTime(0.5);
+BENCHMARK(BM_FingerPose)->Unit(benchmark::kMicrosecond)->MinTime(0.5);
+BENCHMARK(BM_MotionSupport)->Unit(benchmark::kMicrosecond)->MinTime(0.5);
+BENCHMARK(BM_Range320x240)->Unit(benchmark::kMicrosecond)->MinTime(0.5);
+
+class Summary : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    ConsoleReporter::ReportRuns(runs);
+    for (const Run& r : runs) {
+      std::string name = r.benchmark_name();
+      name = name.substr(0, name.find('/'));
+      p50[name] = r.counters.at("p50_us").value;
+      p99[name] = r.counters.at("p99_us").value;
+    }
+  }
+  std::map<std::string, double> p50, p99;
+};
+
+}  // namespace
+}  // namespace contactfusion::generators
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  contactfusion::generators::Summary s;
+  benchmark::RunSpecifiedBenchmarks(&s);
+  std::printf("\nSummary per reading (median / p99; targets: 200 us each, range 5 ms)\n");
+  for (const auto& [name, v] : s.p50) std::printf("  %-30s %9.1f / %9.1f us\n", name.c_str(), v, s.p99[name]);
+  if (s.p50.count("BM_ForceTorquePaperLines") && s.p50.count("BM_ForceTorqueLineOfAction"))
+    std::printf("  ratio paper_lines / line_of_action = %.2fx\n",
+                s.p50["BM_ForceTorquePaperLines"] / s.p50["BM_ForceTorqueLineOfAction"]);
+  benchmark::Shutdown();
+  return 0;
+}
