@@ -6,5 +6,6 @@ contactfusion_library(contactfusion_generators generators
   src/tactile_generator.cpp
   src/finger_pose_generator.cpp
   src/motion_support_generator.cpp
-  src/range_generator.cpp)
+  src/range_generator.cpp
+  src/generators_config.cpp)
 target_link_libraries(contactfusion_generators PUBLIC contactfusion_fusion contactfusion_scene)

@@ -64,24 +64,6 @@ void ApplyOverride(YAML::Node root, const std::string& assignment, std::vector<s
   chain.back()[parts.back()] = value;
 }
 
-std::string FormatProblems(const std::string& file, const ConfigProblems& problems, const std::string& prefix,
-                           const std::map<std::string, KeyOrigin>& origins) {
-  std::ostringstream os;
-  for (const ConfigProblem& p : problems) {
-    const std::string key = prefix.empty() ? p.path : prefix + "." + p.path;
-    auto it = origins.find(key);
-    if (it != origins.end() && it->second.line > 0) {
-      os << file << ':' << it->second.line << ": ";
-    } else if (it != origins.end()) {
-      os << "--set ";
-    } else {
-      os << file << ": ";
-    }
-    os << key << ": got " << p.got << ", expected " << p.expected << '\n';
-  }
-  return os.str();
-}
-
 }  // namespace
 
 FuseConfig LoadFuseConfig(const std::string& path, const std::vector<std::string>& overrides) {

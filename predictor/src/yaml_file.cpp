@@ -15,4 +15,22 @@ YAML::Node LoadYamlFile(const std::string& path, const std::string& what) {
   return {};
 }
 
+std::string FormatProblems(const std::string& file, const ConfigProblems& problems, const std::string& prefix,
+                           const std::map<std::string, KeyOrigin>& origins) {
+  std::string out;
+  for (const ConfigProblem& p : problems) {
+    const std::string key = prefix.empty() ? p.path : prefix + "." + p.path;
+    auto it = origins.find(key);
+    if (it != origins.end() && it->second.line > 0) {
+      out += file + ":" + std::to_string(it->second.line) + ": ";
+    } else if (it != origins.end()) {
+      out += "--set ";
+    } else {
+      out += file + ": ";
+    }
+    out += key + ": got " + p.got + ", expected " + p.expected + "\n";
+  }
+  return out;
+}
+
 }  // namespace contactfusion::predictor

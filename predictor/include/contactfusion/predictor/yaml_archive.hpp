@@ -25,6 +25,7 @@
 #include "contactfusion/fusion/condenser.hpp"
 #include "contactfusion/fusion/source_settings.hpp"
 #include "contactfusion/fusion/types.hpp"
+#include "contactfusion/generators/generators_config.hpp"
 
 namespace contactfusion::predictor {
 
@@ -50,6 +51,11 @@ inline std::optional<fusion::Retention> ParseEnum(const std::string& s, fusion::
 inline std::optional<fusion::CondenseMethod> ParseEnum(const std::string& s, fusion::CondenseMethod*) {
   return fusion::ParseMethod(s);
 }
+inline std::optional<generators::ForceTorqueMethod> ParseEnum(const std::string& s, generators::ForceTorqueMethod*) {
+  return generators::ParseForceTorqueMethod(s);
+}
+inline std::string EnumName(generators::ForceTorqueMethod v) { return std::string(generators::MethodName(v)); }
+inline const char* EnumChoices(generators::ForceTorqueMethod*) { return "\"line_of_action\" or \"paper_lines\""; }
 inline std::string EnumName(fusion::HypothesisType v) { return std::string(fusion::TypeName(v)); }
 inline std::string EnumName(fusion::Retention v) { return std::string(fusion::RetentionName(v)); }
 inline std::string EnumName(fusion::CondenseMethod v) { return std::string(fusion::MethodName(v)); }
