@@ -10,6 +10,7 @@ force_torque:                 # single-contact (Σ p = 1 over voxels), Regular, 
   force_noise: 0.2            # σ_f (N): sizes the line-of-action neighbourhood
   torque_noise: 0.01          # σ_τ (N·m)
   surface_distance: 0.005     # paper_lines: keep line points this close to the hand (m)
+  filter_window: 0.01         # s: mean of the compensated wrenches over this window (0: none)
   gravity: [0, 0, -9.81]      # world gravity for the hand-weight compensation (m/s²)
 
 tactile:                      # multi-contact, Eq. 4 with the pad's full_scale as floor

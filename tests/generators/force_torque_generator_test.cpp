@@ -53,6 +53,7 @@ class ForceTorqueGeneratorTest : public ::testing::Test {
   ForceTorqueGeneratorTest() : hand_(BuiltinRobot(), 0.0025), data_(BuiltinRobot().model), grid_(0.005) {
     scene::ForwardKinematics(BuiltinRobot().model, BuiltinRobot().X_WB, ReadyPose(BuiltinRobot().model), &data_);
     config_.gravity_W.setZero();  // the ideal wrenches below carry no weight
+    config_.filter_window = 0.0;  // one reading at a time unless a test says otherwise
   }
   HandModel hand_;
   scene::KinematicsData data_;
@@ -79,31 +80,45 @@ TEST_F(ForceTorqueGeneratorTest, LineOfActionFindsTheContactFromAnIdealWrench) {
   }
 }
 
-TEST_F(ForceTorqueGeneratorTest, LineOfActionWithContractNoise) {
-  ForceTorqueGenerator gen(&hand_, config_, grid_);
-  const auto contacts = ReachableContacts(hand_, data_, 40);
+// The contract's F/T noise (σ_f = 0.2 N, σ_τ = 0.01 N·m per axis) on contacts of 3–6 N with
+// friction, 200 seeded trials. Each trial holds the contact for `readings` 1 kHz readings.
+int WithinOnePointFiveCm(HandModel& hand, const scene::KinematicsData& data, const fusion::VoxelGrid& grid,
+                         ForceTorqueConfig config, int readings) {
+  const auto contacts = ReachableContacts(hand, data, 40);
   std::mt19937 rng(2014);
-  std::normal_distribution<double> sf(0.0, 0.2), st(0.0, 0.01);  // VALIDATION.md F/T noise
+  std::normal_distribution<double> sf(0.0, 0.2), st(0.0, 0.01);
   std::uniform_real_distribution<double> tangential(-1.0, 1.0), magnitude(3.0, 6.0);
   int within = 0;
+  std::int64_t t = 0;
   for (int trial = 0; trial < 200; ++trial) {
+    ForceTorqueGenerator gen(&hand, config, grid);
     const Contact& c = contacts[static_cast<std::size_t>(trial) % contacts.size()];
-    Eigen::Vector3d t = c.n_W.unitOrthogonal();
-    const Eigen::Vector3d f_W = -magnitude(rng) * c.n_W + tangential(rng) * t;  // 3–6 N at the stop, with friction
-    WrenchReading r = IdealWrench(hand_, data_, c.p_W, f_W);
-    r.force_S += Eigen::Vector3d(sf(rng), sf(rng), sf(rng));
-    r.torque_S += Eigen::Vector3d(st(rng), st(rng), st(rng));
+    const Eigen::Vector3d f_W = -magnitude(rng) * c.n_W + tangential(rng) * c.n_W.unitOrthogonal();
     fusion::HypothesisBatch batch;
-    ASSERT_FALSE(gen.Generate(r, data_, &batch));
-    const double e = batch.hypotheses.empty() ? 1.0 : (Centroid(batch) - c.p_W).norm();
-    within += e < 0.015;
+    for (int k = 0; k < readings; ++k) {
+      WrenchReading r = IdealWrench(hand, data, c.p_W, f_W);
+      r.stamp = Timestamp(t += 1000000);
+      r.force_S += Eigen::Vector3d(sf(rng), sf(rng), sf(rng));
+      r.torque_S += Eigen::Vector3d(st(rng), st(rng), st(rng));
+      EXPECT_FALSE(gen.Generate(r, data, &batch));
+    }
+    within += !batch.hypotheses.empty() && (Centroid(batch) - c.p_W).norm() < 0.015;
   }
-  std::printf("line_of_action with noise: %d of 200 within 1.5 cm\n", within);
-  // Issue 4 asks for 95 %. Measured: 179/200 (89.5 %). The contract's σ_f = 0.2 N at 3–6 N
-  // moves the line by ~L·σ_f/|f| ≈ 5–9 mm per axis at the fingertips (L ≈ 0.15 m), whose
-  // 95th radial percentile is already ~1.4–2.2 cm: the figure is bounded by the sensor, not
-  // by the method. Guard the measured level here; the gap is reported in the issue.
-  EXPECT_GE(within, 170);
+  return within;
+}
+
+TEST_F(ForceTorqueGeneratorTest, LineOfActionWithContractNoise) {
+  // Single readings (the paper's way): the noise alone moves the line by ~L·σ_f/|f| ≈ 5–9 mm
+  // per axis at the fingertips, so about 90 % land within 1.5 cm.
+  const int single = WithinOnePointFiveCm(hand_, data_, grid_, config_, 1);
+  // With the default 10 ms filter window (10 readings while the contact lasts).
+  ForceTorqueConfig filtered = config_;
+  filtered.filter_window = 0.01;
+  const int averaged = WithinOnePointFiveCm(hand_, data_, grid_, filtered, 10);
+  std::printf("line_of_action with noise: %d/200 within 1.5 cm from single readings, %d/200 with a 10 ms window\n",
+              single, averaged);
+  EXPECT_GE(single, 170);
+  EXPECT_GE(averaged, 190);  // the issue's 95 %
 }
 
 TEST_F(ForceTorqueGeneratorTest, PaperLinesContainTheTrueVoxel) {

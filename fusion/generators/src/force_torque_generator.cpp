@@ -40,7 +40,18 @@ std::optional<std::string> ForceTorqueGenerator::Generate(const WrenchReading& r
   batch->stamp = reading.stamp;
   batch->type = fusion::HypothesisType::kRegular;
   if (!reading.force_S.allFinite() || !reading.torque_S.allFinite()) return std::string("nan: wrench is not finite");
-  const Wrench w = Compensate(reading, data);
+  if (!recent_.empty() && reading.stamp <= recent_.back().first) recent_.clear();  // time went back: restart
+  recent_.emplace_back(reading.stamp, Compensate(reading, data));
+  const auto window = static_cast<std::int64_t>(config_.filter_window * 1e9);
+  while (recent_.size() > 1 && reading.stamp.ns() - recent_.front().first.ns() >= std::max<std::int64_t>(window, 1))
+    recent_.pop_front();
+  Wrench w;
+  for (const auto& [stamp, r] : recent_) {
+    w.force += r.force;
+    w.torque += r.torque;
+  }
+  w.force /= static_cast<double>(recent_.size());
+  w.torque /= static_cast<double>(recent_.size());
   if (!DetectContact(w, config_.detection_threshold)) return std::nullopt;  // no contact: an empty batch
   hand_->Update(data);
   const Eigen::Isometry3d X_WS = hand_->SensorPose(data);

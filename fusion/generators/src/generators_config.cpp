@@ -34,6 +34,8 @@ ConfigProblems Validate(const GeneratorsConfig& c) {
   if (c.force_torque.torque_noise < 0)
     p.push_back({"force_torque.torque_noise", Text(c.force_torque.torque_noise), "a value >= 0 N·m"});
   Positive(&p, "force_torque.surface_distance", c.force_torque.surface_distance, "m");
+  if (!(c.force_torque.filter_window >= 0 && c.force_torque.filter_window <= 1))
+    p.push_back({"force_torque.filter_window", Text(c.force_torque.filter_window), "a window in [0, 1] s"});
   Positive(&p, "tactile.threshold", c.tactile.threshold, "(sensor units)");
   if (!(c.range.workspace_max.array() > c.range.workspace_min.array()).all())
     p.push_back({"range.workspace_max", "a box not larger than workspace_min", "workspace_max > workspace_min on every axis"});

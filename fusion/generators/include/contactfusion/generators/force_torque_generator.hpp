@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 
+#include <deque>
 #include <optional>
 #include <string>
 
@@ -38,6 +39,9 @@ struct ForceTorqueConfig {
   double force_noise{0.2};          ///< σ_f (N), sizes the line-of-action neighbourhood
   double torque_noise{0.01};        ///< σ_τ (N·m)
   double surface_distance{0.005};   ///< paper_lines: keep line points this close to the hand (m)
+  /// Mean of the compensated wrenches of this many seconds of readings (0: each reading
+  /// alone, as in the paper). At 1 kHz, 10 ms divide the noise by √10 while a contact lasts.
+  double filter_window{0.01};
   Eigen::Vector3d gravity_W{0, 0, -9.81};  ///< m/s²
 };
 
@@ -57,7 +61,9 @@ class ForceTorqueGenerator {
   /// Reading − bias − the hand's weight (mass, centre of mass, sensor orientation at `data`).
   Wrench Compensate(const WrenchReading& reading, const scene::KinematicsData& data) const;
 
-  /// One reading → a batch in the world frame: empty when no contact is detected; else
+  /// One reading → a batch in the world frame, from the mean compensated wrench over the
+  /// filter window (the readings must come in stamp order): empty when no contact is
+  /// detected; else
   /// Σ p = 1 over voxels, each hypothesis carrying the compensated force (world frame).
   /// @return a reason, and nothing in `batch`, for a reading that cannot be used (NaN).
   std::optional<std::string> Generate(const WrenchReading& reading, const scene::KinematicsData& data,
@@ -74,6 +80,7 @@ class ForceTorqueGenerator {
   fusion::VoxelGrid grid_;
   BatchBuilder builder_;
   Wrench bias_;
+  std::deque<std::pair<Timestamp, Wrench>> recent_;  // compensated readings in the window
 
 };
 

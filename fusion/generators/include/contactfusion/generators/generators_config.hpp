@@ -25,6 +25,7 @@ void Serialize(Archive* a, ForceTorqueConfig* c) {
   a->Visit("force_noise", &c->force_noise);
   a->Visit("torque_noise", &c->torque_noise);
   a->Visit("surface_distance", &c->surface_distance);
+  a->Visit("filter_window", &c->filter_window);
   a->Visit("gravity", &c->gravity_W);
 }
 
