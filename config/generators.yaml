@@ -24,7 +24,10 @@ range:                        # multi-contact, Eq. 5
   lambda: 0.01                # distance at which p = 0.5 (m), the paper's value
   drop: 0.01                  # hypotheses with p <= drop are left out
   stride: 1                   # use every stride-th pixel
-  object_motion: false        # the paper's ICP object-motion cue: not implemented (true is an error)
+  object_motion: false        # the paper's object-motion cue (point-to-point ICP between images)
+  motion_radius: 0.15         # object points this close to the robot enter the ICP (m)
+  motion_threshold: 0.002     # translation that counts as motion (m)
+  motion_boost: 0.5           # p <- 1 - (1 - p)(1 - boost) when the object moves along the hand
 
 finger_pose:                  # single-contact per finger, uniform on the pushed side
   deflection_threshold: 0.02  # rad: compliant joint deflection from its reference

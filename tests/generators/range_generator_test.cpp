@@ -76,6 +76,61 @@ TEST_F(RangeGeneratorTest, PlaneTouchingAFingertipGivesHypothesesAtTheTouchOnly)
   EXPECT_LT((Centroid(batch) - tip).norm(), 0.04);
 }
 
+// The object-motion cue: the plate pushed 4 mm along the finger between two images.
+TEST_F(RangeGeneratorTest, ObjectMovingWithTheHandRaisesLikelihoods) {
+  const scene::Robot& robot = BuiltinRobot();
+  const int tip_link = *robot.model.FindLink("finger1_distal");
+  const Eigen::Isometry3d& X_WT = data_.X_WL[tip_link];
+  const Eigen::Vector3d along = X_WT.linear().col(2);  // the finger's direction
+  const Eigen::Vector3d tip = X_WT * Eigen::Vector3d(0, 0, 0.056);
+  auto plate_at = [&](double offset) {
+    scene::SceneObject plate;
+    plate.name = "plate";
+    plate.shapes.push_back({scene::Geometry::Box({0.06, 0.06, 0.01}), Eigen::Isometry3d::Identity()});
+    plate.X_WO = X_WT;
+    plate.X_WO.translation() = tip + along * (0.005 + offset);
+    return std::vector<scene::SceneObject>{plate};
+  };
+  const DepthImage before = Depth(robot, data_, plate_at(0.0)), after = Depth(robot, data_, plate_at(0.004));
+  RangeConfig with_cue;
+  with_cue.object_motion = true;
+  auto total = [](const fusion::HypothesisBatch& b) {
+    double s = 0;
+    for (const auto& h : b.hypotheses) s += h.likelihood;
+    return s;
+  };
+  fusion::HypothesisBatch plain, pushed, pulled;
+  RangeGenerator plain_gen(robot, &spheres_, {}, grid_);
+  plain_gen.Generate(before, data_, &plain);
+  ASSERT_FALSE(plain_gen.Generate(after, data_, &plain));
+  RangeGenerator gen(robot, &spheres_, with_cue, grid_);
+  gen.Generate(before, data_, &pushed, Eigen::Vector3d(0.02 * along));
+  ASSERT_FALSE(gen.Generate(after, data_, &pushed, Eigen::Vector3d(0.02 * along)));
+  EXPECT_NEAR(gen.stats().object_motion.dot(along), 0.004, 0.001);  // ICP recovers the push
+  EXPECT_TRUE(gen.stats().motion_boosted);
+  EXPECT_GT(total(pushed), 1.2 * total(plain));
+  // The same object motion against the hand's direction raises nothing.
+  RangeGenerator against(robot, &spheres_, with_cue, grid_);
+  against.Generate(before, data_, &pulled, Eigen::Vector3d(-0.02 * along));
+  ASSERT_FALSE(against.Generate(after, data_, &pulled, Eigen::Vector3d(-0.02 * along)));
+  EXPECT_FALSE(against.stats().motion_boosted);
+  EXPECT_DOUBLE_EQ(total(pulled), total(plain));
+}
+
+TEST(IcpTest, RecoversARigidMotion) {
+  std::vector<Eigen::Vector3d> source;
+  for (int i = 0; i < 20; ++i)
+    for (int j = 0; j < 20; ++j) source.emplace_back(0.005 * i, 0.005 * j, 0.02 * std::sin(0.3 * i) * std::cos(0.2 * j));
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = Eigen::AngleAxisd(0.05, Eigen::Vector3d(0.2, 0.3, 1).normalized()).toRotationMatrix();
+  X.translation() = Eigen::Vector3d(0.003, -0.002, 0.004);
+  std::vector<Eigen::Vector3d> target;
+  for (const auto& p : source) target.push_back(X * p);
+  const Eigen::Isometry3d found = IcpPointToPoint(source, target, 0.02, 30);
+  EXPECT_LT((found.translation() - X.translation()).norm(), 2e-4);
+  EXPECT_LT(Eigen::AngleAxisd(found.linear().transpose() * X.linear()).angle(), 5e-3);
+}
+
 TEST_F(RangeGeneratorTest, RobotAloneGivesNothing) {
   RangeGenerator gen(BuiltinRobot(), &spheres_, {}, grid_);
   fusion::HypothesisBatch batch;

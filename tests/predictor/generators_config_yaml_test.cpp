@@ -34,8 +34,8 @@ TEST(GeneratorsConfigYamlTest, BadKeysAndValuesNameFileLineAndKey) {
                         "g2.yaml:2: tactile.treshold: unknown key");
   EXPECT_THROWS_MESSAGE(LoadGeneratorsConfig(WriteTemp("g3.yaml", "range:\n  lambda: -1\n")), LoadError,
                         "g3.yaml:2: range.lambda: got -1, expected a value > 0 m");
-  EXPECT_THROWS_MESSAGE(LoadGeneratorsConfig(WriteTemp("g4.yaml", "range:\n  object_motion: true\n")), LoadError,
-                        "range.object_motion: got true, expected false \\(the ICP object-motion cue is not implemented yet\\)");
+  EXPECT_THROWS_MESSAGE(LoadGeneratorsConfig(WriteTemp("g4.yaml", "range:\n  motion_boost: 2\n")), LoadError,
+                        "g4.yaml:2: range.motion_boost: got 2, expected a likelihood in \\[0, 1\\]");
   EXPECT_THROWS_MESSAGE(LoadGeneratorsConfig(WriteTemp("g5.yaml", "range:\n  workspace_min: [1, 2]\n")), LoadError,
                         "g5.yaml:2: range.workspace_min: got a sequence, expected a list of three numbers");
 }

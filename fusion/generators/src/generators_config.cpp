@@ -45,8 +45,10 @@ ConfigProblems Validate(const GeneratorsConfig& c) {
   Positive(&p, "range.lambda", c.range.lambda, "m");
   if (!(c.range.drop >= 0 && c.range.drop < 1)) p.push_back({"range.drop", Text(c.range.drop), "a likelihood in [0, 1)"});
   if (c.range.stride < 1) p.push_back({"range.stride", std::to_string(c.range.stride), "an integer >= 1"});
-  if (c.range_object_motion)
-    p.push_back({"range.object_motion", "true", "false (the ICP object-motion cue is not implemented yet)"});
+  Positive(&p, "range.motion_radius", c.range.motion_radius, "m");
+  Positive(&p, "range.motion_threshold", c.range.motion_threshold, "m");
+  if (!(c.range.motion_boost >= 0 && c.range.motion_boost <= 1))
+    p.push_back({"range.motion_boost", Text(c.range.motion_boost), "a likelihood in [0, 1]"});
   Positive(&p, "finger_pose.deflection_threshold", c.finger_pose.deflection_threshold, "rad");
   Positive(&p, "motion_support.window", c.motion_support.window, "s");
   Positive(&p, "motion_support.horizon", c.motion_support.horizon, "s");

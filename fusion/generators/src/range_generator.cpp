@@ -1,6 +1,9 @@
 #include "contactfusion/generators/range_generator.hpp"
 
 #include <cmath>
+#include <unordered_map>
+
+#include <Eigen/Geometry>
 
 #include "contactfusion/common/error.hpp"
 #include "contactfusion/fusion/likelihood.hpp"
@@ -22,7 +25,9 @@ RangeGenerator::RangeGenerator(const scene::Robot& robot, const scene::SphereMod
 // so most points far from the robot skip the sphere query.
 void RangeGenerator::MarkNearRobot(const scene::KinematicsData& data) {
   std::fill(near_.begin(), near_.end(), 0);
-  const double reach = config_.near_distance + config_.robot_margin;
+  const double reach =
+      (config_.object_motion ? std::max(config_.near_distance, config_.motion_radius) : config_.near_distance) +
+      config_.robot_margin;
   for (std::size_t l = 0; l < robot_->model.links().size(); ++l) {
     const auto& spheres = spheres_->spheres(static_cast<int>(l));
     if (spheres.empty()) continue;
@@ -41,8 +46,59 @@ void RangeGenerator::MarkNearRobot(const scene::KinematicsData& data) {
   }
 }
 
+Eigen::Isometry3d IcpPointToPoint(const std::vector<Eigen::Vector3d>& source, const std::vector<Eigen::Vector3d>& target,
+                                  double max_distance, int iterations) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  if (source.size() < 3 || target.size() < 3) return X;
+  // Target points in a hash grid of cell max_distance: neighbours are in the 27 cells around.
+  const double h = max_distance;
+  std::unordered_map<std::uint64_t, std::vector<int>> grid;
+  auto key = [&](const Eigen::Vector3i& c) {
+    return (std::uint64_t(std::uint32_t(c.x() + (1 << 20))) << 42) | (std::uint64_t(std::uint32_t(c.y() + (1 << 20))) << 21) |
+           std::uint64_t(std::uint32_t(c.z() + (1 << 20)));
+  };
+  for (int i = 0; i < static_cast<int>(target.size()); ++i)
+    grid[key((target[i] / h).array().floor().cast<int>())].push_back(i);
+  for (int it = 0; it < iterations; ++it) {
+    std::vector<Eigen::Vector3d> a, b;
+    for (const auto& p : source) {
+      const Eigen::Vector3d q = X * p;
+      const Eigen::Vector3i c = (q / h).array().floor().cast<int>();
+      double best = max_distance * max_distance;
+      int match = -1;
+      for (int dx = -1; dx <= 1; ++dx)
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dz = -1; dz <= 1; ++dz) {
+            auto cell = grid.find(key(c + Eigen::Vector3i(dx, dy, dz)));
+            if (cell == grid.end()) continue;
+            for (int j : cell->second) {
+              const double d2 = (target[j] - q).squaredNorm();
+              if (d2 < best) {
+                best = d2;
+                match = j;
+              }
+            }
+          }
+      if (match < 0) continue;
+      a.push_back(q);
+      b.push_back(target[match]);
+    }
+    if (a.size() < 3) break;
+    Eigen::Matrix3Xd A(3, a.size()), B(3, b.size());
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      A.col(static_cast<Eigen::Index>(i)) = a[i];
+      B.col(static_cast<Eigen::Index>(i)) = b[i];
+    }
+    const Eigen::Matrix4d step = Eigen::umeyama(A, B, /*with_scaling=*/false);
+    X = Eigen::Isometry3d(step) * X;
+    if (step.topRightCorner<3, 1>().norm() < 1e-6) break;
+  }
+  return X;
+}
+
 std::optional<std::string> RangeGenerator::Generate(const DepthImage& image, const scene::KinematicsData& data,
-                                                    fusion::HypothesisBatch* batch) {
+                                                    fusion::HypothesisBatch* batch,
+                                                    const std::optional<Eigen::Vector3d>& hand_velocity_W) {
   batch->hypotheses.clear();
   batch->stamp = image.stamp;
   batch->type = fusion::HypothesisType::kRegular;
@@ -56,6 +112,8 @@ std::optional<std::string> RangeGenerator::Generate(const DepthImage& image, con
   const Eigen::Isometry3d X_WC = cam.link < 0 ? cam.X_LC : Eigen::Isometry3d(data.X_WL[cam.link] * cam.X_LC);
   MarkNearRobot(data);
   builder_.Clear();
+  cloud_.clear();
+  const double query_reach = config_.object_motion ? std::max(config_.near_distance, config_.motion_radius) : config_.near_distance;
   const Eigen::AlignedBox3d workspace(config_.workspace_min, config_.workspace_max);
   for (int v = 0; v < image.height; v += config_.stride)
     for (int u = 0; u < image.width; u += config_.stride) {
@@ -68,17 +126,39 @@ std::optional<std::string> RangeGenerator::Generate(const DepthImage& image, con
       ++stats_.in_workspace;
       const Eigen::Vector3i c = ((p_W - config_.workspace_min) / cell_).array().floor().cast<int>().min(dims_.array() - 1);
       if (!near_[static_cast<std::size_t>((c.x() * dims_.y() + c.y()) * dims_.z() + c.z())]) continue;
-      const double d = spheres_->SignedDistance(p_W, config_.near_distance);
+      const double d = spheres_->SignedDistance(p_W, query_reach);
       if (d <= config_.robot_margin) {
         ++stats_.robot;  // explained by the robot
         continue;
       }
+      if (config_.object_motion && d < config_.motion_radius) cloud_.push_back(p_W);
       if (d >= config_.near_distance) continue;
       ++stats_.near_object;
       const double p = fusion::DistanceLikelihood(d, config_.lambda);
       if (fusion::KeepLikelihood(p, config_.drop)) builder_.Add(p_W, p);
     }
   builder_.Build(/*single_contact=*/false, config_.drop, &batch->hypotheses);
+  if (config_.object_motion) {
+    // The object-motion cue: did the object points near the hand move along the hand?
+    if (!previous_cloud_.empty() && !cloud_.empty()) {
+      const Eigen::Isometry3d X = IcpPointToPoint(previous_cloud_, cloud_, 0.02, 15);
+      // The object's displacement is that of its points' centroid (X's translation is the
+      // world origin's, which a small rotation makes large).
+      Eigen::Vector3d c = Eigen::Vector3d::Zero();
+      for (const auto& p : previous_cloud_) c += p;
+      c /= static_cast<double>(previous_cloud_.size());
+      const Eigen::Vector3d motion = X * c - c;
+      stats_.object_motion = motion;
+      const double moved = motion.norm();
+      const bool along_hand = hand_velocity_W && hand_velocity_W->norm() > 0 &&
+                              motion.dot(hand_velocity_W->normalized()) > std::cos(M_PI / 4) * moved;
+      if (moved >= config_.motion_threshold && along_hand) {
+        stats_.motion_boosted = true;
+        for (auto& h : batch->hypotheses) h.likelihood = 1.0 - (1.0 - h.likelihood) * (1.0 - config_.motion_boost);
+      }
+    }
+    previous_cloud_.swap(cloud_);
+  }
   return std::nullopt;
 }
 

@@ -33,7 +33,6 @@ struct GeneratorsConfig {
   ForceTorqueConfig force_torque;
   TactileConfig tactile;
   RangeConfig range;
-  bool range_object_motion{false};  ///< the paper's ICP object-motion cue (not implemented)
   FingerPoseConfig finger_pose;
   MotionSupportConfig motion_support;
 
@@ -43,7 +42,7 @@ struct GeneratorsConfig {
     a->Visit("force_torque", &ft);
     TactileSection t{&tactile};
     a->Visit("tactile", &t);
-    RangeSection r{&range, &range_object_motion};
+    RangeSection r{&range};
     a->Visit("range", &r);
     FingerSection f{&finger_pose};
     a->Visit("finger_pose", &f);
@@ -69,7 +68,6 @@ struct GeneratorsConfig {
   };
   struct RangeSection {
     RangeConfig* c;
-    bool* object_motion;
     template <class A>
     void Serialize(A* a) {
       a->Visit("workspace_min", &c->workspace_min);
@@ -79,7 +77,10 @@ struct GeneratorsConfig {
       a->Visit("lambda", &c->lambda);
       a->Visit("drop", &c->drop);
       a->Visit("stride", &c->stride);
-      a->Visit("object_motion", object_motion);
+      a->Visit("object_motion", &c->object_motion);
+      a->Visit("motion_radius", &c->motion_radius);
+      a->Visit("motion_threshold", &c->motion_threshold);
+      a->Visit("motion_boost", &c->motion_boost);
     }
   };
   struct FingerSection {

@@ -36,6 +36,12 @@ struct RangeConfig {
   double lambda{0.01};         ///< Eq. (5): distance at which p = 0.5 (m), the paper's value
   double drop{0.01};           ///< hypotheses with p ≤ drop are left out (the paper's value)
   int stride{1};               ///< use every stride-th pixel in each direction
+  /// The paper's object-motion cue: point-to-point ICP between consecutive clouds of the
+  /// object points near the hand; motion along the hand's direction raises the likelihoods.
+  bool object_motion{false};
+  double motion_radius{0.15};     ///< object points this close to the robot enter the ICP (m)
+  double motion_threshold{0.002};  ///< translation that counts as motion (m)
+  double motion_boost{0.5};       ///< p ← 1 − (1 − p)(1 − boost) when the object moves with the hand
 };
 
 class RangeGenerator {
@@ -47,12 +53,16 @@ class RangeGenerator {
                  const fusion::VoxelGrid& grid);
 
   /// @return a reason (image size differs from the camera's, no camera), nothing emitted.
+  /// `hand_velocity_W` (m/s), when known, lets the object-motion cue compare directions.
   std::optional<std::string> Generate(const DepthImage& image, const scene::KinematicsData& data,
-                                      fusion::HypothesisBatch* batch);
+                                      fusion::HypothesisBatch* batch,
+                                      const std::optional<Eigen::Vector3d>& hand_velocity_W = std::nullopt);
 
   /// Counts of the last image, for tests and logs.
   struct Stats {
     int valid{0}, in_workspace{0}, robot{0}, near_object{0};
+    Eigen::Vector3d object_motion{Eigen::Vector3d::Zero()};  ///< ICP displacement of the object points (m)
+    bool motion_boosted{false};
   };
   const Stats& stats() const { return stats_; }
 
@@ -68,6 +78,12 @@ class RangeGenerator {
   double cell_{0.02};
   Eigen::Vector3i dims_{0, 0, 0};
   std::vector<std::uint8_t> near_;
+  std::vector<Eigen::Vector3d> previous_cloud_, cloud_;  // object points near the robot
 };
+
+/// Point-to-point ICP: the rigid transform taking `source` onto `target` (nearest neighbours
+/// within `max_distance`, `iterations` rounds, Umeyama's closed form per round).
+Eigen::Isometry3d IcpPointToPoint(const std::vector<Eigen::Vector3d>& source, const std::vector<Eigen::Vector3d>& target,
+                                  double max_distance, int iterations);
 
 }  // namespace contactfusion::generators
