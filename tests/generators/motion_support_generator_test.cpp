@@ -69,6 +69,10 @@ TEST(MotionSupportGeneratorTest, NoMotionNoSupportAndBadStatesRefused) {
   Eigen::VectorXd bad = q;
   bad[2] = std::numeric_limits<double>::infinity();
   EXPECT_TRUE(gen.AddJointState(Timestamp(1000000001), bad));
+  const auto unknown = gen.AddJointState(Timestamp(1000000002), {"elbow"}, {0.1});
+  ASSERT_TRUE(unknown);
+  EXPECT_EQ(*unknown, "unknown joint 'elbow'");
+  EXPECT_FALSE(gen.AddJointState(Timestamp(1000000003), {"joint1"}, {0.1}));
 }
 
 }  // namespace

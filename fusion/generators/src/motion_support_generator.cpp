@@ -18,6 +18,13 @@ std::optional<std::string> MotionSupportGenerator::AddJointState(Timestamp stamp
   return std::nullopt;
 }
 
+std::optional<std::string> MotionSupportGenerator::AddJointState(Timestamp stamp, const std::vector<std::string>& names,
+                                                                 const std::vector<double>& values) {
+  Eigen::VectorXd q = history_.empty() ? Eigen::VectorXd::Zero(hand_->robot().model.num_positions()) : history_.back().second;
+  if (auto e = scene::SetJointPositions(hand_->robot().model, names, values, &q)) return e->Message();
+  return AddJointState(stamp, q);
+}
+
 Eigen::VectorXd MotionSupportGenerator::Velocity() const {
   const int n = hand_->robot().model.num_positions();
   if (history_.size() < 3) return Eigen::VectorXd::Zero(n);
