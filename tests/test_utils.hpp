@@ -20,9 +20,17 @@
   } while (0)
 
 #include <cstdlib>
+#include <fstream>
 #include <filesystem>
 
 namespace contactfusion::test {
+
+/// Writes `text` to a file `name` in the test's temporary folder and returns its path.
+inline std::string WriteTempFile(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + name;
+  std::ofstream(path) << text;
+  return path;
+}
 
 /// The path of a third-party robot model file under CONTACTFUSION_ROBOTS_DIR (CMake option,
 /// default ../shared/robots), or empty when it is absent.

@@ -5,6 +5,17 @@
 
 namespace contactfusion::scene {
 
+RenderView CameraView(const DepthCamera& camera, const Eigen::Isometry3d& X_WC) {
+  RenderView view;
+  view.eye = X_WC.translation();
+  view.target = X_WC * Eigen::Vector3d(0, 0, 1);
+  view.up = -X_WC.linear().col(1);
+  view.width = camera.width;
+  view.height = camera.height;
+  view.vertical_fov_deg = 2 * std::atan(0.5 * camera.height / camera.fy) * 180 / M_PI;
+  return view;
+}
+
 std::uint16_t BodyIdValue(const BodyRef& body) {
   switch (body.kind) {
     case BodyRef::Kind::kLink: return static_cast<std::uint16_t>(1 + body.index);

@@ -17,6 +17,7 @@
 #include "contactfusion/fusion/integrator.hpp"
 
 #include "allocation_counter.hpp"
+#include "bench_summary.hpp"
 
 namespace contactfusion::fusion {
 namespace {
@@ -227,29 +228,12 @@ BENCHMARK(BM_FuseCube)->Unit(benchmark::kMicrosecond)->MinTime(1.0);
 BENCHMARK(BM_OcTreeUpdateNodeCube)->Unit(benchmark::kMicrosecond)->MinTime(1.0);
 BENCHMARK(BM_Condense5000)->Unit(benchmark::kMicrosecond)->MinTime(1.0);
 
-// Keeps each run's per-cycle median so the summary can print ratios.
-class SummaryReporter : public benchmark::ConsoleReporter {
- public:
-  void ReportRuns(const std::vector<Run>& runs) override {
-    ConsoleReporter::ReportRuns(runs);
-    for (const Run& r : runs) {
-      std::string name = r.benchmark_name();
-      name = name.substr(0, name.find('/'));  // drop "/min_time:…"
-      auto it = r.counters.find("p50_us");
-      if (it != r.counters.end()) p50[name] = it->second.value;
-      auto q = r.counters.find("p99_us");
-      if (q != r.counters.end()) p99[name] = q->second.value;
-    }
-  }
-  std::map<std::string, double> p50, p99;
-};
-
 }  // namespace
 }  // namespace contactfusion::fusion
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
-  contactfusion::fusion::SummaryReporter reporter;
+  contactfusion::bench::SummaryReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
   auto& p50 = reporter.p50;
   auto& p99 = reporter.p99;

@@ -9,6 +9,7 @@
 #include <random>
 #include <string>
 
+#include "bench_summary.hpp"
 #include "contactfusion/generators/finger_pose_generator.hpp"
 #include "contactfusion/generators/force_torque_generator.hpp"
 #include "contactfusion/generators/motion_support_generator.hpp"
@@ -129,13 +130,7 @@ void Range(benchmark::State& state, int stride) {
   for (const auto& o : f.objects) caster.AddObject(o.name, o.shapes, o.X_WO);
   const auto& cam = *f.robot.depth_camera;
   const Eigen::Isometry3d X_WC = f.data.X_WL[cam.link] * cam.X_LC;
-  scene::RenderView view;
-  view.eye = X_WC.translation();
-  view.target = X_WC * Eigen::Vector3d(0, 0, 1);
-  view.up = -X_WC.linear().col(1);
-  view.width = cam.width;
-  view.height = cam.height;
-  view.vertical_fov_deg = 2 * std::atan(0.5 * cam.height / cam.fy) * 180 / M_PI;
+  const scene::RenderView view = scene::CameraView(cam, X_WC);
   DepthImage image;
   image.width = cam.width;
   image.height = cam.height;
@@ -157,26 +152,12 @@ BENCHMARK(BM_FingerPose)->Unit(benchmark::kMicrosecond)->MinTime(0.5);
 BENCHMARK(BM_MotionSupport)->Unit(benchmark::kMicrosecond)->MinTime(0.5);
 BENCHMARK(BM_Range320x240)->Unit(benchmark::kMicrosecond)->MinTime(0.5);
 
-class Summary : public benchmark::ConsoleReporter {
- public:
-  void ReportRuns(const std::vector<Run>& runs) override {
-    ConsoleReporter::ReportRuns(runs);
-    for (const Run& r : runs) {
-      std::string name = r.benchmark_name();
-      name = name.substr(0, name.find('/'));
-      p50[name] = r.counters.at("p50_us").value;
-      p99[name] = r.counters.at("p99_us").value;
-    }
-  }
-  std::map<std::string, double> p50, p99;
-};
-
 }  // namespace
 }  // namespace contactfusion::generators
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
-  contactfusion::generators::Summary s;
+  contactfusion::bench::SummaryReporter s;
   benchmark::RunSpecifiedBenchmarks(&s);
   std::printf("\nSummary per reading (median / p99; targets: 200 us each, range 5 ms)\n");
   for (const auto& [name, v] : s.p50) std::printf("  %-30s %9.1f / %9.1f us\n", name.c_str(), v, s.p99[name]);

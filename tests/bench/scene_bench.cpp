@@ -9,6 +9,7 @@
 #include <map>
 #include <string>
 
+#include "bench_summary.hpp"
 #include "contactfusion/predictor/robot_config_yaml.hpp"
 #include "contactfusion/predictor/scene_config_yaml.hpp"
 #include "contactfusion/scene/collision_world.hpp"
@@ -140,26 +141,14 @@ BENCHMARK(BM_SceneUpdateAndContacts)->Unit(benchmark::kMicrosecond)->MinTime(0.5
 BENCHMARK(BM_SceneUpdateAllPairDistances)->Unit(benchmark::kMicrosecond)->MinTime(0.5);
 BENCHMARK(BM_SphereModelDistances)->Unit(benchmark::kMicrosecond)->MinTime(0.5);
 
-class Summary : public benchmark::ConsoleReporter {
- public:
-  void ReportRuns(const std::vector<Run>& runs) override {
-    ConsoleReporter::ReportRuns(runs);
-    for (const Run& r : runs) {
-      std::string name = r.benchmark_name();
-      us[name.substr(0, name.find('/'))] = r.GetAdjustedRealTime();
-    }
-  }
-  std::map<std::string, double> us;
-};
-
 }  // namespace
 }  // namespace contactfusion::scene
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
-  contactfusion::scene::Summary summary;
+  contactfusion::bench::SummaryReporter summary;
   benchmark::RunSpecifiedBenchmarks(&summary);
-  auto& us = summary.us;
+  auto& us = summary.mean_us;
   std::printf("\nSummary (mean per call, this machine; targets: update <= 10 us, contacts <= 200 us)\n");
   for (const auto& [name, t] : us) std::printf("  %-40s %9.2f us\n", name.c_str(), t);
   if (us.count("BM_KinematicsAndWorldUpdate") && us.count("BM_KinematicsFiniteDifferenceJacobian"))

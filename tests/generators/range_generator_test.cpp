@@ -25,13 +25,7 @@ DepthImage Depth(const scene::Robot& robot, const scene::KinematicsData& d, cons
   for (const auto& o : objects) caster.AddObject(o.name, o.shapes, o.X_WO);
   const auto& cam = *robot.depth_camera;
   const Eigen::Isometry3d X_WC = d.X_WL[cam.link] * cam.X_LC;
-  scene::RenderView view;
-  view.eye = X_WC.translation();
-  view.target = X_WC * Eigen::Vector3d(0, 0, 1);
-  view.up = -X_WC.linear().col(1);
-  view.width = cam.width;
-  view.height = cam.height;
-  view.vertical_fov_deg = 2 * std::atan(0.5 * cam.height / cam.fy) * 180 / M_PI;
+  const scene::RenderView view = scene::CameraView(cam, X_WC);
   const scene::RenderResult r = scene::Render(caster, view);
   DepthImage image;
   image.width = cam.width;

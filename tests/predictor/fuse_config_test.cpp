@@ -10,12 +10,6 @@
 namespace contactfusion::predictor {
 namespace {
 
-std::string WriteTemp(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + name;
-  std::ofstream(path) << text;
-  return path;
-}
-
 TEST(FuseConfigTest, DefaultsWithoutFile) {
   const FuseConfig c = LoadFuseConfig("");
   EXPECT_DOUBLE_EQ(c.integrator.space.voxel_size, 0.005);
@@ -41,7 +35,7 @@ TEST(FuseConfigTest, SaveLoadRoundTrip) {
   const FuseConfig a = LoadFuseConfig(std::string(CONTACTFUSION_SOURCE_DIR) + "/config/integrator.yaml",
                                       {"condenser.method=threshold", "integrator.space.voxel_size=0.0075"});
   const std::string text = SaveFuseConfig(a);
-  const FuseConfig b = LoadFuseConfig(WriteTemp("roundtrip.yaml", text));
+  const FuseConfig b = LoadFuseConfig(test::WriteTempFile("roundtrip.yaml", text));
   EXPECT_EQ(SaveFuseConfig(b), text);
   EXPECT_EQ(b.condenser.method, fusion::CondenseMethod::kThreshold);
   EXPECT_DOUBLE_EQ(b.integrator.space.voxel_size, 0.0075);
@@ -51,13 +45,13 @@ TEST(FuseConfigTest, SaveLoadRoundTrip) {
 }
 
 TEST(FuseConfigTest, UnknownKeyNamesFileLineAndChoices) {
-  const std::string path = WriteTemp("unknown.yaml", "integrator:\n  space:\n    voxel_sise: 0.01\n");
+  const std::string path = test::WriteTempFile("unknown.yaml", "integrator:\n  space:\n    voxel_sise: 0.01\n");
   EXPECT_THROWS_MESSAGE(LoadFuseConfig(path), LoadError,
                         "unknown.yaml:3: integrator.space.voxel_sise: unknown key \\(expected one of: voxel_size\\)");
 }
 
 TEST(FuseConfigTest, WrongTypeAndBadEnumAreAllReported) {
-  const std::string path = WriteTemp("types.yaml",
+  const std::string path = test::WriteTempFile("types.yaml",
                                      "integrator:\n  default_source:\n    ttl: soon\n    retention: forever\n"
                                      "condenser:\n  t_low: [1]\n");
   try {
@@ -72,7 +66,7 @@ TEST(FuseConfigTest, WrongTypeAndBadEnumAreAllReported) {
 }
 
 TEST(FuseConfigTest, OutOfRangeValueNamesLineAndExpectation) {
-  const std::string path = WriteTemp("range.yaml", "integrator:\n  sources:\n    ft:\n      silence_timeout: -0.3\n");
+  const std::string path = test::WriteTempFile("range.yaml", "integrator:\n  sources:\n    ft:\n      silence_timeout: -0.3\n");
   EXPECT_THROWS_MESSAGE(LoadFuseConfig(path), LoadError,
                         "range.yaml:4: integrator.sources.ft.silence_timeout: got -0.3 s, expected a duration > 0 s or .inf");
 }
@@ -86,7 +80,7 @@ TEST(FuseConfigTest, OverrideErrorsNameTheOverride) {
 
 TEST(FuseConfigTest, MissingFileAndBadYamlNameThePath) {
   EXPECT_THROWS_MESSAGE(LoadFuseConfig("/nonexistent/x.yaml"), LoadError, "/nonexistent/x.yaml: cannot open");
-  EXPECT_THROWS_MESSAGE(LoadFuseConfig(WriteTemp("bad.yaml", "a: [1, 2\n")), LoadError, "bad.yaml:[0-9]+: not valid YAML");
+  EXPECT_THROWS_MESSAGE(LoadFuseConfig(test::WriteTempFile("bad.yaml", "a: [1, 2\n")), LoadError, "bad.yaml:[0-9]+: not valid YAML");
 }
 
 TEST(FuseConfigTest, SourceSettingsFromJsonText) {

@@ -81,13 +81,7 @@ TEST(RenderCommandTest, HeadCameraSeesTheObjects) {
   caster.AddRobot(robot.model, true);
   caster.SetRobotPoses(d);
   for (const auto& o : objects) caster.AddObject(o.name, o.shapes, o.X_WO);
-  scene::RenderView view;
-  view.eye = X_WC.translation();
-  view.target = X_WC * Eigen::Vector3d(0, 0, 1);
-  view.up = -X_WC.linear().col(1);  // optical y points down
-  view.width = robot.depth_camera->width;
-  view.height = robot.depth_camera->height;
-  view.vertical_fov_deg = 2 * std::atan(0.5 * view.height / robot.depth_camera->fy) * 180 / M_PI;
+  const scene::RenderView view = scene::CameraView(*robot.depth_camera, X_WC);
   const scene::RenderResult r = scene::Render(caster, view);
   for (int o = 1; o <= 3; ++o) {
     const auto id = scene::BodyIdValue({scene::BodyRef::Kind::kObject, o});

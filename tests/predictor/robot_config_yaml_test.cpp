@@ -13,12 +13,6 @@ namespace {
 
 const std::string kBuiltin = std::string(CONTACTFUSION_SOURCE_DIR) + "/config/robots/builtin.yaml";
 
-std::string WriteTemp(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + name;
-  std::ofstream(path) << text;
-  return path;
-}
-
 TEST(RobotConfigYamlTest, BuiltinRobotComposesArmAndHandWithSensors) {
   const scene::Robot robot = LoadRobot(kBuiltin);
   const auto& m = robot.model;
@@ -47,22 +41,22 @@ TEST(RobotConfigYamlTest, BuiltinRobotComposesArmAndHandWithSensors) {
 }
 
 TEST(RobotConfigYamlTest, BadConfigsNameKeyAndLink) {
-  EXPECT_THROWS_MESSAGE(LoadRobot(WriteTemp("r1.yaml", "robot:\n  urdfs: []\n")), LoadError,
+  EXPECT_THROWS_MESSAGE(LoadRobot(test::WriteTempFile("r1.yaml", "robot:\n  urdfs: []\n")), LoadError,
                         "r1.yaml: invalid robot configuration:\n  urdfs: got none, expected at least one URDF");
-  EXPECT_THROWS_MESSAGE(LoadRobot(WriteTemp("r2.yaml", "robot:\n  urdf: x.urdf\n")), LoadError,
+  EXPECT_THROWS_MESSAGE(LoadRobot(test::WriteTempFile("r2.yaml", "robot:\n  urdf: x.urdf\n")), LoadError,
                         "r2.yaml:2: robot.urdf: unknown key");
   const std::string arm = std::string(CONTACTFUSION_SOURCE_DIR) + "/config/robots/builtin/arm.urdf";
   const std::string hand = std::string(CONTACTFUSION_SOURCE_DIR) + "/config/robots/builtin/hand.urdf";
   EXPECT_THROWS_MESSAGE(
-      LoadRobot(WriteTemp("r3.yaml", "robot:\n  urdfs:\n    - file: " + arm + "\n    - file: " + hand +
+      LoadRobot(test::WriteTempFile("r3.yaml", "robot:\n  urdfs:\n    - file: " + arm + "\n    - file: " + hand +
                                          "\n      attach_to: flange\n")),
       LoadError, "r3.yaml: urdfs\\[1\\].attach_to: composition: parent link 'flange' is not in robot");
-  EXPECT_THROWS_MESSAGE(LoadRobot(WriteTemp("r4.yaml", "robot:\n  urdfs:\n    - file: " + arm +
+  EXPECT_THROWS_MESSAGE(LoadRobot(test::WriteTempFile("r4.yaml", "robot:\n  urdfs:\n    - file: " + arm +
                                                            "\n  force_torque: {link: wrist}\n")),
                         LoadError, "r4.yaml: force_torque.link: link 'wrist' is not in the robot");
-  EXPECT_THROWS_MESSAGE(LoadRobot(WriteTemp("r5.yaml", "robot:\n  urdfs:\n    - file: missing.urdf\n")), LoadError,
+  EXPECT_THROWS_MESSAGE(LoadRobot(test::WriteTempFile("r5.yaml", "robot:\n  urdfs:\n    - file: missing.urdf\n")), LoadError,
                         "missing.urdf: cannot open the URDF file");
-  EXPECT_THROWS_MESSAGE(LoadRobot(WriteTemp("r6.yaml", "robot:\n  urdfs:\n    - file: " + arm +
+  EXPECT_THROWS_MESSAGE(LoadRobot(test::WriteTempFile("r6.yaml", "robot:\n  urdfs:\n    - file: " + arm +
                                                            "\n  tactile_pads:\n    - {link: torso, rows: 0, pitch: [1]}\n")),
                         LoadError, "r6.yaml:5: robot.tactile_pads\\[0\\].pitch: got a sequence, expected a number");
 }

@@ -89,14 +89,8 @@ TEST(UrdfLoaderTest, ConfiguredPackagePathIsTriedFirst) {
   EXPECT_EQ(s.mesh_path, (root / "allegro_hand_description" / "meshes" / "base_link.STL").string());
 }
 
-std::string WriteTemp(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + name;
-  std::ofstream(path) << text;
-  return path;
-}
-
 TEST(UrdfLoaderTest, MissingMeshNamesLinkUriAndEveryPathTried) {
-  const std::string path = WriteTemp("missing_mesh.urdf", R"(<robot name="r"><link name="base">
+  const std::string path = test::WriteTempFile("missing_mesh.urdf", R"(<robot name="r"><link name="base">
     <collision><geometry><mesh filename="package://pkg/meshes/gone.stl"/></geometry></collision></link></robot>)");
   EXPECT_THROWS_MESSAGE(LoadUrdf(path, UrdfOptions{{"/opt/else"}, false, true}), LoadError,
                         "missing_mesh.urdf: link 'base' collision: mesh 'package://pkg/meshes/gone.stl' not found; "
@@ -105,30 +99,30 @@ TEST(UrdfLoaderTest, MissingMeshNamesLinkUriAndEveryPathTried) {
 
 TEST(UrdfLoaderTest, BadInputGivesClearErrors) {
   EXPECT_THROWS_MESSAGE(LoadUrdf("/nonexistent.urdf"), LoadError, "/nonexistent.urdf: cannot open");
-  EXPECT_THROWS_MESSAGE(LoadUrdf(WriteTemp("bad.urdf", "<robot name='r'><link name='a'>")), LoadError,
+  EXPECT_THROWS_MESSAGE(LoadUrdf(test::WriteTempFile("bad.urdf", "<robot name='r'><link name='a'>")), LoadError,
                         "bad.urdf: malformed URDF");
   EXPECT_THROWS_MESSAGE(
-      LoadUrdf(WriteTemp("floating.urdf", R"(<robot name="r"><link name="a"/><link name="b"/>
+      LoadUrdf(test::WriteTempFile("floating.urdf", R"(<robot name="r"><link name="a"/><link name="b"/>
         <joint name="free" type="floating"><parent link="a"/><child link="b"/></joint></robot>)")),
       LoadError, "floating.urdf: joint 'free': type floating is not supported");
   EXPECT_THROWS_MESSAGE(
-      LoadUrdf(WriteTemp("planar.urdf", R"(<robot name="r"><link name="a"/><link name="b"/>
+      LoadUrdf(test::WriteTempFile("planar.urdf", R"(<robot name="r"><link name="a"/><link name="b"/>
         <joint name="p" type="planar"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/></joint></robot>)")),
       LoadError, "joint 'p': type planar is not supported");
   EXPECT_THROWS_MESSAGE(
-      LoadUrdf(WriteTemp("mimic.urdf", R"(<robot name="r"><link name="a"/><link name="b"/>
+      LoadUrdf(test::WriteTempFile("mimic.urdf", R"(<robot name="r"><link name="a"/><link name="b"/>
         <joint name="m" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/>
         <limit lower="0" upper="1" effort="1" velocity="1"/><mimic joint="nope"/></joint></robot>)")),
       LoadError, "joint 'm' mimics unknown joint 'nope'");
   EXPECT_THROWS_MESSAGE(
-      LoadUrdf(WriteTemp("badmesh.urdf", R"(<robot name="r"><link name="a"><visual><geometry>
+      LoadUrdf(test::WriteTempFile("badmesh.urdf", R"(<robot name="r"><link name="a"><visual><geometry>
         <mesh filename="notamesh.stl"/></geometry></visual></link></robot>)")),
       LoadError, "link 'a' visual: mesh 'notamesh.stl' not found");
 }
 
 TEST(UrdfLoaderTest, PrimitivesAndScaledMeshes) {
   CF_ROBOT_MODEL(stl, "kuka_iiwa/meshes/link_1.stl");
-  const std::string path = WriteTemp("prims.urdf", std::string(R"(<robot name="r"><link name="a">
+  const std::string path = test::WriteTempFile("prims.urdf", std::string(R"(<robot name="r"><link name="a">
       <collision><origin xyz="0 0 0.1"/><geometry><box size="0.1 0.2 0.3"/></geometry></collision>
       <collision><geometry><cylinder radius="0.05" length="0.4"/></geometry></collision>
       <collision><geometry><sphere radius="0.07"/></geometry></collision>
@@ -142,7 +136,7 @@ TEST(UrdfLoaderTest, PrimitivesAndScaledMeshes) {
   EXPECT_DOUBLE_EQ(c[1].geometry.length, 0.4);
   EXPECT_DOUBLE_EQ(c[2].geometry.radius, 0.07);
   ASSERT_EQ(c[3].geometry.kind, Geometry::Kind::kMesh);
-  const RobotModel unscaled = LoadUrdf(WriteTemp("unscaled.urdf", std::string(R"(<robot name="r"><link name="a">
+  const RobotModel unscaled = LoadUrdf(test::WriteTempFile("unscaled.urdf", std::string(R"(<robot name="r"><link name="a">
       <collision><geometry><mesh filename=")") + stl + R"("/></geometry></collision></link></robot>)"));
   const auto a = c[3].geometry.Bounds(), b = unscaled.links()[0].collisions[0].geometry.Bounds();
   EXPECT_TRUE(a.sizes().isApprox(2 * b.sizes(), 1e-12));

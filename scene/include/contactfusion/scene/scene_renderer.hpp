@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "contactfusion/scene/ray_caster.hpp"
+#include "contactfusion/scene/robot_config.hpp"
 
 namespace contactfusion::scene {
 
@@ -23,6 +24,10 @@ struct RenderView {
   int height{960};
   double max_range{10.0};  ///< m
 };
+
+/// The view of a pinhole depth camera at X_WC (optical frame: z forward, y down), so Render
+/// gives its image (depth along the optical axis per pixel).
+RenderView CameraView(const DepthCamera& camera, const Eigen::Isometry3d& X_WC);
 
 /// Body ids in the id image: 0 background, 1 + link index, 1000 + object index.
 std::uint16_t BodyIdValue(const BodyRef& body);
