@@ -34,7 +34,8 @@ if(CONTACTFUSION_BUILD_TESTS)
     scene/collision_world_test.cpp
     scene/ray_caster_test.cpp
     scene/scene_mirror_test.cpp
-    scene/sphere_model_test.cpp)
+    scene/sphere_model_test.cpp
+    scene/object_sdf_test.cpp)
   target_link_libraries(scene_tests PRIVATE contactfusion_scene contactfusion_predictor nlohmann_json::nlohmann_json)
 
   contactfusion_add_test_binary(generators_tests

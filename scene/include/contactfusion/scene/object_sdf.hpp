@@ -1,0 +1,36 @@
+#pragma once
+/// @file
+/// A signed distance field of an object, sampled once on a grid in the object frame and
+/// interpolated trilinearly: the predictor's fast path (microseconds per robot sample instead
+/// of FCL mesh–mesh queries) and the refiner's residual with its gradient.
+
+#include <Eigen/Core>
+
+#include <vector>
+
+#include "contactfusion/scene/geometry.hpp"
+
+namespace contactfusion::scene {
+
+class ObjectSdf {
+ public:
+  /// Samples the shapes (object frame) on a grid of `resolution` (m) over their bounds
+  /// grown by `margin` (m). Inside is negative (a point is inside when a ray from it crosses
+  /// the closed surface an odd number of times). Cost: one FCL distance per grid point.
+  ObjectSdf(const std::vector<PlacedGeometry>& shapes, double resolution = 0.005, double margin = 0.03);
+
+  /// Signed distance at p_O (object frame, m); outside the grid, the distance to the grid box
+  /// plus the value at its nearest point (a lower bound). `gradient` (optional) receives ∇d.
+  double Distance(const Eigen::Vector3d& p_O, Eigen::Vector3d* gradient = nullptr) const;
+
+  double resolution() const { return h_; }
+
+ private:
+  double At(int x, int y, int z) const { return values_[static_cast<std::size_t>((x * n_.y() + y) * n_.z() + z)]; }
+  Eigen::Vector3d origin_;
+  Eigen::Vector3i n_;
+  double h_;
+  std::vector<float> values_;
+};
+
+}  // namespace contactfusion::scene

@@ -1,0 +1,87 @@
+#include "contactfusion/scene/object_sdf.hpp"
+
+#include <cmath>
+
+#include "contactfusion/common/error.hpp"
+#include "contactfusion/scene/collision_world.hpp"
+#include "contactfusion/scene/ray_caster.hpp"
+
+namespace contactfusion::scene {
+
+ObjectSdf::ObjectSdf(const std::vector<PlacedGeometry>& shapes, double resolution, double margin) : h_(resolution) {
+  CF_THROW_UNLESS(!shapes.empty() && resolution > 0 && margin >= 0, "ObjectSdf: expected shapes and a resolution > 0");
+  Eigen::AlignedBox3d box;
+  for (const auto& s : shapes) {
+    const Eigen::AlignedBox3d b = s.geometry.Bounds();
+    for (int c = 0; c < 8; ++c) box.extend(s.X_BS * b.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
+  }
+  origin_ = box.min() - Eigen::Vector3d::Constant(margin);
+  n_ = ((box.sizes() + Eigen::Vector3d::Constant(2 * margin)) / h_).array().ceil().cast<int>() + 1;
+  CollisionWorld distance(RobotModel{});
+  const int object = distance.AddObject("o", shapes, Eigen::Isometry3d::Identity());
+  RayCaster rays;
+  rays.AddObject("o", shapes, Eigen::Isometry3d::Identity());
+  const double far = 10 * (box.sizes().norm() + margin);
+  values_.resize(static_cast<std::size_t>(n_.prod()));
+  for (int x = 0; x < n_.x(); ++x)
+    for (int y = 0; y < n_.y(); ++y)
+      for (int z = 0; z < n_.z(); ++z) {
+        const Eigen::Vector3d p = origin_ + h_ * Eigen::Vector3d(x, y, z);
+        // FCL gives the distance to a mesh's surface (inside or not) and 0 inside a
+        // primitive; the sign comes from ray parity along a slightly oblique direction.
+        double d = distance.DistanceToObject(p, object);
+        const Eigen::Vector3d dir = Eigen::Vector3d(1, 0.013, 0.007).normalized();
+        int crossings = 0;
+        Eigen::Vector3d from = p;
+        for (int k = 0; k < 32; ++k) {
+          const RayHit hit = rays.Cast(from, p + far * dir);
+          if (!hit.hit) break;
+          ++crossings;
+          from = hit.p_W + 1e-6 * dir;
+        }
+        if (crossings % 2 == 1) {
+          if (d <= 1e-9) {  // inside a primitive: the nearest surface along the axes
+            d = far;
+            for (int a = 0; a < 3; ++a)
+              for (double sgn : {-1.0, 1.0}) {
+                Eigen::Vector3d axis = Eigen::Vector3d::Zero();
+                axis[a] = sgn;
+                const RayHit h = rays.Cast(p, p + far * axis);
+                if (h.hit) d = std::min(d, (h.p_W - p).norm());
+              }
+          }
+          d = -d;
+        }
+        values_[static_cast<std::size_t>((x * n_.y() + y) * n_.z() + z)] = static_cast<float>(d);
+      }
+}
+
+double ObjectSdf::Distance(const Eigen::Vector3d& p_O, Eigen::Vector3d* gradient) const {
+  const Eigen::Vector3d g = (p_O - origin_) / h_;
+  const Eigen::Vector3d hi = (n_.cast<double>().array() - 1.0 - 1e-9).matrix();
+  const Eigen::Vector3d c = g.cwiseMax(Eigen::Vector3d::Zero()).cwiseMin(hi);
+  const double outside = (g - c).norm() * h_;  // distance beyond the grid box
+  const Eigen::Vector3i i = c.array().floor().cast<int>();
+  const Eigen::Vector3d f = c - i.cast<double>();
+  double v[2][2][2];
+  for (int a = 0; a < 2; ++a)
+    for (int b = 0; b < 2; ++b)
+      for (int d = 0; d < 2; ++d) v[a][b][d] = At(i.x() + a, i.y() + b, i.z() + d);
+  auto lerp = [](double a, double b, double t) { return a + (b - a) * t; };
+  const double c00 = lerp(v[0][0][0], v[1][0][0], f.x()), c10 = lerp(v[0][1][0], v[1][1][0], f.x());
+  const double c01 = lerp(v[0][0][1], v[1][0][1], f.x()), c11 = lerp(v[0][1][1], v[1][1][1], f.x());
+  const double c0 = lerp(c00, c10, f.y()), c1 = lerp(c01, c11, f.y());
+  const double value = lerp(c0, c1, f.z());
+  if (gradient != nullptr) {
+    const double dx = lerp(lerp(v[1][0][0] - v[0][0][0], v[1][1][0] - v[0][1][0], f.y()),
+                           lerp(v[1][0][1] - v[0][0][1], v[1][1][1] - v[0][1][1], f.y()), f.z());
+    const double dy = lerp(lerp(v[0][1][0] - v[0][0][0], v[1][1][0] - v[1][0][0], f.x()),
+                           lerp(v[0][1][1] - v[0][0][1], v[1][1][1] - v[1][0][1], f.x()), f.z());
+    const double dz = lerp(c01 - c00, c11 - c10, f.y());
+    *gradient = Eigen::Vector3d(dx, dy, dz) / h_;
+    if (outside > 0) *gradient = (g - c).normalized();
+  }
+  return value + outside;
+}
+
+}  // namespace contactfusion::scene
