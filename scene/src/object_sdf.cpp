@@ -15,7 +15,9 @@ ObjectSdf::ObjectSdf(const std::vector<PlacedGeometry>& shapes, double resolutio
     const Eigen::AlignedBox3d b = s.geometry.Bounds();
     for (int c = 0; c < 8; ++c) box.extend(s.X_BS * b.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
   }
-  origin_ = box.min() - Eigen::Vector3d::Constant(margin);
+  // A fractional offset keeps grid points off axis-aligned faces, where the inside test of a
+  // point lying exactly on the surface would be ambiguous.
+  origin_ = box.min() - Eigen::Vector3d::Constant(margin + 0.371 * resolution);
   n_ = ((box.sizes() + Eigen::Vector3d::Constant(2 * margin)) / h_).array().ceil().cast<int>() + 1;
   CollisionWorld distance(RobotModel{});
   const int object = distance.AddObject("o", shapes, Eigen::Isometry3d::Identity());
