@@ -209,8 +209,12 @@ void SphereModel::VisitNear(const LinkModel& link, const Eigen::Vector3d& p_L, d
 
 void SphereModel::Update(const KinematicsData& data) {
   for (std::size_t l = 0; l < links_.size(); ++l) {
-    links_[l].X_WL = data.X_WL[l];
-    links_[l].X_LW = data.X_WL[l].inverse();
+    LinkModel& m = links_[l];
+    m.X_WL = data.X_WL[l];
+    m.X_LW = data.X_WL[l].inverse();
+    m.bounds_W.setEmpty();
+    if (m.spheres.empty()) continue;
+    for (int c = 0; c < 8; ++c) m.bounds_W.extend(m.X_WL * m.bounds_L.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
   }
 }
 
@@ -219,7 +223,7 @@ double SphereModel::SignedDistance(const Eigen::Vector3d& p_W, double max_distan
   if (link) *link = -1;
   for (std::size_t l = 0; l < links_.size(); ++l) {
     const LinkModel& m = links_[l];
-    if (m.spheres.empty()) continue;
+    if (m.spheres.empty() || m.bounds_W.exteriorDistance(p_W) >= best) continue;
     const Eigen::Vector3d p_L = m.X_LW * p_W;
     if (m.bounds_L.exteriorDistance(p_L) >= best) continue;
     // A sphere whose surface lies within `best` of p overlaps the cube p ± best, so it is
@@ -243,7 +247,7 @@ void SphereModel::SignedDistances(const std::vector<Eigen::Vector3d>& points_W, 
 
 bool SphereModel::Contains(const Eigen::Vector3d& p_W, double margin) const {
   for (const LinkModel& m : links_) {
-    if (m.spheres.empty()) continue;
+    if (m.spheres.empty() || !m.bounds_W.contains(p_W)) continue;
     const Eigen::Vector3d p_L = m.X_LW * p_W;
     if (!m.bounds_L.contains(p_L)) continue;
     bool inside = false;

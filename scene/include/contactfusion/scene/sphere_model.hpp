@@ -67,6 +67,7 @@ class SphereModel {
     std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> grid;  // cell -> spheres overlapping it
     Eigen::Isometry3d X_WL{Eigen::Isometry3d::Identity()};
     Eigen::Isometry3d X_LW{Eigen::Isometry3d::Identity()};
+    Eigen::AlignedBox3d bounds_W;  // world box of bounds_L at the last Update (a cheap first test)
   };
   std::uint64_t CellKey(int x, int y, int z) const;
   void BuildGrid(LinkModel* link) const;
