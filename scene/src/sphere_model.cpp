@@ -223,7 +223,7 @@ double SphereModel::SignedDistance(const Eigen::Vector3d& p_W, double max_distan
   if (link) *link = -1;
   for (std::size_t l = 0; l < links_.size(); ++l) {
     const LinkModel& m = links_[l];
-    if (m.spheres.empty() || m.bounds_W.exteriorDistance(p_W) >= best) continue;
+    if (m.spheres.empty()) continue;
     const Eigen::Vector3d p_L = m.X_LW * p_W;
     if (m.bounds_L.exteriorDistance(p_L) >= best) continue;
     // A sphere whose surface lies within `best` of p overlaps the cube p ± best, so it is
