@@ -1,0 +1,98 @@
+#include "contactfusion/predictor/simulation_predictor.hpp"
+
+#include <algorithm>
+#include <bitset>
+
+#include "contactfusion/common/error.hpp"
+
+namespace contactfusion::predictor {
+
+SimulationPredictor::SimulationPredictor(const scene::SceneMirror* mirror, const SimulationPredictorConfig& config,
+                                         const fusion::VoxelGrid& grid)
+    : mirror_(mirror), config_(config), grid_(grid), ahead_(mirror->model()) {
+  CF_THROW_UNLESS(config.samples >= 1 && config.samples <= 64, "SimulationPredictor: samples: got ", config.samples,
+                  ", expected 1 to 64");
+  for (std::size_t o = 0; o < mirror->objects().size(); ++o) {
+    const scene::SceneObject& obj = mirror->objects()[o];
+    if (obj.environment) continue;
+    objects_.push_back(static_cast<int>(o));
+    sdf_.push_back(std::make_unique<scene::ObjectSdf>(obj.shapes, config.sdf_resolution,
+                                                      config.near_contact_distance + 2 * config.sdf_resolution));
+    Eigen::AlignedBox3d box;
+    for (const auto& s : obj.shapes) {
+      const Eigen::AlignedBox3d b = s.geometry.Bounds();
+      for (int c = 0; c < 8; ++c) box.extend(s.X_BS * b.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
+    }
+    object_bounds_O_.push_back(box);
+  }
+  const scene::RobotModel& m = mirror->model();
+  samples_.resize(m.links().size());
+  link_bounds_L_.resize(m.links().size());
+  for (std::size_t l = 0; l < m.links().size(); ++l) {
+    samples_[l] = scene::SampleLinkSurface(m, static_cast<int>(l), grid.voxel_size());
+    for (const auto& s : samples_[l]) link_bounds_L_[l].extend(s.p_L);
+  }
+}
+
+void SimulationPredictor::Accumulate(const scene::KinematicsData& data, int entry, int sample, const Eigen::Isometry3d& X_WO) {
+  const double near = config_.near_contact_distance;
+  Eigen::AlignedBox3d object_W;
+  for (int c = 0; c < 8; ++c) object_W.extend(X_WO * object_bounds_O_[entry].corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
+  object_W.min().array() -= near;
+  object_W.max().array() += near;
+  const Eigen::Isometry3d X_OW = X_WO.inverse();
+  for (std::size_t l = 0; l < samples_.size(); ++l) {
+    if (samples_[l].empty()) continue;
+    Eigen::AlignedBox3d link_W;
+    for (int c = 0; c < 8; ++c) link_W.extend(data.X_WL[l] * link_bounds_L_[l].corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
+    if (!link_W.intersects(object_W)) continue;
+    const Eigen::Isometry3d X_OL = X_OW * data.X_WL[l];
+    for (const auto& s : samples_[l]) {
+      if (sdf_[entry]->Distance(X_OL * s.p_L) > near) continue;
+      const auto key = grid_.KeyOf(data.X_WL[l] * s.p_L);
+      if (!key) continue;
+      auto [index, inserted] = index_.Insert(key->Packed(), static_cast<std::uint32_t>(hits_.size()));
+      if (inserted) hits_.emplace_back(*key, 0);
+      hits_[*index].second |= std::uint64_t{1} << sample;
+    }
+  }
+}
+
+void SimulationPredictor::Predict(Timestamp stamp, const scene::KinematicsData& current, const Eigen::VectorXd& velocity,
+                                  fusion::HypothesisBatch* batch) {
+  batch->hypotheses.clear();
+  batch->stamp = stamp;
+  batch->type = fusion::HypothesisType::kSupport;
+  index_.Clear();
+  hits_.clear();
+  const bool sampled = config_.mode == SimulationPredictorConfig::Mode::kSampled;
+  const int k = sampled ? config_.samples : 1;
+  const scene::RobotModel& m = mirror_->model();
+  Eigen::VectorXd q_ahead = current.q;
+  if (velocity.size() == current.q.size() && velocity.allFinite()) q_ahead += config_.horizon * velocity;
+  scene::ForwardKinematics(m, current.X_WB, q_ahead, &ahead_);
+  const scene::MirrorSnapshot snapshot = mirror_->Snapshot();
+  for (std::size_t e = 0; e < objects_.size(); ++e) {
+    const int object = objects_[e];
+    // Seeded per cycle and object, so a replay gives the same Support.
+    const std::uint64_t seed = static_cast<std::uint64_t>(stamp.ns()) * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(object);
+    const std::vector<Eigen::Isometry3d> poses =
+        sampled ? mirror_->SampleObjectPoses(object, k, seed) : std::vector<Eigen::Isometry3d>{snapshot.objects[object].X_WO};
+    for (int s = 0; s < k; ++s) {
+      Accumulate(current, static_cast<int>(e), s, poses[static_cast<std::size_t>(s)]);
+      Accumulate(ahead_, static_cast<int>(e), s, poses[static_cast<std::size_t>(s)]);
+    }
+  }
+  int max_count = 0;
+  for (const auto& h : hits_) max_count = std::max(max_count, static_cast<int>(std::bitset<64>(h.second).count()));
+  std::sort(hits_.begin(), hits_.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (const auto& [key, mask] : hits_) {
+    const int count = static_cast<int>(std::bitset<64>(mask).count());
+    fusion::Hypothesis h;
+    h.p_W = grid_.CenterOf(key);
+    h.likelihood = sampled ? config_.weight * count / std::max(1, max_count) : config_.weight;
+    batch->hypotheses.push_back(h);
+  }
+}
+
+}  // namespace contactfusion::predictor

@@ -1,0 +1,102 @@
+#include "contactfusion/predictor/simulation_predictor.hpp"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+
+#include "contactfusion/predictor/robot_config_yaml.hpp"
+#include "contactfusion/predictor/scene_config_yaml.hpp"
+
+namespace contactfusion::predictor {
+namespace {
+
+const std::string kSource = CONTACTFUSION_SOURCE_DIR;
+
+class SimulationPredictorTest : public ::testing::Test {
+ protected:
+  SimulationPredictorTest()
+      : mirror_(LoadRobot(kSource + "/config/robots/builtin.yaml"), LoadObjects(kSource + "/config/scenes/builtin_objects.yaml")),
+        grid_(0.005) {
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(mirror_.model().num_positions());
+    scene::SetJointPositions(mirror_.model(), {"joint2", "joint4", "joint6"}, {0.75, 1.45, 0.4}, &q);
+    mirror_.SetConfiguration(q, Timestamp(1));
+    cylinder_ = *mirror_.FindObject("cylinder");
+    const int tip_link = *mirror_.model().FindLink("finger1_distal");
+    tip_ = mirror_.kinematics().X_WL[tip_link] * Eigen::Vector3d(0, 0, 0.056);
+  }
+  // The cylinder (r = 4 cm, 18 cm tall, base at its origin) just below the fingertip.
+  void PlaceCylinder(const Eigen::Vector3d& top_centre, double sigma) {
+    scene::PoseEstimate e;
+    e.X_WO.translation() = top_centre - Eigen::Vector3d(0, 0, 0.18);
+    e.covariance.diagonal().head<3>().setConstant(sigma * sigma);
+    e.covariance.diagonal().tail<3>().setConstant(std::pow(2 * M_PI / 180, 2) * (sigma > 0));
+    ASSERT_FALSE(mirror_.SetObjectEstimate(cylinder_, e));
+  }
+  scene::SceneMirror mirror_;
+  fusion::VoxelGrid grid_;
+  int cylinder_ = -1;
+  Eigen::Vector3d tip_;
+};
+
+TEST_F(SimulationPredictorTest, MeanPoseGivesBinarySupportAtTheNearContact) {
+  SimulationPredictorConfig config;
+  config.mode = SimulationPredictorConfig::Mode::kMeanPose;
+  SimulationPredictor predictor(&mirror_, config, grid_);
+  PlaceCylinder(tip_ - Eigen::Vector3d(0, 0, 0.005), 0.0);
+  fusion::HypothesisBatch batch;
+  const Eigen::VectorXd still = Eigen::VectorXd::Zero(mirror_.model().num_positions());
+  predictor.Predict(Timestamp(2), mirror_.kinematics(), still, &batch);
+  ASSERT_FALSE(batch.hypotheses.empty());
+  EXPECT_EQ(batch.type, fusion::HypothesisType::kSupport);
+  for (const auto& h : batch.hypotheses) {
+    EXPECT_DOUBLE_EQ(h.likelihood, 0.5);
+    EXPECT_LT((h.p_W - tip_).norm(), 0.06);
+  }
+  PlaceCylinder(tip_ + Eigen::Vector3d(0.5, 0.5, -0.3), 0.0);  // far away
+  predictor.Predict(Timestamp(3), mirror_.kinematics(), still, &batch);
+  EXPECT_TRUE(batch.hypotheses.empty());
+}
+
+TEST_F(SimulationPredictorTest, PredictedMotionReachesAContactAhead) {
+  SimulationPredictorConfig config;
+  config.mode = SimulationPredictorConfig::Mode::kMeanPose;
+  config.horizon = 0.5;
+  SimulationPredictor predictor(&mirror_, config, grid_);
+  PlaceCylinder(tip_ - Eigen::Vector3d(0, 0, 0.04), 0.0);  // 4 cm below: no near contact now
+  fusion::HypothesisBatch batch;
+  Eigen::VectorXd v = Eigen::VectorXd::Zero(mirror_.model().num_positions());
+  predictor.Predict(Timestamp(2), mirror_.kinematics(), v, &batch);
+  EXPECT_TRUE(batch.hypotheses.empty());
+  v[1] = 0.15;  // shoulder pitch: the hand moves down towards the cylinder
+  predictor.Predict(Timestamp(3), mirror_.kinematics(), v, &batch);
+  EXPECT_FALSE(batch.hypotheses.empty());
+}
+
+TEST_F(SimulationPredictorTest, SampledSpreadsOverPosesAndIsSeededByStamp) {
+  SimulationPredictor predictor(&mirror_, {}, grid_);
+  PlaceCylinder(tip_ - Eigen::Vector3d(0, 0, 0.005), 0.02);
+  const Eigen::VectorXd still = Eigen::VectorXd::Zero(mirror_.model().num_positions());
+  fusion::HypothesisBatch a, b, c;
+  const auto start = std::chrono::steady_clock::now();
+  predictor.Predict(Timestamp(2), mirror_.kinematics(), still, &a);
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  predictor.Predict(Timestamp(2), mirror_.kinematics(), still, &b);
+  predictor.Predict(Timestamp(3), mirror_.kinematics(), still, &c);
+  ASSERT_FALSE(a.hypotheses.empty());
+  double peak = 0, low = 1;
+  for (const auto& h : a.hypotheses) {
+    peak = std::max(peak, h.likelihood);
+    low = std::min(low, h.likelihood);
+  }
+  EXPECT_DOUBLE_EQ(peak, 0.5);  // p = weight × fraction / max fraction
+  EXPECT_LT(low, 0.5);          // poses disagree: some voxels get fewer samples
+  ASSERT_EQ(a.hypotheses.size(), b.hypotheses.size());
+  for (std::size_t i = 0; i < a.hypotheses.size(); ++i) EXPECT_EQ(a.hypotheses[i].p_W, b.hypotheses[i].p_W);
+  bool differs = a.hypotheses.size() != c.hypotheses.size();
+  for (std::size_t i = 0; !differs && i < a.hypotheses.size(); ++i) differs = a.hypotheses[i].likelihood != c.hypotheses[i].likelihood;
+  EXPECT_TRUE(differs);
+  std::printf("simulation predictor, sampled K = 16: %.2f ms per cycle\n", ms);
+}
+
+}  // namespace
+}  // namespace contactfusion::predictor
