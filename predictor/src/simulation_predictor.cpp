@@ -58,6 +58,22 @@ void SimulationPredictor::Accumulate(const scene::KinematicsData& data, int entr
   }
 }
 
+std::vector<SimulationPredictor::Penetration> SimulationPredictor::Penetrations(const scene::KinematicsData& data,
+                                                                              double margin) const {
+  std::vector<Penetration> out;
+  const scene::MirrorSnapshot snapshot = mirror_->Snapshot();
+  for (std::size_t e = 0; e < objects_.size(); ++e) {
+    const Eigen::Isometry3d X_OW = snapshot.objects[objects_[e]].X_WO.inverse();
+    for (std::size_t l = 0; l < samples_.size(); ++l)
+      for (const auto& s : samples_[l]) {
+        const Eigen::Vector3d p_W = data.X_WL[l] * s.p_L;
+        const double d = sdf_[e]->Distance(X_OW * p_W);
+        if (d < -margin) out.push_back({p_W, static_cast<int>(l), objects_[e], -d});
+      }
+  }
+  return out;
+}
+
 void SimulationPredictor::Predict(Timestamp stamp, const scene::KinematicsData& current, const Eigen::VectorXd& velocity,
                                   fusion::HypothesisBatch* batch) {
   batch->hypotheses.clear();

@@ -43,6 +43,16 @@ class SimulationPredictor {
   void Predict(Timestamp stamp, const scene::KinematicsData& current, const Eigen::VectorXd& velocity,
                fusion::HypothesisBatch* batch);
 
+  /// A robot surface point that the mirror puts inside an object (at its mean pose).
+  struct Penetration {
+    Eigen::Vector3d p_W;
+    int link;
+    int object;
+    double depth;  ///< m, > 0
+  };
+  /// Robot surface samples deeper than `margin` inside an object at `data` (mean poses).
+  std::vector<Penetration> Penetrations(const scene::KinematicsData& data, double margin) const;
+
  private:
   void Accumulate(const scene::KinematicsData& data, int object, int sample, const Eigen::Isometry3d& X_WO);
 

@@ -1,0 +1,83 @@
+#pragma once
+/// @file
+/// Contact attribution and events: each condensed contact gets the robot link it lies on,
+/// the point in that link's frame, the surface normal, the object it touches (the nearest
+/// mirror object within 3σ of its pose estimate) and an id stable across cycles, so a
+/// contact-driven controller sees contacts made and broken. Surprise detection compares the
+/// sensed contacts with the predictor's expectations.
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <vector>
+
+#include "contactfusion/common/timestamp.hpp"
+#include "contactfusion/fusion/condenser.hpp"
+#include "contactfusion/predictor/simulation_predictor.hpp"
+#include "contactfusion/scene/scene_mirror.hpp"
+#include "contactfusion/scene/sphere_model.hpp"
+
+namespace contactfusion::predictor {
+
+struct AttributedContact {
+  fusion::Contact contact;
+  int link{-1};
+  Eigen::Vector3d p_L{Eigen::Vector3d::Zero()};  ///< centroid in the link frame (m)
+  Eigen::Vector3d n_W{Eigen::Vector3d::UnitZ()};  ///< outward robot surface normal
+  int object{-1};                                 ///< −1: no mirror object within 3σ
+  std::uint64_t id{0};                            ///< stable across cycles
+};
+
+struct ContactEvent {
+  enum class Kind { kMade, kBroken };
+  Kind kind;
+  std::uint64_t id;
+  Timestamp stamp;
+  int link;
+  int object;
+  Eigen::Vector3d p_W;
+};
+
+class ContactAttributor {
+ public:
+  /// `match_radius`: a contact on the same link within this of last cycle's keeps its id (m).
+  ContactAttributor(const scene::SceneMirror* mirror, double match_radius = 0.02);
+
+  void Attribute(Timestamp stamp, const std::vector<fusion::Contact>& contacts, const scene::KinematicsData& data,
+                 std::vector<AttributedContact>* out, std::vector<ContactEvent>* events);
+
+ private:
+  const scene::SceneMirror* mirror_;
+  double match_radius_;
+  scene::SphereModel spheres_;
+  std::vector<AttributedContact> previous_;
+  std::uint64_t next_id_{1};
+};
+
+struct SurpriseEvent {
+  enum class Kind { kUnexpected, kMissing };
+  Kind kind;
+  Eigen::Vector3d p_W;
+  int link;
+  int object;  ///< −1 when unknown
+  Timestamp stamp;
+  double magnitude;  ///< unexpected: total likelihood of the contact; missing: penetration depth (m)
+};
+
+/// `unexpected`: a sensed contact with no predicted Support within `radius`; `missing`: the
+/// mirror has the robot surface moved past an object by more than `margin` with no sensed
+/// contact within `radius`.
+class SurpriseDetector {
+ public:
+  SurpriseDetector(double radius = 0.03, double margin = 0.01) : radius_(radius), margin_(margin) {}
+
+  void Detect(Timestamp stamp, const std::vector<AttributedContact>& sensed, const fusion::HypothesisBatch& predicted_support,
+              const std::vector<SimulationPredictor::Penetration>& penetrations, std::vector<SurpriseEvent>* events) const;
+
+  double margin() const { return margin_; }
+
+ private:
+  double radius_, margin_;
+};
+
+}  // namespace contactfusion::predictor

@@ -1,0 +1,109 @@
+#include "contactfusion/predictor/contact_attribution.hpp"
+
+#include <Eigen/Eigenvalues>
+
+#include <limits>
+
+namespace contactfusion::predictor {
+
+ContactAttributor::ContactAttributor(const scene::SceneMirror* mirror, double match_radius)
+    : mirror_(mirror), match_radius_(match_radius), spheres_(mirror->model()) {}
+
+void ContactAttributor::Attribute(Timestamp stamp, const std::vector<fusion::Contact>& contacts, const scene::KinematicsData& data,
+                                  std::vector<AttributedContact>* out, std::vector<ContactEvent>* events) {
+  out->clear();
+  events->clear();
+  spheres_.Update(data);
+  const scene::MirrorSnapshot snapshot = mirror_->Snapshot();
+  std::vector<bool> matched(previous_.size(), false);
+  for (const fusion::Contact& c : contacts) {
+    AttributedContact a;
+    a.contact = c;
+    spheres_.SignedDistance(c.centroid_W, 0.1, &a.link);
+    if (a.link >= 0) {
+      a.p_L = data.X_WL[a.link].inverse() * c.centroid_W;
+      // The outward normal: the gradient of the robot's distance field at the contact.
+      const double h = 0.002;
+      Eigen::Vector3d g;
+      for (int i = 0; i < 3; ++i) {
+        Eigen::Vector3d d = Eigen::Vector3d::Zero();
+        d[i] = h;
+        g[i] = spheres_.SignedDistance(c.centroid_W + d, 0.1) - spheres_.SignedDistance(c.centroid_W - d, 0.1);
+      }
+      if (g.norm() > 0) a.n_W = g.normalized();
+    }
+    // The object: nearest mirror object whose surface is within 3σ of its position estimate.
+    double best = std::numeric_limits<double>::infinity();
+    for (int o = 0; o < static_cast<int>(mirror_->objects().size()); ++o) {
+      if (mirror_->objects()[o].environment) continue;
+      const Eigen::Matrix3d P = snapshot.objects[o].covariance.topLeftCorner<3, 3>();
+      const double sigma = std::sqrt(std::max(0.0, Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(P).eigenvalues().maxCoeff()));
+      const double d = mirror_->collision().DistanceToObject(c.centroid_W, o);
+      if (d <= 3 * sigma + c.sigma_m + 0.01 && d < best) {  // 1 cm: the grid and the contact's own spread
+        best = d;
+        a.object = o;
+      }
+    }
+    // Identity: the nearest unmatched contact of last cycle on the same link.
+    double nearest = match_radius_;
+    int match = -1;
+    for (std::size_t i = 0; i < previous_.size(); ++i) {
+      if (matched[i] || previous_[i].link != a.link) continue;
+      const double d = (previous_[i].contact.centroid_W - c.centroid_W).norm();
+      if (d < nearest) {
+        nearest = d;
+        match = static_cast<int>(i);
+      }
+    }
+    if (match >= 0) {
+      matched[static_cast<std::size_t>(match)] = true;
+      a.id = previous_[static_cast<std::size_t>(match)].id;
+    } else {
+      a.id = next_id_++;
+      events->push_back({ContactEvent::Kind::kMade, a.id, stamp, a.link, a.object, c.centroid_W});
+    }
+    out->push_back(a);
+  }
+  for (std::size_t i = 0; i < previous_.size(); ++i)
+    if (!matched[i])
+      events->push_back({ContactEvent::Kind::kBroken, previous_[i].id, stamp, previous_[i].link, previous_[i].object,
+                         previous_[i].contact.centroid_W});
+  previous_ = *out;
+}
+
+void SurpriseDetector::Detect(Timestamp stamp, const std::vector<AttributedContact>& sensed,
+                              const fusion::HypothesisBatch& predicted_support,
+                              const std::vector<SimulationPredictor::Penetration>& penetrations,
+                              std::vector<SurpriseEvent>* events) const {
+  events->clear();
+  for (const AttributedContact& a : sensed) {
+    bool predicted = false;
+    for (const auto& h : predicted_support.hypotheses)
+      if ((h.p_W - a.contact.centroid_W).norm() <= radius_) {
+        predicted = true;
+        break;
+      }
+    if (!predicted)
+      events->push_back({SurpriseEvent::Kind::kUnexpected, a.contact.centroid_W, a.link, a.object, stamp, a.contact.total_likelihood});
+  }
+  // One `missing` event per object: its deepest unexplained penetration.
+  std::vector<const SimulationPredictor::Penetration*> deepest;
+  for (const auto& p : penetrations) {
+    bool sensed_here = false;
+    for (const AttributedContact& a : sensed)
+      if ((a.contact.centroid_W - p.p_W).norm() <= radius_) {
+        sensed_here = true;
+        break;
+      }
+    if (sensed_here) continue;
+    auto it = std::find_if(deepest.begin(), deepest.end(), [&](const auto* d) { return d->object == p.object; });
+    if (it == deepest.end()) {
+      deepest.push_back(&p);
+    } else if (p.depth > (*it)->depth) {
+      *it = &p;
+    }
+  }
+  for (const auto* p : deepest) events->push_back({SurpriseEvent::Kind::kMissing, p->p_W, p->link, p->object, stamp, p->depth});
+}
+
+}  // namespace contactfusion::predictor
