@@ -56,7 +56,8 @@ if(CONTACTFUSION_BUILD_TESTS)
     predictor/scene_refiner_test.cpp
     predictor/null_regions_test.cpp
     predictor/simulation_predictor_test.cpp
-    predictor/contact_attribution_test.cpp)
+    predictor/contact_attribution_test.cpp
+    predictor/prediction_service_test.cpp)
   target_link_libraries(predictor_tests PRIVATE contactfusion_predictor)
 
   # The command line as a user runs it, on the shipped example.

@@ -1,0 +1,119 @@
+#pragma once
+/// @file
+/// The whole pipeline behind one object: the scene mirror, the generators, the simulator
+/// predictor and Null regions feeding the integrator; each cycle condensed, attributed and
+/// checked for surprises. It cycles at the F/T rate (only the F/T source gates); tactile,
+/// range, finger, motion and the simulator deliver at their own rates. Deterministic for a
+/// given input stream (no wall clock). (Issue 5: first version; `replay`, per-stage timing and
+/// the allocation budget are still to come.)
+
+#include <iosfwd>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "contactfusion/fusion/condenser.hpp"
+#include "contactfusion/fusion/integrator.hpp"
+#include "contactfusion/generators/finger_pose_generator.hpp"
+#include "contactfusion/generators/force_torque_generator.hpp"
+#include "contactfusion/generators/generators_config.hpp"
+#include "contactfusion/generators/hand_model.hpp"
+#include "contactfusion/generators/motion_support_generator.hpp"
+#include "contactfusion/generators/range_generator.hpp"
+#include "contactfusion/generators/tactile_generator.hpp"
+#include "contactfusion/predictor/contact_attribution.hpp"
+#include "contactfusion/predictor/null_regions.hpp"
+#include "contactfusion/predictor/simulation_predictor.hpp"
+#include "contactfusion/scene/scene_mirror.hpp"
+
+namespace contactfusion::predictor {
+
+/// What the service is built from (a YAML file: see config/service.yaml).
+struct ServiceConfig {
+  std::string robot;       ///< robot config or URDF
+  std::string objects;     ///< object list ("" for none)
+  std::string generators;  ///< generator config ("" for defaults)
+  std::string fusion;      ///< integrator + condenser config, the `fuse` format ("" for defaults)
+  std::string simulator{"sampled"};  ///< sampled | mean_pose | off
+  double inside_robot_margin{0.005};  ///< Null inside the robot's spheres shrunk by this (0: off)
+  bool null_seen_through{true};       ///< Null where the latest depth image sees through
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("robot", &robot);
+    a->Visit("objects", &objects);
+    a->Visit("generators", &generators);
+    a->Visit("fusion", &fusion);
+    a->Visit("simulator", &simulator);
+    a->Visit("inside_robot_margin", &inside_robot_margin);
+    a->Visit("null_seen_through", &null_seen_through);
+  }
+};
+
+/// One fusion cycle's output.
+struct CycleOutput {
+  Timestamp stamp;
+  std::vector<AttributedContact> contacts;
+  std::vector<ContactEvent> events;
+  std::vector<SurpriseEvent> surprises;
+  fusion::RejectionCounts rejected;  ///< since the previous cycle
+};
+
+class PredictionService {
+ public:
+  /// Loads `config_path` (relative paths resolve against its folder). @throws LoadError.
+  explicit PredictionService(const std::string& config_path);
+  ~PredictionService();
+
+  /// Each input returns a reason when it is refused (nothing changes then).
+  std::optional<std::string> OnJointState(Timestamp stamp, const std::vector<std::string>& names,
+                                          const std::vector<double>& positions);
+  std::optional<std::string> OnWrench(const generators::WrenchReading& reading);
+  std::optional<std::string> OnTactile(const generators::TactileReading& reading);
+  std::optional<std::string> OnDepth(const generators::DepthImage& image);
+  std::optional<std::string> OnObjectPose(const std::string& object, const scene::PoseEstimate& estimate);
+  /// Takes the next wrench as the F/T bias; captures the finger references.
+  void Tare();
+  void Reset();
+
+  /// The cycles completed since the last call.
+  std::vector<CycleOutput> TakeCycles();
+  std::vector<fusion::SourceStatus> Health() const { return integrator_->Sources(); }
+  const scene::SceneMirror& mirror() const { return *mirror_; }
+
+  /// From now on, writes every batch (after plug events for every source, with their
+  /// settings) as `fuse` JSON Lines. Replay it with a `fuse` config that declares no sources
+  /// (the recording plugs them) and the service's condenser.
+  void Record(std::ostream* out);
+
+ private:
+  void Add(const std::string& source, fusion::HypothesisBatch* batch);
+  void OnCycle(Timestamp stamp);
+
+  ServiceConfig config_;
+  generators::GeneratorsConfig generators_config_;
+  fusion::CondenserSpec condenser_;
+  std::unique_ptr<scene::SceneMirror> mirror_;
+  std::unique_ptr<generators::HandModel> hand_;
+  std::unique_ptr<scene::SphereModel> robot_spheres_;
+  std::unique_ptr<generators::ForceTorqueGenerator> ft_;
+  std::unique_ptr<generators::TactileGenerator> tactile_;
+  std::unique_ptr<generators::RangeGenerator> range_;
+  std::unique_ptr<generators::FingerPoseGenerator> finger_;
+  std::unique_ptr<generators::MotionSupportGenerator> motion_;
+  std::unique_ptr<SimulationPredictor> simulator_;
+  std::unique_ptr<fusion::Integrator> integrator_;
+  std::shared_ptr<SeenThroughRegion> seen_through_;
+  std::unique_ptr<ContactAttributor> attributor_;
+  SurpriseDetector surprise_;
+  fusion::CondenseScratch scratch_;
+  std::vector<fusion::Contact> contacts_;
+  fusion::HypothesisBatch batch_, last_support_;
+  std::vector<CycleOutput> cycles_;
+  fusion::RejectionCounts pending_;
+  bool tare_next_{false};
+  std::ostream* record_{nullptr};
+};
+
+}  // namespace contactfusion::predictor

@@ -1,0 +1,211 @@
+#include "contactfusion/predictor/prediction_service.hpp"
+
+#include <filesystem>
+#include <ostream>
+
+#include "contactfusion/common/error.hpp"
+#include "contactfusion/predictor/fuse_config.hpp"
+#include "contactfusion/predictor/fuse_records.hpp"
+#include "contactfusion/predictor/generators_config_yaml.hpp"
+#include "contactfusion/predictor/robot_config_yaml.hpp"
+#include "contactfusion/predictor/scene_config_yaml.hpp"
+#include "contactfusion/predictor/yaml_file.hpp"
+
+namespace contactfusion::predictor {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string Resolve(const std::string& path, const fs::path& dir) {
+  if (path.empty()) return path;
+  const fs::path p(path);
+  return p.is_absolute() ? p.string() : (dir / p).lexically_normal().string();
+}
+
+fusion::SourceSettings Source(fusion::HypothesisType type, double ttl_s, double silence_s, bool single, bool gating) {
+  fusion::SourceSettings s;
+  s.type = type;
+  s.ttl = Duration(static_cast<std::int64_t>(ttl_s * 1e9));
+  s.silence_timeout = Duration(static_cast<std::int64_t>(silence_s * 1e9));
+  s.single_contact = single;
+  s.gating = gating;
+  return s;
+}
+
+// Plug settings as the `fuse` format's JSON.
+std::string SettingsJson(const fusion::SourceSettings& s) {
+  auto seconds = [](Duration d) {
+    return d == Duration::max() ? std::string("\".inf\"") : std::to_string(static_cast<double>(d.count()) * 1e-9);
+  };
+  return std::string("{\"type\": \"") + std::string(fusion::TypeName(*s.type)) + "\", \"ttl\": " + seconds(s.ttl) +
+         ", \"silence_timeout\": " + seconds(s.silence_timeout) + ", \"gating\": " + (s.Gates(s.type) ? "true" : "false") +
+         ", \"retention\": \"" + std::string(fusion::RetentionName(s.retention)) + "\", \"single_contact\": " +
+         (s.single_contact ? "true" : "false") + "}";
+}
+
+}  // namespace
+
+PredictionService::PredictionService(const std::string& config_path) {
+  const fs::path dir = fs::absolute(config_path).parent_path();
+  ReadStrict(LoadYamlFile(config_path, "service configuration"), config_path, &config_);
+  CF_THROW_UNLESS(!config_.robot.empty(), config_path, ": robot: expected a robot config or URDF path");
+  CF_THROW_UNLESS(config_.simulator == "sampled" || config_.simulator == "mean_pose" || config_.simulator == "off",
+                  config_path, ": simulator: got '", config_.simulator, "', expected sampled, mean_pose or off");
+  const FuseConfig fusion_config = LoadFuseConfig(Resolve(config_.fusion, dir));
+  condenser_ = fusion_config.condenser;
+  if (!config_.generators.empty()) generators_config_ = LoadGeneratorsConfig(Resolve(config_.generators, dir));
+  std::vector<scene::SceneObject> objects;
+  if (!config_.objects.empty()) objects = LoadObjects(Resolve(config_.objects, dir));
+  mirror_ = std::make_unique<scene::SceneMirror>(LoadRobot(Resolve(config_.robot, dir)), std::move(objects));
+  const scene::Robot& robot = mirror_->robot();
+  const fusion::VoxelGrid grid(fusion_config.integrator.space.voxel_size);
+
+  // Sources: the fusion config may set them; the service's defaults follow DESIGN.md's
+  // 1 kHz budget — only the F/T gates.
+  fusion::IntegratorSpec spec = fusion_config.integrator;
+  auto plug = [&](const std::string& name, const fusion::SourceSettings& defaults) {
+    if (!spec.sources.count(name)) spec.sources[name] = defaults;
+  };
+  const auto regular = fusion::HypothesisType::kRegular, support = fusion::HypothesisType::kSupport;
+  if (robot.force_torque) {
+    hand_ = std::make_unique<generators::HandModel>(robot, grid.voxel_size());
+    ft_ = std::make_unique<generators::ForceTorqueGenerator>(hand_.get(), generators_config_.force_torque, grid);
+    motion_ = std::make_unique<generators::MotionSupportGenerator>(hand_.get(), generators_config_.motion_support, grid);
+    plug("ft", Source(regular, 0.01, 0.005, true, true));
+    plug("motion", Source(support, 0.01, 0.05, false, false));
+  }
+  if (!robot.tactile_pads.empty()) {
+    tactile_ = std::make_unique<generators::TactileGenerator>(robot, generators_config_.tactile, grid);
+    plug("tactile", Source(regular, 0.02, 0.05, false, false));
+  }
+  robot_spheres_ = std::make_unique<scene::SphereModel>(robot.model);
+  if (robot.depth_camera) {
+    range_ = std::make_unique<generators::RangeGenerator>(robot, robot_spheres_.get(), generators_config_.range, grid);
+    plug("range", Source(regular, 0.07, 0.2, false, false));
+  }
+  if (!robot.compliant_joints.empty()) {
+    finger_ = std::make_unique<generators::FingerPoseGenerator>(robot, generators_config_.finger_pose, grid);
+    plug("finger", Source(regular, 0.01, 0.05, true, false));
+  }
+  if (config_.simulator != "off") {
+    SimulationPredictorConfig sim;
+    sim.mode = config_.simulator == "mean_pose" ? SimulationPredictorConfig::Mode::kMeanPose
+                                               : SimulationPredictorConfig::Mode::kSampled;
+    simulator_ = std::make_unique<SimulationPredictor>(mirror_.get(), sim, grid);
+    plug("simulator", Source(support, 0.01, 0.05, false, false));
+  }
+  integrator_ = std::make_unique<fusion::Integrator>(spec);
+  if (config_.inside_robot_margin > 0)
+    integrator_->SetNullRegion("inside_robot", std::make_shared<InsideRobotRegion>(robot_spheres_.get(), config_.inside_robot_margin));
+  if (config_.null_seen_through && robot.depth_camera) {
+    seen_through_ = std::make_shared<SeenThroughRegion>(*robot.depth_camera, grid.voxel_size());
+    integrator_->SetNullRegion("seen_through", seen_through_);
+  }
+  attributor_ = std::make_unique<ContactAttributor>(mirror_.get());
+  robot_spheres_->Update(mirror_->kinematics());
+}
+
+PredictionService::~PredictionService() = default;
+
+void PredictionService::Record(std::ostream* out) {
+  record_ = out;
+  if (record_ == nullptr) return;
+  // The sources as plug events, so `contactfusion fuse` replays the same integrator.
+  const Timestamp t = integrator_->now().value_or(Timestamp(0));
+  for (const auto& s : integrator_->Sources())
+    *record_ << "{\"event\": \"plug\", \"source\": \"" << s.name << "\", \"stamp_ns\": " << t.ns()
+             << ", \"settings\": " << SettingsJson(s.settings) << "}\n";
+}
+
+void PredictionService::Add(const std::string& source, fusion::HypothesisBatch* batch) {
+  const auto id = integrator_->FindSource(source);
+  if (!id) return;
+  batch->source = *id;
+  if (record_ != nullptr) *record_ << FormatBatchRecord(source, *batch) << "\n";
+  const fusion::UpdateResult r = integrator_->Add(*batch);
+  pending_ += r.rejected;
+  if (r.cycle) OnCycle(r.cycle_stamp);
+}
+
+void PredictionService::OnCycle(Timestamp stamp) {
+  CycleOutput out;
+  out.stamp = stamp;
+  out.rejected = pending_;
+  pending_ = {};
+  fusion::Condense(condenser_, integrator_->space(), &scratch_, &contacts_);
+  attributor_->Attribute(stamp, contacts_, mirror_->kinematics(), &out.contacts, &out.events);
+  if (simulator_) {
+    surprise_.Detect(stamp, out.contacts, last_support_, simulator_->Penetrations(mirror_->kinematics(), surprise_.margin()),
+                     &out.surprises);
+  }
+  cycles_.push_back(std::move(out));
+}
+
+std::optional<std::string> PredictionService::OnJointState(Timestamp stamp, const std::vector<std::string>& names,
+                                                           const std::vector<double>& positions) {
+  if (auto e = mirror_->SetJointPositions(names, positions, stamp)) return e->message;
+  robot_spheres_->Update(mirror_->kinematics());
+  if (motion_) {
+    if (auto e = motion_->AddJointState(stamp, mirror_->kinematics().q)) return e;
+    motion_->Generate(&batch_);
+    Add("motion", &batch_);
+  }
+  if (finger_ && !finger_->Generate(stamp, mirror_->kinematics(), &batch_)) Add("finger", &batch_);
+  return std::nullopt;
+}
+
+std::optional<std::string> PredictionService::OnWrench(const generators::WrenchReading& reading) {
+  if (!ft_) return std::string("no F/T sensor in the robot config");
+  if (tare_next_) {
+    ft_->Tare(reading, mirror_->kinematics());
+    tare_next_ = false;
+  }
+  if (simulator_) {
+    simulator_->Predict(reading.stamp, mirror_->kinematics(), motion_ ? motion_->Velocity() : Eigen::VectorXd(), &last_support_);
+    fusion::HypothesisBatch support = last_support_;
+    Add("simulator", &support);
+  }
+  if (auto e = ft_->Generate(reading, mirror_->kinematics(), &batch_)) return e;
+  Add("ft", &batch_);  // the F/T gates: this fires the cycle
+  return std::nullopt;
+}
+
+std::optional<std::string> PredictionService::OnTactile(const generators::TactileReading& reading) {
+  if (!tactile_) return std::string("no tactile pads in the robot config");
+  if (auto e = tactile_->Generate(reading, mirror_->kinematics(), &batch_)) return e;
+  Add("tactile", &batch_);
+  return std::nullopt;
+}
+
+std::optional<std::string> PredictionService::OnDepth(const generators::DepthImage& image) {
+  if (!range_) return std::string("no depth camera in the robot config");
+  if (auto e = range_->Generate(image, mirror_->kinematics(), &batch_)) return e;
+  if (seen_through_) {
+    const scene::DepthCamera& cam = *mirror_->robot().depth_camera;
+    const Eigen::Isometry3d X_WC = cam.link < 0 ? cam.X_LC : Eigen::Isometry3d(mirror_->kinematics().X_WL[cam.link] * cam.X_LC);
+    seen_through_->Update(image, X_WC);
+  }
+  Add("range", &batch_);
+  return std::nullopt;
+}
+
+std::optional<std::string> PredictionService::OnObjectPose(const std::string& object, const scene::PoseEstimate& estimate) {
+  const auto index = mirror_->FindObject(object);
+  if (!index) return "unknown object '" + object + "'";
+  if (auto e = mirror_->SetObjectEstimate(*index, estimate)) return e->message;
+  return std::nullopt;
+}
+
+void PredictionService::Tare() { tare_next_ = true; }
+
+void PredictionService::Reset() {
+  if (finger_) finger_->Reset(mirror_->kinematics());
+}
+
+std::vector<CycleOutput> PredictionService::TakeCycles() {
+  std::vector<CycleOutput> out;
+  out.swap(cycles_);
+  return out;
+}
+
+}  // namespace contactfusion::predictor

@@ -1,0 +1,138 @@
+#include "contactfusion/predictor/prediction_service.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <sstream>
+
+#include "contactfusion/common/error.hpp"
+#include "contactfusion/predictor/fuse_command.hpp"
+#include "test_utils.hpp"
+
+namespace contactfusion::predictor {
+namespace {
+
+const std::string kSource = CONTACTFUSION_SOURCE_DIR;
+
+// A service YAML beside a copy of nothing: paths point into the repository.
+std::string ServiceYaml(const std::string& extra) {
+  return test::WriteTempFile("service.yaml", "robot: " + kSource + "/config/robots/builtin.yaml\nobjects: " + kSource +
+                                                 "/config/scenes/builtin_objects.yaml\ngenerators: " + kSource +
+                                                 "/config/generators.yaml\nfusion: " + kSource +
+                                                 "/config/service_fusion.yaml\n" + extra);
+}
+
+// Drives the service: the robot in its ready pose, F/T tared, then a 4 N push on the outside of
+// finger 1's distal phalanx for 20 ms at 1 kHz.
+struct Drive {
+  PredictionService service;
+  Eigen::Vector3d contact_W;
+  std::vector<CycleOutput> cycles;
+
+  explicit Drive(const std::string& yaml, std::ostream* record = nullptr) : service(yaml) {
+    const std::vector<std::string> names{"joint2", "joint4", "joint6", "joint7"};
+    const std::vector<double> q{0.75, 1.45, 0.4, 0.6};
+    generators::HandModel hand(service.mirror().robot(), 0.005);
+    std::int64_t t = 1'000'000;
+    EXPECT_FALSE(service.OnJointState(Timestamp(t), names, q));
+    if (record != nullptr) service.Record(record);
+    const scene::KinematicsData& d = service.mirror().kinematics();
+    const Eigen::Isometry3d X_WS = hand.SensorPose(d);
+    const Eigen::Vector3d g = X_WS.linear().transpose() * (hand.total_mass() * Eigen::Vector3d(0, 0, -9.81));
+    const Eigen::Vector3d gt = hand.CenterOfMassInSensor(d).cross(g);
+    const int tip = *service.mirror().model().FindLink("finger1_distal");
+    contact_W = d.X_WL[tip] * Eigen::Vector3d(0.009, 0, 0.03);
+    const Eigen::Vector3d f_W = d.X_WL[tip].linear() * Eigen::Vector3d(-4, 0, 0);
+    service.Tare();
+    for (int i = 0; i < 30; ++i) {
+      t += 1'000'000;
+      EXPECT_FALSE(service.OnJointState(Timestamp(t - 500'000), names, q));
+      generators::WrenchReading r;
+      r.stamp = Timestamp(t);
+      r.force_S = g;
+      r.torque_S = gt;
+      if (i >= 10) {  // contact from the 10th reading on
+        const Eigen::Vector3d f_S = X_WS.linear().transpose() * f_W;
+        r.force_S += f_S;
+        r.torque_S += (X_WS.inverse() * contact_W).cross(f_S);
+      }
+      EXPECT_FALSE(service.OnWrench(r));
+      for (auto& c : service.TakeCycles()) cycles.push_back(std::move(c));
+    }
+  }
+};
+
+TEST(PredictionServiceTest, DetectsAttributesAndReportsTheContact) {
+  Drive run(ServiceYaml("simulator: sampled\n"));
+  ASSERT_EQ(run.cycles.size(), 30u);  // one per F/T reading: only the F/T gates
+  EXPECT_TRUE(run.cycles[5].contacts.empty());
+  const CycleOutput& last = run.cycles.back();
+  ASSERT_FALSE(last.contacts.empty());
+  const AttributedContact& c = last.contacts[0];
+  EXPECT_LT((c.contact.centroid_W - run.contact_W).norm(), 0.015);
+  EXPECT_EQ(run.service.mirror().model().links()[c.link].name, "finger1_distal");
+  int made = 0;
+  for (const auto& cycle : run.cycles)
+    for (const auto& e : cycle.events) made += e.kind == ContactEvent::Kind::kMade;
+  EXPECT_GE(made, 1);
+  // Nothing in the mirror is near that finger: the contact is a surprise.
+  bool unexpected = false;
+  for (const auto& s : last.surprises) unexpected |= s.kind == SurpriseEvent::Kind::kUnexpected;
+  EXPECT_TRUE(unexpected);
+  // Health: every source plugged, the F/T active and gating.
+  bool ft_ok = false;
+  for (const auto& s : run.service.Health()) ft_ok |= s.name == "ft" && s.active && s.gating && s.batches == 30;
+  EXPECT_TRUE(ft_ok);
+}
+
+TEST(PredictionServiceTest, DeterministicAndItsRecordingReplaysThroughFuse) {
+  const std::string yaml = ServiceYaml("simulator: mean_pose\ninside_robot_margin: 0\nnull_seen_through: false\n");
+  std::ostringstream record_a, record_b;
+  Drive a(yaml, &record_a), b(yaml, &record_b);
+  EXPECT_EQ(record_a.str(), record_b.str());  // same input, same batches
+  ASSERT_FALSE(a.cycles.back().contacts.empty());
+  // Replay the recording with the service's condenser and no pre-declared sources.
+  const std::string input = test::WriteTempFile("recording.jsonl", record_a.str());
+  FuseOptions o;
+  o.input = input;
+  o.config = kSource + "/config/service_fusion.yaml";  // the service's condenser, no sources
+  o.strict = true;
+  std::istringstream none;
+  std::ostringstream out1, out2, err;
+  ASSERT_EQ(RunFuse(o, none, out1, err), 0) << err.str();
+  ASSERT_EQ(RunFuse(o, none, out2, err), 0);
+  EXPECT_EQ(out1.str(), out2.str());  // byte-identical
+  const auto doc = nlohmann::json::parse(out1.str());
+  ASSERT_EQ(doc["cycles"].size(), a.cycles.size());
+  const auto& replayed = doc["cycles"].back()["contacts"][0]["centroid"];
+  const Eigen::Vector3d service_centroid = a.cycles.back().contacts[0].contact.centroid_W;
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(replayed[i].get<double>(), service_centroid[i]);
+}
+
+TEST(PredictionServiceTest, BadInputIsRefusedWithAReason) {
+  PredictionService service(ServiceYaml("simulator: off\n"));
+  EXPECT_EQ(*service.OnJointState(Timestamp(1), {"elbow"}, {0.1}), "unknown joint 'elbow'");
+  generators::WrenchReading r;
+  r.force_S = Eigen::Vector3d(std::numeric_limits<double>::quiet_NaN(), 0, 0);
+  EXPECT_NE(service.OnWrench(r)->find("nan"), std::string::npos);
+  EXPECT_NE(service.OnObjectPose("ghost", {})->find("unknown object 'ghost'"), std::string::npos);
+  generators::TactileReading t;
+  EXPECT_NE(service.OnTactile(t)->find("pad_count"), std::string::npos);
+  EXPECT_THROWS_MESSAGE(PredictionService(ServiceYaml("simulator: maybe\n")), LoadError, "simulator: got .maybe.");
+}
+
+}  // namespace
+}  // namespace contactfusion::predictor
+
+namespace contactfusion::predictor {
+namespace {
+
+TEST(PredictionServiceTest, ShippedServiceConfigLoads) {
+  PredictionService service(std::string(CONTACTFUSION_SOURCE_DIR) + "/config/service.yaml");
+  std::vector<std::string> names;
+  for (const auto& s : service.Health()) names.push_back(s.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"finger", "ft", "motion", "range", "simulator", "tactile"}));
+}
+
+}  // namespace
+}  // namespace contactfusion::predictor
