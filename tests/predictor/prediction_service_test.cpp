@@ -136,3 +136,58 @@ TEST(PredictionServiceTest, ShippedServiceConfigLoads) {
 
 }  // namespace
 }  // namespace contactfusion::predictor
+
+namespace contactfusion::predictor {
+namespace {
+
+// Nothing is tied to the built-in robot: the service on a KUKA iiwa with an Allegro hand
+// composed on its flange (../shared/robots), F/T on the flange.
+TEST(PredictionServiceTest, RunsOnIiwaWithAllegroHand) {
+  CF_ROBOT_MODEL(iiwa, "kuka_iiwa/model.urdf");
+  CF_ROBOT_MODEL(allegro, "allegro_hand/allegro_hand_description_right.urdf");
+  const std::string robot = test::WriteTempFile(
+      "iiwa_allegro.yaml", "robot:\n  urdfs:\n    - file: " + iiwa + "\n    - file: " + allegro +
+                               "\n      attach_to: lbr_iiwa_link_7\n      offset: {xyz: [0, 0, 0.05], rpy: [0, 0, 0]}\n"
+                               "  force_torque: {link: lbr_iiwa_link_7, pose: {xyz: [0, 0, 0.045], rpy: [0, 0, 0]}}\n");
+  const std::string yaml = test::WriteTempFile(
+      "iiwa_service.yaml", "robot: " + robot + "\nfusion: " + std::string(CONTACTFUSION_SOURCE_DIR) +
+                               "/config/service_fusion.yaml\nsimulator: off\ninside_robot_margin: 0\n");
+  PredictionService service(yaml);
+  const std::vector<std::string> names{"lbr_iiwa_joint_2", "lbr_iiwa_joint_4", "joint_1.0", "joint_5.0"};
+  const std::vector<double> q{0.6, -1.2, 0.3, 0.3};
+  ASSERT_FALSE(service.OnJointState(Timestamp(1'000'000), names, q));
+  generators::HandModel hand(service.mirror().robot(), 0.005);
+  const scene::KinematicsData& d = service.mirror().kinematics();
+  // A push on the outside of the thumb tip's sphere (link_15.0_tip), along its outward normal.
+  const int tip = *service.mirror().model().FindLink("link_15.0_tip");
+  const auto& sphere = service.mirror().model().links()[tip].collisions.at(0);
+  const Eigen::Vector3d centre = d.X_WL[tip] * sphere.X_BS.translation();
+  const Eigen::Vector3d out = (centre - hand.SensorPose(d).translation()).normalized();
+  const Eigen::Vector3d contact = centre + sphere.geometry.radius * out;
+  const Eigen::Isometry3d X_WS = hand.SensorPose(d);
+  const Eigen::Vector3d f_S = X_WS.linear().transpose() * (-4.0 * out);
+  service.Tare();
+  std::vector<CycleOutput> cycles;
+  for (int i = 0; i < 20; ++i) {
+    generators::WrenchReading r;
+    r.stamp = Timestamp((2 + i) * 1'000'000LL);
+    const Eigen::Vector3d g = X_WS.linear().transpose() * (hand.total_mass() * Eigen::Vector3d(0, 0, -9.81));
+    r.force_S = g;
+    r.torque_S = hand.CenterOfMassInSensor(d).cross(g);
+    if (i > 0) {
+      r.force_S += f_S;
+      r.torque_S += (X_WS.inverse() * contact).cross(f_S);
+    }
+    ASSERT_FALSE(service.OnWrench(r));
+    for (auto& c : service.TakeCycles()) cycles.push_back(std::move(c));
+  }
+  ASSERT_EQ(cycles.size(), 20u);
+  ASSERT_FALSE(cycles.back().contacts.empty());
+  const AttributedContact& c = cycles.back().contacts[0];
+  EXPECT_LT((c.contact.centroid_W - contact).norm(), 0.02);
+  const std::string link = service.mirror().model().links()[c.link].name;
+  EXPECT_TRUE(link.rfind("link_15", 0) == 0 || link.rfind("link_14", 0) == 0) << link;  // the thumb
+}
+
+}  // namespace
+}  // namespace contactfusion::predictor
