@@ -16,7 +16,8 @@ contactfusion_library(contactfusion_predictor predictor
   src/null_regions.cpp
   src/simulation_predictor.cpp
   src/contact_attribution.cpp
-  src/prediction_service.cpp)
+  src/prediction_service.cpp
+  src/replay_command.cpp)
 target_link_libraries(contactfusion_predictor PUBLIC contactfusion_fusion contactfusion_scene contactfusion_generators yaml-cpp nlohmann_json::nlohmann_json)
 # Default data (built-in robot, objects) is found from the source tree wherever the binary runs.
 target_compile_definitions(contactfusion_predictor PRIVATE CONTACTFUSION_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -57,7 +57,8 @@ if(CONTACTFUSION_BUILD_TESTS)
     predictor/null_regions_test.cpp
     predictor/simulation_predictor_test.cpp
     predictor/contact_attribution_test.cpp
-    predictor/prediction_service_test.cpp)
+    predictor/prediction_service_test.cpp
+    predictor/replay_command_test.cpp)
   target_link_libraries(predictor_tests PRIVATE contactfusion_predictor)
 
   # The command line as a user runs it, on the shipped example.
@@ -68,6 +69,9 @@ if(CONTACTFUSION_BUILD_TESTS)
   add_test(NAME cli.fuse_malformed_exits_2
     COMMAND sh -c "\"$1\" fuse \"$2\"; test $? -eq 2" sh $<TARGET_FILE:contactfusion>
             ${PROJECT_SOURCE_DIR}/tests/predictor/data/malformed.jsonl)
+  add_test(NAME cli.replay_example
+    COMMAND contactfusion replay ${PROJECT_SOURCE_DIR}/config/examples/readings.jsonl)
+  set_tests_properties(cli.replay_example PROPERTIES PASS_REGULAR_EXPRESSION "\"link\":\"finger1_distal\"")
   add_test(NAME cli.inspect_builtin
     COMMAND contactfusion inspect ${PROJECT_SOURCE_DIR}/config/robots/builtin.yaml --joints joint2=0.5,joint4=1.2)
   set_tests_properties(cli.inspect_builtin PROPERTIES PASS_REGULAR_EXPRESSION "\"name\": \"finger3_distal\"")

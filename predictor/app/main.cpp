@@ -7,6 +7,7 @@
 #include "contactfusion/predictor/fuse_command.hpp"
 #include "contactfusion/predictor/inspect_command.hpp"
 #include "contactfusion/predictor/render_command.hpp"
+#include "contactfusion/predictor/replay_command.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"contactfusion: contact detection and localization by fusing contact hypotheses"};
@@ -46,6 +47,13 @@ int main(int argc, char** argv) {
   render_cmd->add_option("--target", render.target, "point looked at x y z (m)")->expected(3);
   render_cmd->add_option("--fov", render.fov_deg, "vertical field of view (deg)");
 
+  contactfusion::predictor::ReplayOptions replay;
+  CLI::App* replay_cmd = app.add_subcommand("replay", "Run the prediction service over recorded raw readings (JSON Lines)");
+  replay_cmd->add_option("input", replay.input, "readings (JSON Lines), or - for standard input")->required();
+  replay_cmd->add_option("--config", replay.config, "service YAML (default: config/service.yaml)");
+  replay_cmd->add_option("--output", replay.output, "write the JSON document here instead of standard output");
+  replay_cmd->add_option("--record", replay.record, "also write the fused batches as fuse JSON Lines");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -56,5 +64,6 @@ int main(int argc, char** argv) {
   if (*fuse_cmd) return contactfusion::predictor::RunFuse(fuse, std::cin, std::cout, std::cerr);
   if (*inspect_cmd) return contactfusion::predictor::RunInspect(inspect, std::cout, std::cerr);
   if (*render_cmd) return contactfusion::predictor::RunRender(render, std::cout, std::cerr);
+  if (*replay_cmd) return contactfusion::predictor::RunReplay(replay, std::cin, std::cout, std::cerr);
   return 1;
 }
