@@ -1,5 +1,6 @@
 #include "contactfusion/predictor/prediction_service.hpp"
 
+#include <chrono>
 #include <filesystem>
 #include <ostream>
 
@@ -15,6 +16,11 @@ namespace contactfusion::predictor {
 namespace {
 
 namespace fs = std::filesystem;
+
+// Microseconds since `start` (timing only).
+double Since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
+}
 
 std::string Resolve(const std::string& path, const fs::path& dir) {
   if (path.empty()) return path;
@@ -122,7 +128,9 @@ void PredictionService::Add(const std::string& source, fusion::HypothesisBatch* 
   if (!id) return;
   batch->source = *id;
   if (record_ != nullptr) *record_ << FormatBatchRecord(source, *batch) << "\n";
+  auto start = std::chrono::steady_clock::now();
   const fusion::UpdateResult r = integrator_->Add(*batch);
+  times_.integrator_us += Since(start);
   pending_ += r.rejected;
   if (r.cycle) OnCycle(r.cycle_stamp);
 }
@@ -132,25 +140,38 @@ void PredictionService::OnCycle(Timestamp stamp) {
   out.stamp = stamp;
   out.rejected = pending_;
   pending_ = {};
+  auto start = std::chrono::steady_clock::now();
   fusion::Condense(condenser_, integrator_->space(), &scratch_, &contacts_);
+  times_.condense_us = Since(start);
+  start = std::chrono::steady_clock::now();
   attributor_->Attribute(stamp, contacts_, mirror_->kinematics(), &out.contacts, &out.events);
   if (simulator_) {
     surprise_.Detect(stamp, out.contacts, last_support_, simulator_->Penetrations(mirror_->kinematics(), surprise_.margin()),
                      &out.surprises);
   }
+  times_.attribution_us = Since(start);
   cycles_.push_back(std::move(out));
 }
 
 std::optional<std::string> PredictionService::OnJointState(Timestamp stamp, const std::vector<std::string>& names,
                                                            const std::vector<double>& positions) {
+  times_ = {};
+  auto start = std::chrono::steady_clock::now();
   if (auto e = mirror_->SetJointPositions(names, positions, stamp)) return e->message;
   robot_spheres_->Update(mirror_->kinematics());
+  times_.joint_state_us = Since(start);
   if (motion_) {
     if (auto e = motion_->AddJointState(stamp, mirror_->kinematics().q)) return e;
+    start = std::chrono::steady_clock::now();
     motion_->Generate(&batch_);
+    times_.motion_us = Since(start);
     Add("motion", &batch_);
   }
-  if (finger_ && !finger_->Generate(stamp, mirror_->kinematics(), &batch_)) Add("finger", &batch_);
+  start = std::chrono::steady_clock::now();
+  if (finger_ && !finger_->Generate(stamp, mirror_->kinematics(), &batch_)) {
+    times_.finger_us = Since(start);
+    Add("finger", &batch_);
+  }
   return std::nullopt;
 }
 
@@ -161,11 +182,15 @@ std::optional<std::string> PredictionService::OnWrench(const generators::WrenchR
     tare_next_ = false;
   }
   if (simulator_) {
+    const auto start = std::chrono::steady_clock::now();
     simulator_->Predict(reading.stamp, mirror_->kinematics(), motion_ ? motion_->Velocity() : Eigen::VectorXd(), &last_support_);
-    fusion::HypothesisBatch support = last_support_;
-    Add("simulator", &support);
+    times_.simulator_us = Since(start);
+    support_ = last_support_;
+    Add("simulator", &support_);
   }
+  const auto start = std::chrono::steady_clock::now();
   if (auto e = ft_->Generate(reading, mirror_->kinematics(), &batch_)) return e;
+  times_.force_torque_us = Since(start);
   Add("ft", &batch_);  // the F/T gates: this fires the cycle
   return std::nullopt;
 }

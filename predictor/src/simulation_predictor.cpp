@@ -63,13 +63,21 @@ std::vector<SimulationPredictor::Penetration> SimulationPredictor::Penetrations(
   std::vector<Penetration> out;
   const scene::MirrorSnapshot snapshot = mirror_->Snapshot();
   for (std::size_t e = 0; e < objects_.size(); ++e) {
-    const Eigen::Isometry3d X_OW = snapshot.objects[objects_[e]].X_WO.inverse();
-    for (std::size_t l = 0; l < samples_.size(); ++l)
+    const Eigen::Isometry3d& X_WO = snapshot.objects[objects_[e]].X_WO;
+    const Eigen::Isometry3d X_OW = X_WO.inverse();
+    Eigen::AlignedBox3d object_W;
+    for (int c = 0; c < 8; ++c) object_W.extend(X_WO * object_bounds_O_[e].corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
+    for (std::size_t l = 0; l < samples_.size(); ++l) {
+      if (samples_[l].empty()) continue;
+      Eigen::AlignedBox3d link_W;  // only links whose bounds meet the object's can be inside it
+      for (int c = 0; c < 8; ++c) link_W.extend(data.X_WL[l] * link_bounds_L_[l].corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
+      if (!link_W.intersects(object_W)) continue;
       for (const auto& s : samples_[l]) {
         const Eigen::Vector3d p_W = data.X_WL[l] * s.p_L;
         const double d = sdf_[e]->Distance(X_OW * p_W);
         if (d < -margin) out.push_back({p_W, static_cast<int>(l), objects_[e], -d});
       }
+    }
   }
   return out;
 }

@@ -13,3 +13,8 @@ add_executable(contactfusion_generators_bench generators_bench.cpp)
 target_link_libraries(contactfusion_generators_bench PRIVATE contactfusion_generators contactfusion_predictor benchmark::benchmark)
 target_compile_options(contactfusion_generators_bench PRIVATE ${CONTACTFUSION_WARNINGS})
 target_compile_definitions(contactfusion_generators_bench PRIVATE CONTACTFUSION_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(contactfusion_service_bench service_bench.cpp allocation_counter.cpp)
+target_link_libraries(contactfusion_service_bench PRIVATE contactfusion_predictor)
+target_compile_options(contactfusion_service_bench PRIVATE ${CONTACTFUSION_WARNINGS})
+target_compile_definitions(contactfusion_service_bench PRIVATE CONTACTFUSION_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

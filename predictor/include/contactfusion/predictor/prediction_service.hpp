@@ -51,6 +51,13 @@ struct ServiceConfig {
   }
 };
 
+/// Wall-clock cost of the latest call per stage (µs), for benchmarks and logs only: the
+/// outputs never depend on it.
+struct StageTimes {
+  double joint_state_us{0}, motion_us{0}, finger_us{0}, simulator_us{0}, force_torque_us{0}, integrator_us{0},
+      condense_us{0}, attribution_us{0};
+};
+
 /// One fusion cycle's output.
 struct CycleOutput {
   Timestamp stamp;
@@ -81,6 +88,7 @@ class PredictionService {
   std::vector<CycleOutput> TakeCycles();
   std::vector<fusion::SourceStatus> Health() const { return integrator_->Sources(); }
   const scene::SceneMirror& mirror() const { return *mirror_; }
+  const StageTimes& stage_times() const { return times_; }
 
   /// From now on, writes every batch (after plug events for every source, with their
   /// settings) as `fuse` JSON Lines. Replay it with a `fuse` config that declares no sources
@@ -109,10 +117,11 @@ class PredictionService {
   SurpriseDetector surprise_;
   fusion::CondenseScratch scratch_;
   std::vector<fusion::Contact> contacts_;
-  fusion::HypothesisBatch batch_, last_support_;
+  fusion::HypothesisBatch batch_, last_support_, support_;
   std::vector<CycleOutput> cycles_;
   fusion::RejectionCounts pending_;
   bool tare_next_{false};
+  StageTimes times_;
   std::ostream* record_{nullptr};
 };
 

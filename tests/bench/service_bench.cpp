@@ -1,0 +1,71 @@
+// A full prediction-service cycle at the F/T rate on the built-in robot, in contact: joint
+// state (mirror, motion support, finger pose), then the wrench (simulator sampled K = 16,
+// force-torque, integrator, condenser, attribution, surprise). Range is excluded (issue 5).
+// Run: ./build/tests/bench/contactfusion_service_bench
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <vector>
+
+#include "allocation_counter.hpp"
+#include "contactfusion/generators/hand_model.hpp"
+#include "contactfusion/predictor/prediction_service.hpp"
+
+using namespace contactfusion;
+
+int main() {
+  const std::string src = CONTACTFUSION_SOURCE_DIR;
+  predictor::PredictionService service(src + "/config/service.yaml");
+  const std::vector<std::string> names{"joint2", "joint4", "joint6", "joint7"};
+  std::vector<double> q{0.75, 1.45, 0.4, 0.6};
+  service.OnJointState(Timestamp(1'000'000), names, q);
+  generators::HandModel hand(service.mirror().robot(), 0.005);
+  const scene::KinematicsData& d = service.mirror().kinematics();
+  const Eigen::Isometry3d X_WS = hand.SensorPose(d);
+  const Eigen::Vector3d g = X_WS.linear().transpose() * (hand.total_mass() * Eigen::Vector3d(0, 0, -9.81));
+  const int tip = *service.mirror().model().FindLink("finger1_distal");
+  const Eigen::Vector3d p_W = d.X_WL[tip] * Eigen::Vector3d(0.009, 0, 0.03);
+  const Eigen::Vector3d f_S = X_WS.linear().transpose() * (d.X_WL[tip].linear() * Eigen::Vector3d(-4, 0, 0));
+  service.Tare();
+  std::vector<double> total, stage[8];
+  std::vector<std::uint64_t> allocations;
+  const int warmup = 200, cycles = 2000;
+  for (int i = 0; i < warmup + cycles; ++i) {
+    const std::int64_t t = (2 + i) * 1'000'000LL;
+    q[0] = 1e-5 * (i % 50);  // a little motion, so motion support works
+    generators::WrenchReading r;
+    r.stamp = Timestamp(t);
+    r.force_S = g + (i > 5 ? f_S : Eigen::Vector3d::Zero());
+    r.torque_S = hand.CenterOfMassInSensor(d).cross(g) + (i > 5 ? Eigen::Vector3d((X_WS.inverse() * p_W).cross(f_S)) : Eigen::Vector3d::Zero());
+    const std::uint64_t before = bench::AllocationCount();
+    const auto start = std::chrono::steady_clock::now();
+    service.OnJointState(Timestamp(t - 500'000), names, q);
+    const predictor::StageTimes js = service.stage_times();
+    service.OnWrench(r);
+    const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
+    const std::uint64_t allocs = bench::AllocationCount() - before;
+    service.TakeCycles();
+    if (i < warmup) continue;
+    const predictor::StageTimes& w = service.stage_times();
+    total.push_back(us);
+    allocations.push_back(allocs);
+    const double parts[8] = {js.joint_state_us, js.motion_us, js.finger_us, w.simulator_us, w.force_torque_us,
+                             js.integrator_us + w.integrator_us, w.condense_us, w.attribution_us};
+    for (int k = 0; k < 8; ++k) stage[k].push_back(parts[k]);
+  }
+  auto pct = [](std::vector<double> v, double p) {
+    std::sort(v.begin(), v.end());
+    return v[std::min(v.size() - 1, static_cast<std::size_t>(p * v.size()))];
+  };
+  std::printf("service cycle (built-in robot, in contact, %d cycles): median %.0f us, p99 %.0f us, max %.0f us\n", cycles,
+              pct(total, 0.5), pct(total, 0.99), pct(total, 1.0));
+  const char* labels[8] = {"mirror + spheres", "motion support", "finger pose", "simulator (sampled, K=16)",
+                           "force-torque", "integrator", "condense", "attribution + surprise"};
+  for (int k = 0; k < 8; ++k) std::printf("  %-28s median %7.1f us   p99 %7.1f us\n", labels[k], pct(stage[k], 0.5), pct(stage[k], 0.99));
+  std::sort(allocations.begin(), allocations.end());
+  std::printf("  heap allocations per cycle: median %llu, max %llu (target 0)\n",
+              static_cast<unsigned long long>(allocations[allocations.size() / 2]),
+              static_cast<unsigned long long>(allocations.back()));
+  return 0;
+}
