@@ -10,6 +10,7 @@
 #include "contactfusion/common/error.hpp"
 #include "contactfusion/predictor/fuse_records.hpp"
 #include "contactfusion/predictor/prediction_service.hpp"
+#include "contactfusion/scene/png_writer.hpp"
 
 namespace contactfusion::predictor {
 namespace {
@@ -130,15 +131,30 @@ int RunReplay(const ReplayOptions& options, std::istream& stdin_stream, std::ost
         image.stamp = stamp;
         image.width = Field(j, "width", where, "pixels").get<int>();
         image.height = Field(j, "height", where, "pixels").get<int>();
-        const json& raw = Field(j, "raw", where, "a float32 file of width x height metres");
-        if (!raw.is_string()) Fail(where, "raw", "expected a file name");
-        const std::filesystem::path p = dir / raw.get<std::string>();
-        std::ifstream f(p, std::ios::binary);
-        if (!f.good()) Fail(where, "raw", "cannot open " + p.string());
         image.depth.resize(static_cast<std::size_t>(image.width) * image.height);
-        f.read(reinterpret_cast<char*>(image.depth.data()), static_cast<std::streamsize>(image.depth.size() * sizeof(float)));
-        if (f.gcount() != static_cast<std::streamsize>(image.depth.size() * sizeof(float)))
-          Fail(where, "raw", p.string() + " holds fewer than width x height float32 values");
+        if (j.contains("png")) {  // 16-bit PNG in millimetres, 0 = invalid
+          if (!j["png"].is_string()) Fail(where, "png", "expected a file name");
+          const std::filesystem::path p = dir / j["png"].get<std::string>();
+          int w = 0, h = 0;
+          std::vector<std::uint16_t> mm;
+          try {
+            mm = scene::ReadPngGray16(p.string(), &w, &h);
+          } catch (const LoadError& e) {
+            Fail(where, "png", e.what());
+          }
+          if (w != image.width || h != image.height)
+            Fail(where, "png", p.string() + " is " + std::to_string(w) + "x" + std::to_string(h) + ", not width x height");
+          for (std::size_t i = 0; i < mm.size(); ++i) image.depth[i] = static_cast<float>(mm[i]) * 0.001f;
+        } else {
+          const json& raw = Field(j, "raw", where, "a float32 file of width x height metres, or png");
+          if (!raw.is_string()) Fail(where, "raw", "expected a file name");
+          const std::filesystem::path p = dir / raw.get<std::string>();
+          std::ifstream f(p, std::ios::binary);
+          if (!f.good()) Fail(where, "raw", "cannot open " + p.string());
+          f.read(reinterpret_cast<char*>(image.depth.data()), static_cast<std::streamsize>(image.depth.size() * sizeof(float)));
+          if (f.gcount() != static_cast<std::streamsize>(image.depth.size() * sizeof(float)))
+            Fail(where, "raw", p.string() + " holds fewer than width x height float32 values");
+        }
         why = service->OnDepth(image);
       } else if (type == "object_pose") {
         const json& obj = Field(j, "object", where, "an object name");

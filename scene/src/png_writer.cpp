@@ -2,7 +2,11 @@
 
 #include <zlib.h>
 
+#include <algorithm>
+#include <cstdlib>
 #include <fstream>
+#include <iterator>
+#include <string>
 
 #include "contactfusion/common/error.hpp"
 
@@ -71,6 +75,74 @@ void WritePngGray16(const std::string& path, int width, int height, const std::v
     }
   }
   WritePng(path, width, height, 16, 0, raw);
+}
+
+std::vector<std::uint16_t> ReadPngGray16(const std::string& path, int* width, int* height) {
+  std::ifstream in(path, std::ios::binary);
+  CF_THROW_UNLESS(in.good(), path, ": cannot open the PNG file");
+  const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::uint8_t signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
+  CF_THROW_UNLESS(bytes.size() > 8 && std::equal(signature, signature + 8, bytes.begin()), path, ": not a PNG file");
+  auto u32 = [&](std::size_t at) {
+    return (std::uint32_t(bytes[at]) << 24) | (std::uint32_t(bytes[at + 1]) << 16) | (std::uint32_t(bytes[at + 2]) << 8) |
+           std::uint32_t(bytes[at + 3]);
+  };
+  std::vector<std::uint8_t> idat;
+  int w = 0, h = 0;
+  for (std::size_t at = 8; at + 8 <= bytes.size();) {
+    const std::uint32_t length = u32(at);
+    CF_THROW_UNLESS(at + 12 + length <= bytes.size(), path, ": truncated PNG chunk");
+    const std::string type(bytes.begin() + static_cast<std::ptrdiff_t>(at + 4), bytes.begin() + static_cast<std::ptrdiff_t>(at + 8));
+    const std::size_t data = at + 8;
+    if (type == "IHDR") {
+      w = static_cast<int>(u32(data));
+      h = static_cast<int>(u32(data + 4));
+      CF_THROW_UNLESS(bytes[data + 8] == 16 && bytes[data + 9] == 0 && bytes[data + 12] == 0, path,
+                      ": expected a 16-bit greyscale, non-interlaced PNG");
+    } else if (type == "IDAT") {
+      idat.insert(idat.end(), bytes.begin() + static_cast<std::ptrdiff_t>(data),
+                  bytes.begin() + static_cast<std::ptrdiff_t>(data + length));
+    } else if (type == "IEND") {
+      break;
+    }
+    at += 12 + length;
+  }
+  CF_THROW_UNLESS(w > 0 && h > 0 && !idat.empty(), path, ": PNG has no image data");
+  const std::size_t stride = static_cast<std::size_t>(w) * 2;
+  std::vector<std::uint8_t> raw(static_cast<std::size_t>(h) * (stride + 1));
+  uLongf size = static_cast<uLongf>(raw.size());
+  CF_THROW_UNLESS(uncompress(raw.data(), &size, idat.data(), static_cast<uLong>(idat.size())) == Z_OK && size == raw.size(),
+                  path, ": corrupt PNG image data");
+  // Undo the per-row filters (PNG spec §9; bytes per pixel = 2).
+  std::vector<std::uint8_t> pixels(static_cast<std::size_t>(h) * stride), prev(stride, 0);
+  for (int y = 0; y < h; ++y) {
+    const std::uint8_t filter = raw[static_cast<std::size_t>(y) * (stride + 1)];
+    const std::uint8_t* src = &raw[static_cast<std::size_t>(y) * (stride + 1) + 1];
+    std::uint8_t* row = &pixels[static_cast<std::size_t>(y) * stride];
+    for (std::size_t i = 0; i < stride; ++i) {
+      const int a = i >= 2 ? row[i - 2] : 0, b = prev[i], c = i >= 2 ? prev[i - 2] : 0;
+      int value = src[i];
+      switch (filter) {
+        case 0: break;
+        case 1: value += a; break;
+        case 2: value += b; break;
+        case 3: value += (a + b) / 2; break;
+        case 4: {
+          const int p = a + b - c, pa = std::abs(p - a), pb = std::abs(p - b), pc = std::abs(p - c);
+          value += (pa <= pb && pa <= pc) ? a : (pb <= pc ? b : c);
+          break;
+        }
+        default: CF_THROW_UNLESS(false, path, ": unknown PNG filter ", int(filter));
+      }
+      row[i] = static_cast<std::uint8_t>(value);
+    }
+    std::copy(row, row + stride, prev.begin());
+  }
+  std::vector<std::uint16_t> out(static_cast<std::size_t>(w) * h);
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = static_cast<std::uint16_t>((pixels[2 * i] << 8) | pixels[2 * i + 1]);
+  *width = w;
+  *height = h;
+  return out;
 }
 
 }  // namespace contactfusion::scene

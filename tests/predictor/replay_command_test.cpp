@@ -120,3 +120,53 @@ TEST(ReplayCommandTest, MalformedReadingStopsWithLineAndRefusalsAreCounted) {
 
 }  // namespace
 }  // namespace contactfusion::predictor
+
+#include "contactfusion/scene/png_writer.hpp"
+#include "contactfusion/scene/scene_renderer.hpp"
+
+namespace contactfusion::predictor {
+namespace {
+
+TEST(PngTest, Gray16RoundTrip) {
+  std::vector<std::uint16_t> v(37 * 23);
+  for (std::size_t i = 0; i < v.size(); ++i) v[i] = static_cast<std::uint16_t>((i * 2654435761u) >> 16);
+  const std::string path = ::testing::TempDir() + "g16.png";
+  scene::WritePngGray16(path, 37, 23, v);
+  int w = 0, h = 0;
+  EXPECT_EQ(scene::ReadPngGray16(path, &w, &h), v);
+  EXPECT_EQ(w, 37);
+  EXPECT_EQ(h, 23);
+}
+
+// Depth by reference: the same rendered image as a 16-bit PNG (mm) and as raw float32.
+TEST(ReplayCommandTest, DepthImagesAsPngAndRaw) {
+  const scene::Robot robot = LoadRobot(kSource + "/config/robots/builtin.yaml");
+  scene::KinematicsData d(robot.model);
+  scene::ForwardKinematics(robot.model, robot.X_WB, Eigen::VectorXd::Zero(robot.model.num_positions()), &d);
+  scene::RayCaster caster;
+  caster.AddRobot(robot.model);
+  caster.SetRobotPoses(d);
+  const auto& cam = *robot.depth_camera;
+  const scene::RenderResult r = scene::Render(caster, scene::CameraView(cam, d.X_WL[cam.link] * cam.X_LC));
+  std::vector<std::uint16_t> mm(r.depth.size());
+  for (std::size_t i = 0; i < mm.size(); ++i) mm[i] = static_cast<std::uint16_t>(std::lround(r.depth[i] * 1000));
+  const std::string dir = ::testing::TempDir();
+  scene::WritePngGray16(dir + "depth.png", cam.width, cam.height, mm);
+  std::ofstream(dir + "depth.f32", std::ios::binary)
+      .write(reinterpret_cast<const char*>(r.depth.data()), static_cast<std::streamsize>(r.depth.size() * sizeof(float)));
+  const std::string readings = test::WriteTempFile(
+      "depth_readings.jsonl",
+      "{\"type\": \"depth\", \"stamp_ns\": 1000, \"width\": 320, \"height\": 240, \"png\": \"depth.png\"}\n"
+      "{\"type\": \"depth\", \"stamp_ns\": 2000, \"width\": 320, \"height\": 240, \"raw\": \"depth.f32\"}\n"
+      "{\"type\": \"depth\", \"stamp_ns\": 3000, \"width\": 160, \"height\": 240, \"png\": \"depth.png\"}\n");
+  ReplayOptions o;
+  o.input = readings;
+  std::istringstream none;
+  std::ostringstream out, err;
+  EXPECT_EQ(RunReplay(o, none, out, err), 2);  // the third line's size is wrong
+  EXPECT_NE(err.str().find("depth_readings.jsonl:3: png:"), std::string::npos) << err.str();
+  EXPECT_NE(err.str().find("is 320x240, not width x height"), std::string::npos) << err.str();
+}
+
+}  // namespace
+}  // namespace contactfusion::predictor
