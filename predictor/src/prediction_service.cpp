@@ -1,5 +1,6 @@
 #include "contactfusion/predictor/prediction_service.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <ostream>
@@ -150,6 +151,24 @@ void PredictionService::OnCycle(Timestamp stamp) {
                      &out.surprises);
   }
   times_.attribution_us = Since(start);
+  // Scene refinement: an object touched at three or more distinct places (1 cm apart) gets
+  // its pose re-estimated from them and its prior, and the mirror takes the result.
+  if (simulator_) {
+    for (const AttributedContact& a : out.contacts) {
+      if (a.object < 0) continue;
+      auto& points = touches_[a.object];
+      const bool distinct = std::all_of(points.begin(), points.end(),
+                                        [&](const Eigen::Vector3d& p) { return (p - a.contact.centroid_W).norm() > 0.01; });
+      if (distinct) points.push_back(a.contact.centroid_W);
+    }
+    for (auto& [object, points] : touches_) {
+      const scene::ObjectSdf* sdf = simulator_->Sdf(object);
+      if (sdf == nullptr || points.size() < 3 || refined_with_[object] == points.size()) continue;
+      const RefinedPose r = RefinePose(*sdf, mirror_->Snapshot().objects[object], points);
+      if (!mirror_->SetObjectEstimate(object, r.estimate)) out.refined.emplace_back(object, r.estimate);
+      refined_with_[object] = points.size();
+    }
+  }
   cycles_.push_back(std::move(out));
 }
 
@@ -222,6 +241,29 @@ std::optional<std::string> PredictionService::OnObjectPose(const std::string& ob
 }
 
 void PredictionService::Tare() { tare_next_ = true; }
+
+namespace {
+std::optional<std::string> FirstReason(const fusion::UpdateResult& r) {
+  for (fusion::RejectReason reason : fusion::kAllRejectReasons)
+    if (r.rejected[reason] > 0) return std::string(fusion::ReasonName(reason));
+  return std::nullopt;
+}
+}  // namespace
+
+std::optional<std::string> PredictionService::Plug(const std::string& source, const fusion::SourceSettings& settings,
+                                                   Timestamp stamp) {
+  const fusion::UpdateResult r = integrator_->Plug(source, settings, stamp);
+  if (!r.accepted) return FirstReason(r);
+  if (r.cycle) OnCycle(r.cycle_stamp);
+  return std::nullopt;
+}
+
+std::optional<std::string> PredictionService::Unplug(const std::string& source, Timestamp stamp) {
+  const fusion::UpdateResult r = integrator_->Unplug(source, stamp);
+  if (!r.accepted) return FirstReason(r);
+  if (r.cycle) OnCycle(r.cycle_stamp);
+  return std::nullopt;
+}
 
 void PredictionService::Reset() {
   if (finger_) finger_->Reset(mirror_->kinematics());

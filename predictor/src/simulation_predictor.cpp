@@ -58,6 +58,12 @@ void SimulationPredictor::Accumulate(const scene::KinematicsData& data, int entr
   }
 }
 
+const scene::ObjectSdf* SimulationPredictor::Sdf(int object) const {
+  for (std::size_t e = 0; e < objects_.size(); ++e)
+    if (objects_[e] == object) return sdf_[e].get();
+  return nullptr;
+}
+
 std::vector<SimulationPredictor::Penetration> SimulationPredictor::Penetrations(const scene::KinematicsData& data,
                                                                               double margin) const {
   std::vector<Penetration> out;

@@ -191,3 +191,69 @@ TEST(PredictionServiceTest, RunsOnIiwaWithAllegroHand) {
 
 }  // namespace
 }  // namespace contactfusion::predictor
+
+namespace contactfusion::predictor {
+namespace {
+
+TEST(PredictionServiceTest, PlugAndUnplugAtRunTime) {
+  PredictionService service(ServiceYaml("simulator: off\n"));
+  EXPECT_FALSE(service.Unplug("finger", Timestamp(10)));
+  EXPECT_EQ(*service.Unplug("finger", Timestamp(11)), "unknown_source");
+  fusion::SourceSettings s;
+  s.type = fusion::HypothesisType::kRegular;
+  s.gating = false;
+  EXPECT_FALSE(service.Plug("finger", s, Timestamp(12)));
+  EXPECT_EQ(*service.Plug("finger", s, Timestamp(13)), "already_plugged");
+}
+
+// Touches of a mirror object at three distinct places refine its pose in the mirror.
+TEST(PredictionServiceTest, TouchesRefineTheObjectPose) {
+  PredictionService service(ServiceYaml("simulator: mean_pose\n"));
+  const std::vector<std::string> names{"joint2", "joint4", "joint6", "joint7"};
+  const std::vector<double> q{0.75, 1.45, 0.4, 0.6};
+  ASSERT_FALSE(service.OnJointState(Timestamp(1'000'000), names, q));
+  const scene::KinematicsData& d = service.mirror().kinematics();
+  generators::HandModel hand(service.mirror().robot(), 0.005);
+  const Eigen::Isometry3d X_WS = hand.SensorPose(d);
+  const Eigen::Vector3d g = X_WS.linear().transpose() * (hand.total_mass() * Eigen::Vector3d(0, 0, -9.81));
+  const int tip = *service.mirror().model().FindLink("finger1_distal");
+  // The box, believed (σ = 2 cm) to sit against the outside of finger 1's distal phalanx.
+  const int box = *service.mirror().FindObject("box");
+  scene::PoseEstimate e;
+  e.X_WO = d.X_WL[tip];
+  e.X_WO.translation() = d.X_WL[tip] * Eigen::Vector3d(0.009 + 0.04, 0, -0.07);
+  e.covariance.diagonal() << 4e-4, 4e-4, 4e-4, 1.2e-3, 1.2e-3, 1.2e-3;
+  ASSERT_FALSE(service.OnObjectPose("box", e));
+  service.Tare();
+  std::int64_t t = 1'000'000;
+  for (int i = 0; i < 5; ++i) {  // free of contact: the first reading is the tare
+    generators::WrenchReading r;
+    r.stamp = Timestamp(t += 1'000'000);
+    r.force_S = g;
+    r.torque_S = hand.CenterOfMassInSensor(d).cross(g);
+    ASSERT_FALSE(service.OnWrench(r));
+  }
+  service.TakeCycles();
+  bool refined = false;
+  for (double z : {0.012, 0.03, 0.048}) {  // three places along the phalanx, 18 mm apart
+    const Eigen::Vector3d p_W = d.X_WL[tip] * Eigen::Vector3d(0.009, 0, z);
+    const Eigen::Vector3d f_S = X_WS.linear().transpose() * (d.X_WL[tip].linear() * Eigen::Vector3d(-4, 0, 0));
+    for (int i = 0; i < 25; ++i) {
+      generators::WrenchReading r;
+      r.stamp = Timestamp(t += 1'000'000);
+      r.force_S = g + (i < 20 ? f_S : Eigen::Vector3d::Zero());
+      r.torque_S = hand.CenterOfMassInSensor(d).cross(g) +
+                   (i < 20 ? Eigen::Vector3d((X_WS.inverse() * p_W).cross(f_S)) : Eigen::Vector3d::Zero());
+      ASSERT_FALSE(service.OnWrench(r));
+      for (const auto& c : service.TakeCycles()) {
+        for (const auto& [object, estimate] : c.refined) refined |= object == box;
+      }
+    }
+  }
+  EXPECT_TRUE(refined);
+  const auto& now = service.mirror().Snapshot().objects[box];
+  EXPECT_LT(now.covariance(0, 0) + now.covariance(1, 1) + now.covariance(2, 2), 12e-4);  // less uncertain
+}
+
+}  // namespace
+}  // namespace contactfusion::predictor

@@ -8,6 +8,7 @@
 /// the allocation budget are still to come.)
 
 #include <iosfwd>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -24,6 +25,7 @@
 #include "contactfusion/generators/tactile_generator.hpp"
 #include "contactfusion/predictor/contact_attribution.hpp"
 #include "contactfusion/predictor/null_regions.hpp"
+#include "contactfusion/predictor/scene_refiner.hpp"
 #include "contactfusion/predictor/simulation_predictor.hpp"
 #include "contactfusion/scene/scene_mirror.hpp"
 
@@ -65,6 +67,8 @@ struct CycleOutput {
   std::vector<ContactEvent> events;
   std::vector<SurpriseEvent> surprises;
   fusion::RejectionCounts rejected;  ///< since the previous cycle
+  /// Objects whose pose estimate this cycle refined from their touches (applied to the mirror).
+  std::vector<std::pair<int, scene::PoseEstimate>> refined;
 };
 
 class PredictionService {
@@ -83,6 +87,10 @@ class PredictionService {
   /// Takes the next wrench as the F/T bias; captures the finger references.
   void Tare();
   void Reset();
+  /// Plugs or unplugs a source at run time (e.g. a sensor driver restarting); the reason on
+  /// refusal (unknown or already plugged source, bad settings).
+  std::optional<std::string> Plug(const std::string& source, const fusion::SourceSettings& settings, Timestamp stamp);
+  std::optional<std::string> Unplug(const std::string& source, Timestamp stamp);
 
   /// The cycles completed since the last call.
   std::vector<CycleOutput> TakeCycles();
@@ -121,6 +129,9 @@ class PredictionService {
   std::vector<CycleOutput> cycles_;
   fusion::RejectionCounts pending_;
   bool tare_next_{false};
+  // Distinct contact points per object (refinement input), and how many were used last.
+  std::map<int, std::vector<Eigen::Vector3d>> touches_;
+  std::map<int, std::size_t> refined_with_;
   StageTimes times_;
   std::ostream* record_{nullptr};
 };

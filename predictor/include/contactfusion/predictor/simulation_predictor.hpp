@@ -52,6 +52,8 @@ class SimulationPredictor {
   };
   /// Robot surface samples deeper than `margin` inside an object at `data` (mean poses).
   std::vector<Penetration> Penetrations(const scene::KinematicsData& data, double margin) const;
+  /// The SDF of a mirror object, or nullptr (environment objects have none).
+  const scene::ObjectSdf* Sdf(int object) const;
 
  private:
   void Accumulate(const scene::KinematicsData& data, int object, int sample, const Eigen::Isometry3d& X_WO);
