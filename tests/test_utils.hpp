@@ -25,9 +25,13 @@
 
 namespace contactfusion::test {
 
-/// Writes `text` to a file `name` in the test's temporary folder and returns its path.
+/// Writes `text` to a file `name` in the temporary folder and returns its path. The name is
+/// prefixed with the running test's, because CTest runs tests in parallel processes that
+/// share the folder.
 inline std::string WriteTempFile(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + name;
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const std::string prefix = info != nullptr ? std::string(info->test_suite_name()) + "." + info->name() + "." : "";
+  const std::string path = ::testing::TempDir() + prefix + name;
   std::ofstream(path) << text;
   return path;
 }
