@@ -58,6 +58,17 @@ TEST(FingerPoseGeneratorTest, DeflectionPutsHypothesesOnThatPhalanxOnThePushedSi
   }
 }
 
+// Without a Reset, the first state is the reference: curled fingers are not a contact.
+TEST(FingerPoseGeneratorTest, FirstStateIsTheReferenceUntilReset) {
+  const scene::Robot& robot = BuiltinRobot();
+  FingerPoseGenerator gen(robot, {}, fusion::VoxelGrid(0.005));
+  scene::KinematicsData data(robot.model);
+  scene::ForwardKinematics(robot.model, robot.X_WB, ReadyPose(robot.model), &data);  // distal joints at 0.3 rad
+  fusion::HypothesisBatch batch;
+  ASSERT_FALSE(gen.Generate(Timestamp(1), data, &batch));
+  EXPECT_TRUE(batch.hypotheses.empty());
+}
+
 TEST(FingerPoseGeneratorTest, NonFiniteJointsAreRejected) {
   const scene::Robot& robot = BuiltinRobot();
   FingerPoseGenerator gen(robot, {}, fusion::VoxelGrid(0.005));

@@ -15,6 +15,7 @@ FingerPoseGenerator::FingerPoseGenerator(const scene::Robot& robot, const Finger
 
 void FingerPoseGenerator::Reset(const scene::KinematicsData& data) {
   for (Finger& f : fingers_) f.reference = data.q[f.q_index];
+  has_reference_ = true;
 }
 
 std::optional<std::string> FingerPoseGenerator::Generate(Timestamp stamp, const scene::KinematicsData& data,
@@ -23,6 +24,7 @@ std::optional<std::string> FingerPoseGenerator::Generate(Timestamp stamp, const 
   batch->stamp = stamp;
   batch->type = fusion::HypothesisType::kRegular;
   if (!data.q.allFinite()) return std::string("nan: joint positions are not finite");
+  if (!has_reference_) Reset(data);
   for (const Finger& f : fingers_) {
     const double deflection = data.q[f.q_index] - f.reference;
     if (std::abs(deflection) < config_.deflection_threshold) continue;

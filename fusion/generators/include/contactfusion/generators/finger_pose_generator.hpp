@@ -26,7 +26,8 @@ class FingerPoseGenerator {
   /// Uses the robot config's compliant joints. @pre `robot` outlives the generator.
   FingerPoseGenerator(const scene::Robot& robot, const FingerPoseConfig& config, const fusion::VoxelGrid& grid);
 
-  /// Captures the reference positions (call after commanding the fingers).
+  /// Captures the reference positions (call after commanding the fingers). Until the first
+  /// Reset, the first Generate captures them, so fingers at rest are never "deflected".
   void Reset(const scene::KinematicsData& data);
   /// Hypotheses for the deflected joints of `data`; Σ p = 1 per deflected finger.
   /// @return a reason for non-finite joint values, with nothing emitted.
@@ -45,6 +46,7 @@ class FingerPoseGenerator {
   BatchBuilder builder_;
   std::vector<Finger> fingers_;
   std::vector<fusion::Hypothesis> scratch_;
+  bool has_reference_{false};
 };
 
 }  // namespace contactfusion::generators
