@@ -14,8 +14,10 @@ void ContactAttributor::Attribute(Timestamp stamp, const std::vector<fusion::Con
   out->clear();
   events->clear();
   spheres_.Update(data);
-  const scene::MirrorSnapshot snapshot = mirror_->Snapshot();
-  std::vector<bool> matched(previous_.size(), false);
+  mirror_->Snapshot(&snapshot_);
+  const scene::MirrorSnapshot& snapshot = snapshot_;
+  std::vector<bool>& matched = matched_;
+  matched.assign(previous_.size(), false);
   for (const fusion::Contact& c : contacts) {
     AttributedContact a;
     a.contact = c;

@@ -67,9 +67,9 @@ const scene::ObjectSdf* SimulationPredictor::Sdf(int object) const {
 std::vector<SimulationPredictor::Penetration> SimulationPredictor::Penetrations(const scene::KinematicsData& data,
                                                                               double margin) const {
   std::vector<Penetration> out;
-  const scene::MirrorSnapshot snapshot = mirror_->Snapshot();
+  mirror_->Snapshot(&snapshot_);
   for (std::size_t e = 0; e < objects_.size(); ++e) {
-    const Eigen::Isometry3d& X_WO = snapshot.objects[objects_[e]].X_WO;
+    const Eigen::Isometry3d& X_WO = snapshot_.objects[objects_[e]].X_WO;
     const Eigen::Isometry3d X_OW = X_WO.inverse();
     Eigen::AlignedBox3d object_W;
     for (int c = 0; c < 8; ++c) object_W.extend(X_WO * object_bounds_O_[e].corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
@@ -98,19 +98,22 @@ void SimulationPredictor::Predict(Timestamp stamp, const scene::KinematicsData& 
   const bool sampled = config_.mode == SimulationPredictorConfig::Mode::kSampled;
   const int k = sampled ? config_.samples : 1;
   const scene::RobotModel& m = mirror_->model();
-  Eigen::VectorXd q_ahead = current.q;
-  if (velocity.size() == current.q.size() && velocity.allFinite()) q_ahead += config_.horizon * velocity;
-  scene::ForwardKinematics(m, current.X_WB, q_ahead, &ahead_);
-  const scene::MirrorSnapshot snapshot = mirror_->Snapshot();
+  q_ahead_ = current.q;
+  if (velocity.size() == current.q.size() && velocity.allFinite()) q_ahead_ += config_.horizon * velocity;
+  scene::ForwardKinematics(m, current.X_WB, q_ahead_, &ahead_);
+  mirror_->Snapshot(&snapshot_);
   for (std::size_t e = 0; e < objects_.size(); ++e) {
     const int object = objects_[e];
     // Seeded per cycle and object, so a replay gives the same Support.
     const std::uint64_t seed = static_cast<std::uint64_t>(stamp.ns()) * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(object);
-    const std::vector<Eigen::Isometry3d> poses =
-        sampled ? mirror_->SampleObjectPoses(object, k, seed) : std::vector<Eigen::Isometry3d>{snapshot.objects[object].X_WO};
+    if (sampled) {
+      mirror_->SampleObjectPoses(object, k, seed, &poses_);
+    } else {
+      poses_.assign(1, snapshot_.objects[object].X_WO);
+    }
     for (int s = 0; s < k; ++s) {
-      Accumulate(current, static_cast<int>(e), s, poses[static_cast<std::size_t>(s)]);
-      Accumulate(ahead_, static_cast<int>(e), s, poses[static_cast<std::size_t>(s)]);
+      Accumulate(current, static_cast<int>(e), s, poses_[static_cast<std::size_t>(s)]);
+      Accumulate(ahead_, static_cast<int>(e), s, poses_[static_cast<std::size_t>(s)]);
     }
   }
   int max_count = 0;

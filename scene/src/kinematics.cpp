@@ -36,15 +36,14 @@ std::string JointStateError::Message() const {
 std::optional<JointStateError> SetJointPositions(const RobotModel& model, const std::vector<std::string>& names,
                                                  const std::vector<double>& values, Eigen::VectorXd* q) {
   if (names.size() != values.size()) return JointStateError{JointStateError::Kind::kSizeMismatch, {}};
-  std::vector<int> index(names.size());
+  // Validate everything first, so a refused state leaves q unchanged; then write.
   for (std::size_t i = 0; i < names.size(); ++i) {
     const std::optional<int> j = model.FindJoint(names[i]);
     if (!j) return JointStateError{JointStateError::Kind::kUnknownJoint, names[i]};
     if (model.joints()[*j].q_index < 0) return JointStateError{JointStateError::Kind::kMimicJoint, names[i]};
     if (!std::isfinite(values[i])) return JointStateError{JointStateError::Kind::kNotFinite, names[i]};
-    index[i] = model.joints()[*j].q_index;
   }
-  for (std::size_t i = 0; i < names.size(); ++i) (*q)[index[i]] = values[i];
+  for (std::size_t i = 0; i < names.size(); ++i) (*q)[model.joints()[*model.FindJoint(names[i])].q_index] = values[i];
   return std::nullopt;
 }
 

@@ -47,9 +47,9 @@ std::optional<int> SceneMirror::FindObject(const std::string& name) const {
 
 std::optional<MirrorError> SceneMirror::SetJointPositions(const std::vector<std::string>& names,
                                                           const std::vector<double>& values, Timestamp stamp) {
-  Eigen::VectorXd q = kinematics_.q;
-  if (auto e = scene::SetJointPositions(robot_.model, names, values, &q)) return MirrorError{e->Message()};
-  return SetConfiguration(q, stamp);
+  q_scratch_ = kinematics_.q;
+  if (auto e = scene::SetJointPositions(robot_.model, names, values, &q_scratch_)) return MirrorError{e->Message()};
+  return SetConfiguration(q_scratch_, stamp);
 }
 
 std::optional<MirrorError> SceneMirror::SetConfiguration(const Eigen::VectorXd& q, Timestamp stamp) {
@@ -79,13 +79,20 @@ std::optional<MirrorError> SceneMirror::SetObjectEstimate(int object, const Pose
 }
 
 std::vector<Eigen::Isometry3d> SceneMirror::SampleObjectPoses(int object, int count, std::uint64_t seed) const {
+  std::vector<Eigen::Isometry3d> out;
+  SampleObjectPoses(object, count, seed, &out);
+  return out;
+}
+
+void SceneMirror::SampleObjectPoses(int object, int count, std::uint64_t seed, std::vector<Eigen::Isometry3d>* out_ptr) const {
+  std::vector<Eigen::Isometry3d>& out = *out_ptr;
   const PoseEstimate& e = estimates_.at(object);
   // δ = V √Λ z: valid for singular (PSD) covariances too.
   Eigen::SelfAdjointEigenSolver<Matrix6d> eig(e.covariance);
   const Eigen::Matrix<double, 6, 1> sd = eig.eigenvalues().cwiseMax(0.0).cwiseSqrt();
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> normal(0.0, 1.0);
-  std::vector<Eigen::Isometry3d> out;
+  out.clear();
   out.reserve(static_cast<std::size_t>(count));
   for (int k = 0; k < count; ++k) {
     Eigen::Matrix<double, 6, 1> z;
@@ -97,7 +104,6 @@ std::vector<Eigen::Isometry3d> SceneMirror::SampleObjectPoses(int object, int co
     if (w.norm() > 0) X.linear() = Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix() * e.X_WO.linear();
     out.push_back(X);
   }
-  return out;
 }
 
 void SceneMirror::Publish() {
@@ -112,6 +118,15 @@ void SceneMirror::Publish() {
 MirrorSnapshot SceneMirror::Snapshot() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return published_;
+}
+
+void SceneMirror::Snapshot(MirrorSnapshot* out) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  out->version = published_.version;
+  out->q = published_.q;  // same size after the first copy: no allocation
+  out->joint_stamp = published_.joint_stamp;
+  out->X_WL.assign(published_.X_WL.begin(), published_.X_WL.end());
+  out->objects.assign(published_.objects.begin(), published_.objects.end());
 }
 
 }  // namespace contactfusion::scene

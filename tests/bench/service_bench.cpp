@@ -29,7 +29,7 @@ int main() {
   const Eigen::Vector3d f_S = X_WS.linear().transpose() * (d.X_WL[tip].linear() * Eigen::Vector3d(-4, 0, 0));
   service.Tare();
   std::vector<double> total, stage[8];
-  std::vector<std::uint64_t> allocations;
+  std::vector<std::uint64_t> allocations, joint_allocations;
   const int warmup = 200, cycles = 2000;
   for (int i = 0; i < warmup + cycles; ++i) {
     const std::int64_t t = (2 + i) * 1'000'000LL;
@@ -41,8 +41,10 @@ int main() {
     const std::uint64_t before = bench::AllocationCount();
     const auto start = std::chrono::steady_clock::now();
     service.OnJointState(Timestamp(t - 500'000), names, q);
+    const std::uint64_t after_joints = bench::AllocationCount();
     const predictor::StageTimes js = service.stage_times();
     service.OnWrench(r);
+    if (i >= warmup) joint_allocations.push_back(after_joints - before);
     const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
     const std::uint64_t allocs = bench::AllocationCount() - before;
     service.TakeCycles();
@@ -64,6 +66,9 @@ int main() {
                            "force-torque", "integrator", "condense", "attribution + surprise"};
   for (int k = 0; k < 8; ++k) std::printf("  %-28s median %7.1f us   p99 %7.1f us\n", labels[k], pct(stage[k], 0.5), pct(stage[k], 0.99));
   std::sort(allocations.begin(), allocations.end());
+  std::sort(joint_allocations.begin(), joint_allocations.end());
+  std::printf("  of which in the joint-state call: median %llu\n",
+              static_cast<unsigned long long>(joint_allocations[joint_allocations.size() / 2]));
   std::printf("  heap allocations per cycle: median %llu, max %llu (target 0)\n",
               static_cast<unsigned long long>(allocations[allocations.size() / 2]),
               static_cast<unsigned long long>(allocations.back()));

@@ -29,10 +29,10 @@ void BatchBuilder::Build(bool single_contact, double drop, std::vector<fusion::H
   out->clear();
   double total = 0;
   for (const Cell& c : cells_) total += c.sum;
-  std::vector<const Cell*> sorted;
-  for (const Cell& c : cells_) sorted.push_back(&c);
-  std::sort(sorted.begin(), sorted.end(), [](const Cell* a, const Cell* b) { return a->key < b->key; });
-  for (const Cell* c : sorted) {
+  sorted_.clear();
+  for (const Cell& c : cells_) sorted_.push_back(&c);
+  std::sort(sorted_.begin(), sorted_.end(), [](const Cell* a, const Cell* b) { return a->key < b->key; });
+  for (const Cell* c : sorted_) {
     const double p = single_contact ? (total > 0 ? c->sum / total : 0.0) : std::min(1.0, c->max);
     if (!single_contact && p <= drop) continue;
     fusion::Hypothesis h;

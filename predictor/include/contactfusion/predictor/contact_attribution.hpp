@@ -52,6 +52,8 @@ class ContactAttributor {
   scene::SphereModel spheres_;
   std::vector<AttributedContact> previous_;
   std::uint64_t next_id_{1};
+  scene::MirrorSnapshot snapshot_;
+  std::vector<bool> matched_;
 };
 
 struct SurpriseEvent {

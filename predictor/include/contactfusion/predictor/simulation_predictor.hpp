@@ -67,6 +67,9 @@ class SimulationPredictor {
   std::vector<std::vector<scene::SurfacePoint>> samples_;  // per link
   std::vector<Eigen::AlignedBox3d> link_bounds_L_;
   scene::KinematicsData ahead_;
+  mutable scene::MirrorSnapshot snapshot_;  // reused per cycle
+  std::vector<Eigen::Isometry3d> poses_;
+  Eigen::VectorXd q_ahead_;
   fusion::internal::FlatKeyMap index_;
   std::vector<std::pair<fusion::VoxelKey, std::uint64_t>> hits_;  // voxel, bit per pose sample
 };

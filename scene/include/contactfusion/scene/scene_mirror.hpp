@@ -71,8 +71,12 @@ class SceneMirror {
   /// `count` poses drawn from the object's estimate with a seeded generator (same seed,
   /// same poses).
   std::vector<Eigen::Isometry3d> SampleObjectPoses(int object, int count, std::uint64_t seed) const;
+  /// The same into `out` (reuses its storage: no allocation once it is large enough).
+  void SampleObjectPoses(int object, int count, std::uint64_t seed, std::vector<Eigen::Isometry3d>* out) const;
 
   MirrorSnapshot Snapshot() const;
+  /// The same into `out`, reusing its storage (the 1 kHz loop allocates nothing).
+  void Snapshot(MirrorSnapshot* out) const;
   const KinematicsData& kinematics() const { return kinematics_; }
   /// FCL world in step with the latest update (objects at their mean poses).
   const CollisionWorld& collision() const { return *collision_; }
@@ -86,6 +90,7 @@ class SceneMirror {
   std::vector<SceneObject> objects_;
   KinematicsData kinematics_;
   Timestamp joint_stamp_;
+  Eigen::VectorXd q_scratch_;
   std::vector<PoseEstimate> estimates_;
   std::unique_ptr<CollisionWorld> collision_;
   std::unique_ptr<RayCaster> rays_;

@@ -39,6 +39,7 @@ class BatchBuilder {
   fusion::VoxelGrid grid_;
   fusion::internal::FlatKeyMap index_;
   std::vector<Cell> cells_;
+  mutable std::vector<const Cell*> sorted_;  // Build's scratch
 };
 
 }  // namespace contactfusion::generators
