@@ -25,24 +25,26 @@ std::optional<std::string> MotionSupportGenerator::AddJointState(Timestamp stamp
   return AddJointState(stamp, q);
 }
 
-Eigen::VectorXd MotionSupportGenerator::Velocity() const {
+const Eigen::VectorXd& MotionSupportGenerator::Velocity() const {
   const int n = hand_->robot().model.num_positions();
-  if (history_.size() < 3) return Eigen::VectorXd::Zero(n);
+  velocity_.setZero(n);
+  if (history_.size() < 3) return velocity_;
   // Least-squares slope of q(t) per joint, t relative to the newest stamp.
   const std::int64_t t0 = history_.back().first.ns();
   double st = 0, stt = 0;
-  Eigen::VectorXd sq = Eigen::VectorXd::Zero(n), stq = Eigen::VectorXd::Zero(n);
+  sum_q_.setZero(n);
+  sum_tq_.setZero(n);
   for (const auto& [stamp, q] : history_) {
     const double t = static_cast<double>(stamp.ns() - t0) * 1e-9;
     st += t;
     stt += t * t;
-    sq += q;
-    stq += t * q;
+    sum_q_ += q;
+    sum_tq_ += t * q;
   }
   const double m = static_cast<double>(history_.size());
   const double den = m * stt - st * st;
-  if (den <= 0) return Eigen::VectorXd::Zero(n);
-  return (m * stq - st * sq) / den;
+  if (den > 0) velocity_ = (m * sum_tq_ - st * sum_q_) / den;
+  return velocity_;
 }
 
 void MotionSupportGenerator::Generate(fusion::HypothesisBatch* batch) {
@@ -52,19 +54,16 @@ void MotionSupportGenerator::Generate(fusion::HypothesisBatch* batch) {
   batch->stamp = history_.back().first;
   if (history_.size() < 3) return;
   const scene::Robot& robot = hand_->robot();
-  const Eigen::VectorXd v = Velocity();
+  const Eigen::VectorXd& v = Velocity();
   // Fitted position now (the regression line at t = 0), and Eq. (8) at the horizon.
   const std::int64_t t0 = history_.back().first.ns();
   double st = 0;
-  Eigen::VectorXd sq = Eigen::VectorXd::Zero(v.size());
-  for (const auto& [stamp, q] : history_) {
-    st += static_cast<double>(stamp.ns() - t0) * 1e-9;
-    sq += q;
-  }
+  for (const auto& [stamp, q] : history_) st += static_cast<double>(stamp.ns() - t0) * 1e-9;
   const double m = static_cast<double>(history_.size());
-  const Eigen::VectorXd q_now = sq / m - v * (st / m);
-  scene::ForwardKinematics(robot.model, robot.X_WB, q_now, &now_);
-  scene::ForwardKinematics(robot.model, robot.X_WB, q_now + config_.horizon * v, &ahead_);
+  q_now_ = sum_q_ / m - v * (st / m);  // sum_q_ was filled by Velocity()
+  q_ahead_ = q_now_ + config_.horizon * v;
+  scene::ForwardKinematics(robot.model, robot.X_WB, q_now_, &now_);
+  scene::ForwardKinematics(robot.model, robot.X_WB, q_ahead_, &ahead_);
   const double cos_max = std::cos(config_.max_angle_deg * M_PI / 180.0);
   builder_.Clear();
   for (int l : hand_->links()) {

@@ -40,8 +40,9 @@ class MotionSupportGenerator {
   /// Support at the predicted pose for the newest state (empty with fewer than 3 states in
   /// the window or no motion).
   void Generate(fusion::HypothesisBatch* batch);
-  /// The least-squares joint velocity over the window (rad/s, m/s), for tests and logs.
-  Eigen::VectorXd Velocity() const;
+  /// The least-squares joint velocity over the window (rad/s, m/s); zero with fewer than
+  /// three states. The reference stays valid until the next call.
+  const Eigen::VectorXd& Velocity() const;
 
  private:
   HandModel* hand_;
@@ -49,6 +50,7 @@ class MotionSupportGenerator {
   BatchBuilder builder_;
   std::deque<std::pair<Timestamp, Eigen::VectorXd>> history_;
   scene::KinematicsData now_, ahead_;
+  mutable Eigen::VectorXd velocity_, sum_q_, sum_tq_, q_now_, q_ahead_;  // reused: no allocation per call
 };
 
 }  // namespace contactfusion::generators
