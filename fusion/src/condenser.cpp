@@ -34,9 +34,17 @@ void AddSources(const Voxel& v, std::vector<SourceId>* sources) {
 }
 
 // Fills a contact from its members (indices into scratch.selected, in key order).
-Contact MakeContact(const HypothesisSpace& space, const CondenseScratch& s,
-                    const std::vector<std::uint32_t>& members) {
-  Contact c;
+void FillContact(const HypothesisSpace& space, const CondenseScratch& s, const std::vector<std::uint32_t>& members,
+                 Contact* out) {
+  // Start from a default contact but keep the vectors' storage, so a steady cycle does not allocate.
+  std::vector<VoxelKey> voxels = std::move(out->voxels);
+  std::vector<SourceId> sources = std::move(out->sources);
+  *out = Contact{};
+  out->voxels = std::move(voxels);
+  out->sources = std::move(sources);
+  out->voxels.clear();
+  out->sources.clear();
+  Contact& c = *out;
   Eigen::Vector3d weighted = Eigen::Vector3d::Zero();
   Eigen::Vector3d force = Eigen::Vector3d::Zero();
   double force_weight = 0.0;
@@ -65,7 +73,12 @@ Contact MakeContact(const HypothesisSpace& space, const CondenseScratch& s,
   if (force_weight > 0.0) c.f_W = force / force_weight;
   std::sort(c.sources.begin(), c.sources.end());
   c.sources.erase(std::unique(c.sources.begin(), c.sources.end()), c.sources.end());
-  return c;
+}
+
+// The next contact slot of `contacts`: an existing one (reused) or a new one.
+Contact* NextContact(std::vector<Contact>* contacts, std::size_t* used) {
+  if (*used == contacts->size()) contacts->emplace_back();
+  return &(*contacts)[(*used)++];
 }
 
 bool ContactOrder(const Contact& a, const Contact& b) {
@@ -123,7 +136,7 @@ void Union(std::vector<std::uint32_t>& parent, std::uint32_t a, std::uint32_t b)
 
 void Condense(const CondenserSpec& spec, const HypothesisSpace& space, CondenseScratch* scratch,
               std::vector<Contact>* contacts) {
-  contacts->clear();
+  std::size_t used = 0;  // contacts' elements are reused, and the surplus dropped at the end
   CondenseScratch& s = *scratch;
   s.selected.clear();
   const double threshold = spec.method == CondenseMethod::kThreshold ? spec.t_high : spec.t_low;
@@ -138,8 +151,9 @@ void Condense(const CondenserSpec& spec, const HypothesisSpace& space, CondenseS
   if (spec.method == CondenseMethod::kThreshold) {
     for (std::uint32_t i = 0; i < n; ++i) {
       s.members.assign(1, i);
-      contacts->push_back(MakeContact(space, s, s.members));
+      FillContact(space, s, s.members, NextContact(contacts, &used));
     }
+    contacts->resize(used);
     std::sort(contacts->begin(), contacts->end(), ContactOrder);
     return;
   }
@@ -211,8 +225,9 @@ void Condense(const CondenserSpec& spec, const HypothesisSpace& space, CondenseS
   for (std::uint32_t i = 0; i < n; ++i) s.ordered[s.queue[static_cast<std::size_t>(s.label[i])]++] = i;
   for (int c = 0; c < clusters; ++c) {
     s.members.assign(s.ordered.begin() + s.cluster_start[c], s.ordered.begin() + s.cluster_start[c + 1]);
-    contacts->push_back(MakeContact(space, s, s.members));
+    FillContact(space, s, s.members, NextContact(contacts, &used));
   }
+  contacts->resize(used);
   std::sort(contacts->begin(), contacts->end(), ContactOrder);
 }
 

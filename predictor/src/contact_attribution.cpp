@@ -40,8 +40,9 @@ void ContactAttributor::Attribute(Timestamp stamp, const std::vector<fusion::Con
       if (mirror_->objects()[o].environment) continue;
       const Eigen::Matrix3d P = snapshot.objects[o].covariance.topLeftCorner<3, 3>();
       const double sigma = std::sqrt(std::max(0.0, Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(P).eigenvalues().maxCoeff()));
-      const double d = mirror_->collision().DistanceToObject(c.centroid_W, o);
-      if (d <= 3 * sigma + c.sigma_m + 0.01 && d < best) {  // 1 cm: the grid and the contact's own spread
+      const double within = 3 * sigma + c.sigma_m + 0.01;  // 1 cm: the grid and the contact's own spread
+      const double d = mirror_->collision().DistanceToObject(c.centroid_W, o, within);
+      if (d <= within && d < best) {
         best = d;
         a.object = o;
       }

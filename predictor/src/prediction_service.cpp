@@ -147,8 +147,8 @@ void PredictionService::OnCycle(Timestamp stamp) {
   start = std::chrono::steady_clock::now();
   attributor_->Attribute(stamp, contacts_, mirror_->kinematics(), &out.contacts, &out.events);
   if (simulator_) {
-    surprise_.Detect(stamp, out.contacts, last_support_, simulator_->Penetrations(mirror_->kinematics(), surprise_.margin()),
-                     &out.surprises);
+    simulator_->Penetrations(mirror_->kinematics(), surprise_.margin(), &penetrations_);
+    surprise_.Detect(stamp, out.contacts, last_support_, penetrations_, &out.surprises);
   }
   times_.attribution_us = Since(start);
   // Scene refinement: an object touched at three or more distinct places (1 cm apart) gets
@@ -202,7 +202,7 @@ std::optional<std::string> PredictionService::OnWrench(const generators::WrenchR
   }
   if (simulator_) {
     const auto start = std::chrono::steady_clock::now();
-    simulator_->Predict(reading.stamp, mirror_->kinematics(), motion_ ? motion_->Velocity() : Eigen::VectorXd(), &last_support_);
+    simulator_->Predict(reading.stamp, mirror_->kinematics(), motion_ ? motion_->Velocity() : no_velocity_, &last_support_);
     times_.simulator_us = Since(start);
     support_ = last_support_;
     Add("simulator", &support_);

@@ -64,9 +64,9 @@ const scene::ObjectSdf* SimulationPredictor::Sdf(int object) const {
   return nullptr;
 }
 
-std::vector<SimulationPredictor::Penetration> SimulationPredictor::Penetrations(const scene::KinematicsData& data,
-                                                                              double margin) const {
-  std::vector<Penetration> out;
+void SimulationPredictor::Penetrations(const scene::KinematicsData& data, double margin,
+                                       std::vector<Penetration>* out) const {
+  out->clear();
   mirror_->Snapshot(&snapshot_);
   for (std::size_t e = 0; e < objects_.size(); ++e) {
     const Eigen::Isometry3d& X_WO = snapshot_.objects[objects_[e]].X_WO;
@@ -81,11 +81,10 @@ std::vector<SimulationPredictor::Penetration> SimulationPredictor::Penetrations(
       for (const auto& s : samples_[l]) {
         const Eigen::Vector3d p_W = data.X_WL[l] * s.p_L;
         const double d = sdf_[e]->Distance(X_OW * p_W);
-        if (d < -margin) out.push_back({p_W, static_cast<int>(l), objects_[e], -d});
+        if (d < -margin) out->push_back({p_W, static_cast<int>(l), objects_[e], -d});
       }
     }
   }
-  return out;
 }
 
 void SimulationPredictor::Predict(Timestamp stamp, const scene::KinematicsData& current, const Eigen::VectorXd& velocity,

@@ -232,10 +232,23 @@ double CollisionWorld::DistanceToRobot(const Eigen::Vector3d& p_W, int* link) co
   return best;
 }
 
-double CollisionWorld::DistanceToObject(const Eigen::Vector3d& p_W, int object) const {
-  CollisionObjectd probe(impl_->probe, ToFcl(Eigen::Isometry3d(Eigen::Translation3d(p_W))));
+double CollisionWorld::DistanceToObject(const Eigen::Vector3d& p_W, int object, double max_distance) const {
   double best = std::numeric_limits<double>::infinity();
-  for (const auto& s : impl_->objects.at(object).shapes) {
+  // The distance to a shape's world box bounds the exact distance from below: a shape whose
+  // box is farther than max_distance needs no FCL query (which allocates, and costs µs).
+  const auto& shapes = impl_->objects.at(object).shapes;
+  bool all_far = true;
+  for (const auto& s : shapes) {
+    const fcl::AABBd& box = s.object->getAABB();
+    const Eigen::Vector3d outside = (box.min_ - p_W).cwiseMax(p_W - box.max_).cwiseMax(0.0);
+    const double lower_bound = outside.norm();
+    if (lower_bound <= max_distance) all_far = false;
+    best = std::min(best, lower_bound);
+  }
+  if (all_far) return best;
+  best = std::numeric_limits<double>::infinity();
+  CollisionObjectd probe(impl_->probe, ToFcl(Eigen::Isometry3d(Eigen::Translation3d(p_W))));
+  for (const auto& s : shapes) {
     fcl::DistanceRequestd req;
     fcl::DistanceResultd res;
     fcl::distance(&probe, s.object.get(), req, res);

@@ -1,25 +1,55 @@
-// Replaces the global allocation functions with counting ones. In its own translation unit
-// so the compiler does not pair inlined malloc/free with new/delete in user code.
+// Counts heap allocations in a benchmark binary, to show that a steady-state cycle allocates
+// nothing. The C allocation functions themselves are replaced (forwarding to glibc's
+// __libc_* entry points), not only operator new: Eigen allocates its dynamic matrices with
+// malloc/posix_memalign, which a new-only counter would miss. In its own translation unit so
+// the compiler does not pair inlined malloc/free with new/delete in user code.
 #include "allocation_counter.hpp"
 
 #include <atomic>
-#include <cstdlib>
-#include <new>
+#include <cerrno>
+#include <cstddef>
+
+extern "C" {
+void* __libc_malloc(std::size_t);
+void* __libc_calloc(std::size_t, std::size_t);
+void* __libc_realloc(void*, std::size_t);
+void* __libc_memalign(std::size_t, std::size_t);
+}
 
 namespace {
 std::atomic<std::uint64_t> g_allocations{0};
-}
+void Count() { g_allocations.fetch_add(1, std::memory_order_relaxed); }
+}  // namespace
 
-void* operator new(std::size_t n) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
+extern "C" {
+void* malloc(std::size_t n) {
+  Count();
+  return __libc_malloc(n);
 }
-void* operator new[](std::size_t n) { return operator new(n); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void* calloc(std::size_t k, std::size_t n) {
+  Count();
+  return __libc_calloc(k, n);
+}
+void* realloc(void* p, std::size_t n) {
+  Count();
+  return __libc_realloc(p, n);
+}
+void* memalign(std::size_t alignment, std::size_t n) {
+  Count();
+  return __libc_memalign(alignment, n);
+}
+void* aligned_alloc(std::size_t alignment, std::size_t n) {
+  Count();
+  return __libc_memalign(alignment, n);
+}
+int posix_memalign(void** out, std::size_t alignment, std::size_t n) {
+  Count();
+  void* p = __libc_memalign(alignment, n);
+  if (p == nullptr) return ENOMEM;
+  *out = p;
+  return 0;
+}
+}  // extern "C"
 
 namespace contactfusion::bench {
 std::uint64_t AllocationCount() { return g_allocations.load(std::memory_order_relaxed); }

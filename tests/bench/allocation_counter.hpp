@@ -4,6 +4,6 @@
 #include <cstdint>
 
 namespace contactfusion::bench {
-/// Number of operator new calls since the process started.
+/// Number of heap allocations (malloc family, hence also operator new) since the process started.
 std::uint64_t AllocationCount();
 }  // namespace contactfusion::bench

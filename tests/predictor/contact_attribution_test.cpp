@@ -83,10 +83,12 @@ TEST_F(ContactAttributionTest, SurpriseUnexpectedMissingAndNormal) {
   std::vector<ContactEvent> made;
   std::vector<SurpriseEvent> events;
   fusion::HypothesisBatch support;
+  std::vector<SimulationPredictor::Penetration> penetrations;
   auto run = [&](const std::vector<fusion::Contact>& contacts) {
     attributor.Attribute(Timestamp(20), contacts, mirror_.kinematics(), &sensed, &made);
     predictor.Predict(Timestamp(20), mirror_.kinematics(), still, &support);
-    detector.Detect(Timestamp(20), sensed, support, predictor.Penetrations(mirror_.kinematics(), detector.margin()), &events);
+    predictor.Penetrations(mirror_.kinematics(), detector.margin(), &penetrations);
+    detector.Detect(Timestamp(20), sensed, support, penetrations, &events);
   };
   // Normal: the cylinder where the fingertip senses it.
   PlaceCylinder(tip_ - Eigen::Vector3d(0, 0, 0.003));

@@ -1,5 +1,6 @@
 #include "contactfusion/scene/collision_world.hpp"
 
+#include <cmath>
 #include <gtest/gtest.h>
 
 #include "contactfusion/common/error.hpp"
@@ -37,6 +38,13 @@ TEST(CollisionWorldTest, DistancesAndPointToSurfaceAreExactOnPrimitives) {
   EXPECT_NEAR(world.DistanceToRobot(Eigen::Vector3d(0, 0, 0.08)), 0.03, 1e-6);
   EXPECT_EQ(world.DistanceToRobot(Eigen::Vector3d(0.01, 0, 0)), 0.0);  // inside
   EXPECT_NEAR(world.DistanceToObject(Eigen::Vector3d(0.2, 0, 0.1), sphere), 0.05, 1e-6);
+  // With a cut-off: exact within it, and beyond it only a bound that is itself beyond it
+  // (the ball's box is 0.05 m from (0.2, 0, 0.1); the surface 0.05 m too, along z).
+  EXPECT_NEAR(world.DistanceToObject(Eigen::Vector3d(0.2, 0, 0.1), sphere, 0.06), 0.05, 1e-6);
+  const Eigen::Vector3d corner(0.35, 0.15, 0.15);  // box distance √3·0.1, surface √3·0.15 − 0.05
+  EXPECT_NEAR(world.DistanceToObject(corner, sphere), std::sqrt(3.0) * 0.15 - 0.05, 1e-6);
+  EXPECT_GT(world.DistanceToObject(corner, sphere, 0.1), 0.1);
+  EXPECT_NEAR(world.DistanceToObject(corner, sphere, 0.25), std::sqrt(3.0) * 0.15 - 0.05, 1e-6);
   ContactResult contacts;
   world.RobotContacts({}, &contacts);
   EXPECT_TRUE(contacts.contacts.empty());

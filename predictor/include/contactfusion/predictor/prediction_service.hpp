@@ -126,6 +126,8 @@ class PredictionService {
   fusion::CondenseScratch scratch_;
   std::vector<fusion::Contact> contacts_;
   fusion::HypothesisBatch batch_, last_support_, support_;
+  std::vector<SimulationPredictor::Penetration> penetrations_;  // reused each cycle
+  const Eigen::VectorXd no_velocity_;  // without motion support: the simulator assumes none
   std::vector<CycleOutput> cycles_;
   fusion::RejectionCounts pending_;
   bool tare_next_{false};

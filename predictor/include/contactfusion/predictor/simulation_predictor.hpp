@@ -50,8 +50,9 @@ class SimulationPredictor {
     int object;
     double depth;  ///< m, > 0
   };
-  /// Robot surface samples deeper than `margin` inside an object at `data` (mean poses).
-  std::vector<Penetration> Penetrations(const scene::KinematicsData& data, double margin) const;
+  /// Robot surface samples deeper than `margin` inside an object at `data` (mean poses), into
+  /// `out` (cleared first; its storage is reused so the 1 kHz cycle does not allocate).
+  void Penetrations(const scene::KinematicsData& data, double margin, std::vector<Penetration>* out) const;
   /// The SDF of a mirror object, or nullptr (environment objects have none).
   const scene::ObjectSdf* Sdf(int object) const;
 

@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <limits>
 #include <memory>
 #include <set>
 #include <string>
@@ -74,8 +75,10 @@ class CollisionWorld {
   std::vector<PairDistance> Distances() const;
   /// Distance from p_W to the robot's surface (0 inside a link); `link` receives the nearest.
   double DistanceToRobot(const Eigen::Vector3d& p_W, int* link = nullptr) const;
-  /// Distance from p_W to an object's surface (0 inside).
-  double DistanceToObject(const Eigen::Vector3d& p_W, int object) const;
+  /// Distance from p_W to an object's surface (0 inside). Exact when it is ≤ max_distance;
+  /// otherwise some value > max_distance (a bound from the shapes' boxes, cheaper to get).
+  double DistanceToObject(const Eigen::Vector3d& p_W, int object,
+                          double max_distance = std::numeric_limits<double>::infinity()) const;
 
   /// Never reports this link pair as self-collision (adjacent links are allowed already).
   void AllowSelfCollision(int link_a, int link_b);
