@@ -11,16 +11,21 @@ ContactAttributor::ContactAttributor(const scene::SceneMirror* mirror, double ma
 
 void ContactAttributor::Attribute(Timestamp stamp, const std::vector<fusion::Contact>& contacts, const scene::KinematicsData& data,
                                   std::vector<AttributedContact>* out, std::vector<ContactEvent>* events) {
-  out->clear();
   events->clear();
+  out->resize(contacts.size());  // elements are overwritten in place, reusing their storage
   spheres_.Update(data);
   mirror_->Snapshot(&snapshot_);
   const scene::MirrorSnapshot& snapshot = snapshot_;
   std::vector<bool>& matched = matched_;
   matched.assign(previous_.size(), false);
-  for (const fusion::Contact& c : contacts) {
-    AttributedContact a;
+  for (std::size_t k = 0; k < contacts.size(); ++k) {
+    const fusion::Contact& c = contacts[k];
+    AttributedContact& a = (*out)[k];
     a.contact = c;
+    a.link = -1;
+    a.p_L.setZero();
+    a.n_W = Eigen::Vector3d::UnitZ();
+    a.object = -1;
     spheres_.SignedDistance(c.centroid_W, 0.1, &a.link);
     if (a.link >= 0) {
       a.p_L = data.X_WL[a.link].inverse() * c.centroid_W;
@@ -65,7 +70,6 @@ void ContactAttributor::Attribute(Timestamp stamp, const std::vector<fusion::Con
       a.id = next_id_++;
       events->push_back({ContactEvent::Kind::kMade, a.id, stamp, a.link, a.object, c.centroid_W});
     }
-    out->push_back(a);
   }
   for (std::size_t i = 0; i < previous_.size(); ++i)
     if (!matched[i])

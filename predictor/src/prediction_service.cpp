@@ -137,7 +137,11 @@ void PredictionService::Add(const std::string& source, fusion::HypothesisBatch* 
 }
 
 void PredictionService::OnCycle(Timestamp stamp) {
-  CycleOutput out;
+  if (cycles_used_ == cycles_.size()) cycles_.emplace_back();
+  CycleOutput& out = cycles_[cycles_used_++];
+  out.events.clear();  // contacts and surprises are cleared by their producers
+  out.surprises.clear();
+  out.refined.clear();
   out.stamp = stamp;
   out.rejected = pending_;
   pending_ = {};
@@ -169,7 +173,6 @@ void PredictionService::OnCycle(Timestamp stamp) {
       refined_with_[object] = points.size();
     }
   }
-  cycles_.push_back(std::move(out));
 }
 
 std::optional<std::string> PredictionService::OnJointState(Timestamp stamp, const std::vector<std::string>& names,
@@ -269,9 +272,15 @@ void PredictionService::Reset() {
   if (finger_) finger_->Reset(mirror_->kinematics());
 }
 
+void PredictionService::TakeCycles(std::vector<CycleOutput>* out) {
+  out->swap(cycles_);
+  out->resize(cycles_used_);  // the caller's old cycles become storage for the next ones
+  cycles_used_ = 0;
+}
+
 std::vector<CycleOutput> PredictionService::TakeCycles() {
   std::vector<CycleOutput> out;
-  out.swap(cycles_);
+  TakeCycles(&out);
   return out;
 }
 

@@ -30,6 +30,7 @@ int main() {
   service.Tare();
   std::vector<double> total, stage[8];
   std::vector<std::uint64_t> allocations, joint_allocations;
+  std::vector<predictor::CycleOutput> taken;
   const int warmup = 200, cycles = 2000;
   for (int i = 0; i < warmup + cycles; ++i) {
     const std::int64_t t = (2 + i) * 1'000'000LL;
@@ -47,7 +48,7 @@ int main() {
     if (i >= warmup) joint_allocations.push_back(after_joints - before);
     const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
     const std::uint64_t allocs = bench::AllocationCount() - before;
-    service.TakeCycles();
+    service.TakeCycles(&taken);  // the same vector every time: its storage is recycled
     if (i < warmup) continue;
     const predictor::StageTimes& w = service.stage_times();
     total.push_back(us);

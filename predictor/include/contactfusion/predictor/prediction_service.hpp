@@ -92,7 +92,11 @@ class PredictionService {
   std::optional<std::string> Plug(const std::string& source, const fusion::SourceSettings& settings, Timestamp stamp);
   std::optional<std::string> Unplug(const std::string& source, Timestamp stamp);
 
-  /// The cycles completed since the last call.
+  /// The cycles completed since the last call, into `out` (replaced). The service keeps the
+  /// vector handed in as storage for the next cycles, so a caller that passes the same vector
+  /// every time gets its cycles without heap allocation in steady state.
+  void TakeCycles(std::vector<CycleOutput>* out);
+  /// The same, into a new vector (allocates; for tools and tests).
   std::vector<CycleOutput> TakeCycles();
   std::vector<fusion::SourceStatus> Health() const { return integrator_->Sources(); }
   const scene::SceneMirror& mirror() const { return *mirror_; }
@@ -128,7 +132,8 @@ class PredictionService {
   fusion::HypothesisBatch batch_, last_support_, support_;
   std::vector<SimulationPredictor::Penetration> penetrations_;  // reused each cycle
   const Eigen::VectorXd no_velocity_;  // without motion support: the simulator assumes none
-  std::vector<CycleOutput> cycles_;
+  std::vector<CycleOutput> cycles_;  // the first cycles_used_ are completed; the rest is reusable storage
+  std::size_t cycles_used_ = 0;
   fusion::RejectionCounts pending_;
   bool tare_next_{false};
   // Distinct contact points per object (refinement input), and how many were used last.
