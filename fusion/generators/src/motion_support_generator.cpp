@@ -1,5 +1,6 @@
 #include "contactfusion/generators/motion_support_generator.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace contactfusion::generators {
@@ -11,16 +12,27 @@ MotionSupportGenerator::MotionSupportGenerator(HandModel* hand, const MotionSupp
 std::optional<std::string> MotionSupportGenerator::AddJointState(Timestamp stamp, const Eigen::VectorXd& q) {
   if (q.size() != hand_->robot().model.num_positions()) return std::string("size: configuration has the wrong size");
   if (!q.allFinite()) return std::string("nan: configuration is not finite");
-  if (!history_.empty() && stamp <= history_.back().first) return std::string("stale_stamp: joint state not newer");
-  history_.emplace_back(stamp, q);
+  if (count_ > 0 && stamp <= history_[count_ - 1].stamp) return std::string("stale_stamp: joint state not newer");
+  if (count_ == history_.size()) history_.push_back({stamp, q});
+  else {
+    history_[count_].stamp = stamp;
+    history_[count_].q = q;  // a same-sized vector: its storage is reused
+  }
+  ++count_;
   const auto window = static_cast<std::int64_t>(config_.window * 1e9);
-  while (history_.size() > 2 && stamp.ns() - history_.front().first.ns() > window) history_.pop_front();
+  std::size_t drop = 0;  // the oldest states beyond the window (at least two are kept)
+  while (count_ - drop > 2 && stamp.ns() - history_[drop].stamp.ns() > window) ++drop;
+  if (drop > 0) {
+    std::rotate(history_.begin(), history_.begin() + static_cast<std::ptrdiff_t>(drop),
+                history_.begin() + static_cast<std::ptrdiff_t>(count_));  // dropped slots go after the window
+    count_ -= drop;
+  }
   return std::nullopt;
 }
 
 std::optional<std::string> MotionSupportGenerator::AddJointState(Timestamp stamp, const std::vector<std::string>& names,
                                                                  const std::vector<double>& values) {
-  Eigen::VectorXd q = history_.empty() ? Eigen::VectorXd::Zero(hand_->robot().model.num_positions()) : history_.back().second;
+  Eigen::VectorXd q = count_ == 0 ? Eigen::VectorXd::Zero(hand_->robot().model.num_positions()) : history_[count_ - 1].q;
   if (auto e = scene::SetJointPositions(hand_->robot().model, names, values, &q)) return e->Message();
   return AddJointState(stamp, q);
 }
@@ -28,20 +40,21 @@ std::optional<std::string> MotionSupportGenerator::AddJointState(Timestamp stamp
 const Eigen::VectorXd& MotionSupportGenerator::Velocity() const {
   const int n = hand_->robot().model.num_positions();
   velocity_.setZero(n);
-  if (history_.size() < 3) return velocity_;
+  if (count_ < 3) return velocity_;
   // Least-squares slope of q(t) per joint, t relative to the newest stamp.
-  const std::int64_t t0 = history_.back().first.ns();
+  const std::int64_t t0 = history_[count_ - 1].stamp.ns();
   double st = 0, stt = 0;
   sum_q_.setZero(n);
   sum_tq_.setZero(n);
-  for (const auto& [stamp, q] : history_) {
-    const double t = static_cast<double>(stamp.ns() - t0) * 1e-9;
+  for (std::size_t i = 0; i < count_; ++i) {
+    const Eigen::VectorXd& q = history_[i].q;
+    const double t = static_cast<double>(history_[i].stamp.ns() - t0) * 1e-9;
     st += t;
     stt += t * t;
     sum_q_ += q;
     sum_tq_ += t * q;
   }
-  const double m = static_cast<double>(history_.size());
+  const double m = static_cast<double>(count_);
   const double den = m * stt - st * st;
   if (den > 0) velocity_ = (m * sum_tq_ - st * sum_q_) / den;
   return velocity_;
@@ -50,16 +63,16 @@ const Eigen::VectorXd& MotionSupportGenerator::Velocity() const {
 void MotionSupportGenerator::Generate(fusion::HypothesisBatch* batch) {
   batch->hypotheses.clear();
   batch->type = fusion::HypothesisType::kSupport;
-  if (history_.empty()) return;
-  batch->stamp = history_.back().first;
-  if (history_.size() < 3) return;
+  if (count_ == 0) return;
+  batch->stamp = history_[count_ - 1].stamp;
+  if (count_ < 3) return;
   const scene::Robot& robot = hand_->robot();
   const Eigen::VectorXd& v = Velocity();
   // Fitted position now (the regression line at t = 0), and Eq. (8) at the horizon.
-  const std::int64_t t0 = history_.back().first.ns();
+  const std::int64_t t0 = history_[count_ - 1].stamp.ns();
   double st = 0;
-  for (const auto& [stamp, q] : history_) st += static_cast<double>(stamp.ns() - t0) * 1e-9;
-  const double m = static_cast<double>(history_.size());
+  for (std::size_t i = 0; i < count_; ++i) st += static_cast<double>(history_[i].stamp.ns() - t0) * 1e-9;
+  const double m = static_cast<double>(count_);
   q_now_ = sum_q_ / m - v * (st / m);  // sum_q_ was filled by Velocity()
   q_ahead_ = q_now_ + config_.horizon * v;
   scene::ForwardKinematics(robot.model, robot.X_WB, q_now_, &now_);

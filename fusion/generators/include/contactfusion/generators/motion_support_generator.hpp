@@ -5,7 +5,6 @@
 /// 1 kHz), the hand predicted at t + horizon, and Support on the hand surface at the
 /// predicted pose where the surface faces the motion (n · v̂ ≥ cos 60°).
 
-#include <deque>
 #include <optional>
 #include <string>
 #include <vector>
@@ -48,7 +47,14 @@ class MotionSupportGenerator {
   HandModel* hand_;
   MotionSupportConfig config_;
   BatchBuilder builder_;
-  std::deque<std::pair<Timestamp, Eigen::VectorXd>> history_;
+  struct State {
+    Timestamp stamp;
+    Eigen::VectorXd q;
+  };
+  // The window, oldest first, in history_[0, count_); the slots past count_ keep their
+  // vectors' storage for the next states, so a steady 1 kHz stream does not allocate.
+  std::vector<State> history_;
+  std::size_t count_ = 0;
   scene::KinematicsData now_, ahead_;
   mutable Eigen::VectorXd velocity_, sum_q_, sum_tq_, q_now_, q_ahead_;  // reused: no allocation per call
 };
