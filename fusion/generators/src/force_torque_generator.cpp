@@ -43,8 +43,10 @@ std::optional<std::string> ForceTorqueGenerator::Generate(const WrenchReading& r
   if (!recent_.empty() && reading.stamp <= recent_.back().first) recent_.clear();  // time went back: restart
   recent_.emplace_back(reading.stamp, Compensate(reading, data));
   const auto window = static_cast<std::int64_t>(config_.filter_window * 1e9);
-  while (recent_.size() > 1 && reading.stamp.ns() - recent_.front().first.ns() >= std::max<std::int64_t>(window, 1))
-    recent_.pop_front();
+  std::size_t drop = 0;
+  while (recent_.size() - drop > 1 && reading.stamp.ns() - recent_[drop].first.ns() >= std::max<std::int64_t>(window, 1))
+    ++drop;
+  recent_.erase(recent_.begin(), recent_.begin() + static_cast<std::ptrdiff_t>(drop));
   Wrench w;
   for (const auto& [stamp, r] : recent_) {
     w.force += r.force;

@@ -7,9 +7,10 @@
 
 #include <Eigen/Core>
 
-#include <deque>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "contactfusion/common/timestamp.hpp"
 #include "contactfusion/fusion/types.hpp"
@@ -80,7 +81,9 @@ class ForceTorqueGenerator {
   fusion::VoxelGrid grid_;
   BatchBuilder builder_;
   Wrench bias_;
-  std::deque<std::pair<Timestamp, Wrench>> recent_;  // compensated readings in the window
+  // Compensated readings in the window, oldest first; a vector (a few fixed-size entries,
+  // erased from the front) keeps its storage, where a deque allocates chunks as it slides.
+  std::vector<std::pair<Timestamp, Wrench>> recent_;
 
 };
 
