@@ -61,6 +61,12 @@ if(CONTACTFUSION_BUILD_TESTS)
     predictor/replay_command_test.cpp)
   target_link_libraries(predictor_tests PRIVATE contactfusion_predictor)
 
+  # Own binary: it replaces malloc to count allocations.
+  contactfusion_add_test_binary(allocation_tests
+    predictor/service_allocation_test.cpp
+    bench/allocation_counter.cpp)
+  target_link_libraries(allocation_tests PRIVATE contactfusion_predictor)
+
   # The command line as a user runs it, on the shipped example.
   add_test(NAME cli.fuse_example
     COMMAND contactfusion fuse ${PROJECT_SOURCE_DIR}/config/examples/two_contacts.jsonl

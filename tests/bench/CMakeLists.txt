@@ -16,5 +16,6 @@ target_compile_definitions(contactfusion_generators_bench PRIVATE CONTACTFUSION_
 
 add_executable(contactfusion_service_bench service_bench.cpp allocation_counter.cpp)
 target_link_libraries(contactfusion_service_bench PRIVATE contactfusion_predictor)
+target_include_directories(contactfusion_service_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_options(contactfusion_service_bench PRIVATE ${CONTACTFUSION_WARNINGS})
 target_compile_definitions(contactfusion_service_bench PRIVATE CONTACTFUSION_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

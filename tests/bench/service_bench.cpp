@@ -9,42 +9,26 @@
 #include <vector>
 
 #include "allocation_counter.hpp"
-#include "contactfusion/generators/hand_model.hpp"
 #include "contactfusion/predictor/prediction_service.hpp"
+#include "service_in_contact.hpp"
 
 using namespace contactfusion;
 
 int main() {
   const std::string src = CONTACTFUSION_SOURCE_DIR;
   predictor::PredictionService service(src + "/config/service.yaml");
-  const std::vector<std::string> names{"joint2", "joint4", "joint6", "joint7"};
-  std::vector<double> q{0.75, 1.45, 0.4, 0.6};
-  service.OnJointState(Timestamp(1'000'000), names, q);
-  generators::HandModel hand(service.mirror().robot(), 0.005);
-  const scene::KinematicsData& d = service.mirror().kinematics();
-  const Eigen::Isometry3d X_WS = hand.SensorPose(d);
-  const Eigen::Vector3d g = X_WS.linear().transpose() * (hand.total_mass() * Eigen::Vector3d(0, 0, -9.81));
-  const int tip = *service.mirror().model().FindLink("finger1_distal");
-  const Eigen::Vector3d p_W = d.X_WL[tip] * Eigen::Vector3d(0.009, 0, 0.03);
-  const Eigen::Vector3d f_S = X_WS.linear().transpose() * (d.X_WL[tip].linear() * Eigen::Vector3d(-4, 0, 0));
-  service.Tare();
+  testing::ServiceInContact scenario(&service);
   std::vector<double> total, stage[8];
   std::vector<std::uint64_t> allocations, joint_allocations;
   std::vector<predictor::CycleOutput> taken;
   const int warmup = 200, cycles = 2000;
   for (int i = 0; i < warmup + cycles; ++i) {
-    const std::int64_t t = (2 + i) * 1'000'000LL;
-    q[0] = 1e-5 * (i % 50);  // a little motion, so motion support works
-    generators::WrenchReading r;
-    r.stamp = Timestamp(t);
-    r.force_S = g + (i > 5 ? f_S : Eigen::Vector3d::Zero());
-    r.torque_S = hand.CenterOfMassInSensor(d).cross(g) + (i > 5 ? Eigen::Vector3d((X_WS.inverse() * p_W).cross(f_S)) : Eigen::Vector3d::Zero());
     const std::uint64_t before = bench::AllocationCount();
     const auto start = std::chrono::steady_clock::now();
-    service.OnJointState(Timestamp(t - 500'000), names, q);
+    scenario.JointState(i);
     const std::uint64_t after_joints = bench::AllocationCount();
     const predictor::StageTimes js = service.stage_times();
-    service.OnWrench(r);
+    scenario.Wrench(i);
     if (i >= warmup) joint_allocations.push_back(after_joints - before);
     const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
     const std::uint64_t allocs = bench::AllocationCount() - before;
