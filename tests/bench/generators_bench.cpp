@@ -4,6 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <random>
@@ -17,6 +18,8 @@
 #include "contactfusion/generators/tactile_generator.hpp"
 #include "contactfusion/predictor/robot_config_yaml.hpp"
 #include "contactfusion/predictor/scene_config_yaml.hpp"
+#include "contactfusion/predictor/simulation_predictor.hpp"
+#include "contactfusion/scene/scene_mirror.hpp"
 #include "contactfusion/scene/scene_renderer.hpp"
 
 namespace contactfusion::generators {
@@ -145,12 +148,39 @@ void Range(benchmark::State& state, int stride) {
 }
 void BM_Range320x240(benchmark::State& s) { Range(s, 1); }
 
+// The simulator's Support with the fingertip 5 mm into the cylinder, whose pose is uncertain
+// by 2 cm and 2° (σ): mean_pose (one pose) against sampled (K = 16 poses).
+void Simulator(benchmark::State& state, predictor::SimulationPredictorConfig::Mode mode) {
+  Fixture& f = F();
+  scene::SceneMirror mirror(f.robot, f.objects);
+  mirror.SetConfiguration(f.data.q, Timestamp(1));
+  const int tip_link = *mirror.model().FindLink("finger1_distal");
+  const Eigen::Vector3d tip = mirror.kinematics().X_WL[tip_link] * Eigen::Vector3d(0, 0, 0.056);
+  scene::PoseEstimate e;
+  e.X_WO.translation() = tip - Eigen::Vector3d(0, 0, 0.005 + 0.18);  // the cylinder's top 5 mm below the tip
+  e.covariance.diagonal().head<3>().setConstant(0.02 * 0.02);
+  e.covariance.diagonal().tail<3>().setConstant(std::pow(2 * M_PI / 180, 2));
+  if (mirror.SetObjectEstimate(*mirror.FindObject("cylinder"), e)) state.SkipWithError("cylinder pose refused");
+  predictor::SimulationPredictorConfig c;
+  c.mode = mode;
+  predictor::SimulationPredictor predictor(&mirror, c, f.grid);
+  const Eigen::VectorXd still = Eigen::VectorXd::Zero(mirror.model().num_positions());
+  fusion::HypothesisBatch batch;
+  std::int64_t stamp = 2;
+  Measure(state, [&] { predictor.Predict(Timestamp(stamp++), mirror.kinematics(), still, &batch); });
+  state.counters["hypotheses"] = static_cast<double>(batch.hypotheses.size());
+}
+void BM_SimulatorMeanPose(benchmark::State& s) { Simulator(s, predictor::SimulationPredictorConfig::Mode::kMeanPose); }
+void BM_SimulatorSampled(benchmark::State& s) { Simulator(s, predictor::SimulationPredictorConfig::Mode::kSampled); }
+
 BENCHMARK(BM_ForceTorqueLineOfAction)->Unit(benchmark::kMicrosecond)->MinTime(0.5);
 BENCHMARK(BM_ForceTorquePaperLines)->Unit(benchmark::kMicrosecond)->MinTime(0.5);
 BENCHMARK(BM_Tactile)->Unit(benchmark::kMicrosecond)->MinTime(0.5);
 BENCHMARK(BM_FingerPose)->Unit(benchmark::kMicrosecond)->MinTime(0.5);
 BENCHMARK(BM_MotionSupport)->Unit(benchmark::kMicrosecond)->MinTime(0.5);
 BENCHMARK(BM_Range320x240)->Unit(benchmark::kMicrosecond)->MinTime(0.5);
+BENCHMARK(BM_SimulatorMeanPose)->Unit(benchmark::kMicrosecond)->MinTime(0.5);
+BENCHMARK(BM_SimulatorSampled)->Unit(benchmark::kMicrosecond)->MinTime(0.5);
 
 }  // namespace
 }  // namespace contactfusion::generators
@@ -164,6 +194,9 @@ int main(int argc, char** argv) {
   if (s.p50.count("BM_ForceTorquePaperLines") && s.p50.count("BM_ForceTorqueLineOfAction"))
     std::printf("  ratio paper_lines / line_of_action = %.2fx\n",
                 s.p50["BM_ForceTorquePaperLines"] / s.p50["BM_ForceTorqueLineOfAction"]);
+  if (s.p50.count("BM_SimulatorSampled") && s.p50.count("BM_SimulatorMeanPose"))
+    std::printf("  ratio simulator sampled (K = 16) / mean_pose = %.2fx (targets 0.5 ms / 1 ms)\n",
+                s.p50["BM_SimulatorSampled"] / s.p50["BM_SimulatorMeanPose"]);
   benchmark::Shutdown();
   return 0;
 }
