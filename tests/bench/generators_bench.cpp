@@ -195,7 +195,7 @@ int main(int argc, char** argv) {
     std::printf("  ratio paper_lines / line_of_action = %.2fx\n",
                 s.p50["BM_ForceTorquePaperLines"] / s.p50["BM_ForceTorqueLineOfAction"]);
   if (s.p50.count("BM_SimulatorSampled") && s.p50.count("BM_SimulatorMeanPose"))
-    std::printf("  ratio simulator sampled (K = 16) / mean_pose = %.2fx (targets 0.5 ms / 1 ms)\n",
+    std::printf("  ratio simulator sampled (K = 16) / mean_pose = %.2fx (targets: mean_pose 0.5 ms, sampled 2 ms)\n",
                 s.p50["BM_SimulatorSampled"] / s.p50["BM_SimulatorMeanPose"]);
   benchmark::Shutdown();
   return 0;
