@@ -1,13 +1,30 @@
 #pragma once
-// A console reporter that also keeps, per benchmark (name without "/min_time:…"), its mean
-// time per iteration and the p50_us / p99_us counters, so main() can print ratios.
+// Shared by the benchmarks: per-call times reported as p50/p99/max counters, and a console
+// reporter that keeps each benchmark's (name without "/min_time:…") mean time and p50_us /
+// p99_us, so main() can print ratios.
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <map>
 #include <string>
+#include <vector>
 
 namespace contactfusion::bench {
+
+/// Per-call times of one benchmark (µs), reported as its p50_us, p99_us and max_us counters.
+struct CycleTimes {
+  std::vector<double> us;
+  void Report(benchmark::State& state) const {
+    std::vector<double> sorted = us;
+    std::sort(sorted.begin(), sorted.end());
+    if (sorted.empty()) return;
+    state.counters["p50_us"] = sorted[sorted.size() / 2];
+    state.counters["p99_us"] = sorted[std::min(sorted.size() - 1, sorted.size() * 99 / 100)];
+    state.counters["max_us"] = sorted.back();
+  }
+};
+
 
 class SummaryReporter : public benchmark::ConsoleReporter {
  public:

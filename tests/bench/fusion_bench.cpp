@@ -75,17 +75,7 @@ const Workload& Cube() {
   return w;
 }
 
-struct CycleTimes {
-  std::vector<double> us;
-  void Report(benchmark::State& state) const {
-    std::vector<double> sorted = us;
-    std::sort(sorted.begin(), sorted.end());
-    if (sorted.empty()) return;
-    state.counters["p50_us"] = sorted[sorted.size() / 2];
-    state.counters["p99_us"] = sorted[std::min(sorted.size() - 1, sorted.size() * 99 / 100)];
-    state.counters["max_us"] = sorted.back();
-  }
-};
+using bench::CycleTimes;
 
 void FuseWorkload(benchmark::State& state, const Workload& w, Retention retention) {
   IntegratorSpec spec;

@@ -56,18 +56,10 @@ Fixture& F() {
   return f;
 }
 
-struct Timer {
-  std::vector<double> us;
-  void Report(benchmark::State& s) {
-    std::sort(us.begin(), us.end());
-    s.counters["p50_us"] = us[us.size() / 2];
-    s.counters["p99_us"] = us[std::min(us.size() - 1, us.size() * 99 / 100)];
-  }
-};
 
 template <class Fn>
 void Measure(benchmark::State& state, Fn&& fn) {
-  Timer t;
+  bench::CycleTimes t;
   for (auto _ : state) {
     const auto a = std::chrono::steady_clock::now();
     fn();
