@@ -22,7 +22,9 @@ contactfusion_library(contactfusion_scene scene
   src/scene_renderer.cpp
   src/sphere_model.cpp
   src/surface_samples.cpp
-  src/object_sdf.cpp)
+  src/object_sdf.cpp
+  src/simulated_world.cpp
+  src/inverse_kinematics.cpp)
 target_include_directories(contactfusion_scene SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(contactfusion_scene
   PUBLIC contactfusion_common Eigen3::Eigen fcl PkgConfig::BULLET64

@@ -52,10 +52,28 @@ std::string SettingsJson(const fusion::SourceSettings& s) {
 
 }  // namespace
 
-PredictionService::PredictionService(const std::string& config_path) {
+PredictionService::PredictionService(const std::string& config_path) { Build(config_path, std::nullopt, std::nullopt); }
+
+PredictionService::PredictionService(const std::string& config_path, scene::Robot robot,
+                                     const std::optional<ServiceConfig>& config) {
+  Build(config_path, std::move(robot), config);
+}
+
+bool PredictionService::Fused(const std::string& source) const {
+  return std::find(config_.sources.begin(), config_.sources.end(), source) != config_.sources.end();
+}
+
+void PredictionService::Build(const std::string& config_path, std::optional<scene::Robot> robot_override,
+                              const std::optional<ServiceConfig>& config) {
   const fs::path dir = fs::absolute(config_path).parent_path();
-  ReadStrict(LoadYamlFile(config_path, "service configuration"), config_path, &config_);
-  CF_THROW_UNLESS(!config_.robot.empty(), config_path, ": robot: expected a robot config or URDF path");
+  if (config)
+    config_ = *config;
+  else
+    ReadStrict(LoadYamlFile(config_path, "service configuration"), config_path, &config_);
+  CF_THROW_UNLESS(robot_override || !config_.robot.empty(), config_path, ": robot: expected a robot config or URDF path");
+  for (const std::string& s : config_.sources)
+    CF_THROW_UNLESS(s == "ft" || s == "tactile" || s == "range" || s == "finger" || s == "motion", config_path,
+                    ": sources: got '", s, "', expected ft, tactile, range, finger or motion");
   CF_THROW_UNLESS(config_.simulator == "sampled" || config_.simulator == "mean_pose" || config_.simulator == "off",
                   config_path, ": simulator: got '", config_.simulator, "', expected sampled, mean_pose or off");
   const FuseConfig fusion_config = LoadFuseConfig(Resolve(config_.fusion, dir));
@@ -63,7 +81,8 @@ PredictionService::PredictionService(const std::string& config_path) {
   if (!config_.generators.empty()) generators_config_ = LoadGeneratorsConfig(Resolve(config_.generators, dir));
   std::vector<scene::SceneObject> objects;
   if (!config_.objects.empty()) objects = LoadObjects(Resolve(config_.objects, dir));
-  mirror_ = std::make_unique<scene::SceneMirror>(LoadRobot(Resolve(config_.robot, dir)), std::move(objects));
+  mirror_ = std::make_unique<scene::SceneMirror>(robot_override ? std::move(*robot_override) : LoadRobot(Resolve(config_.robot, dir)),
+                                                 std::move(objects));
   const scene::Robot& robot = mirror_->robot();
   const fusion::VoxelGrid grid(fusion_config.integrator.space.voxel_size);
 
@@ -71,6 +90,7 @@ PredictionService::PredictionService(const std::string& config_path) {
   // 1 kHz budget — only the F/T gates.
   fusion::IntegratorSpec spec = fusion_config.integrator;
   auto plug = [&](const std::string& name, const fusion::SourceSettings& defaults) {
+    if (name != "ft" && name != "simulator" && !Fused(name)) return;
     if (!spec.sources.count(name)) spec.sources[name] = defaults;
   };
   const auto regular = fusion::HypothesisType::kRegular, support = fusion::HypothesisType::kSupport;
@@ -104,7 +124,7 @@ PredictionService::PredictionService(const std::string& config_path) {
   integrator_ = std::make_unique<fusion::Integrator>(spec);
   if (config_.inside_robot_margin > 0)
     integrator_->SetNullRegion("inside_robot", std::make_shared<InsideRobotRegion>(robot_spheres_.get(), config_.inside_robot_margin));
-  if (config_.null_seen_through && robot.depth_camera) {
+  if (config_.null_seen_through && robot.depth_camera && Fused("range")) {
     seen_through_ = std::make_shared<SeenThroughRegion>(*robot.depth_camera, grid.voxel_size());
     integrator_->SetNullRegion("seen_through", seen_through_);
   }
@@ -127,6 +147,8 @@ void PredictionService::Record(std::ostream* out) {
 void PredictionService::Add(const std::string& source, fusion::HypothesisBatch* batch) {
   const auto id = integrator_->FindSource(source);
   if (!id) return;
+  // A source left out of the fusion is not plugged; the F/T still paces the cycles.
+  if (source == "ft" && !Fused("ft")) batch->hypotheses.clear();
   batch->source = *id;
   if (record_ != nullptr) *record_ << FormatBatchRecord(source, *batch) << "\n";
   auto start = std::chrono::steady_clock::now();
@@ -157,7 +179,7 @@ void PredictionService::OnCycle(Timestamp stamp) {
   times_.attribution_us = Since(start);
   // Scene refinement: an object touched at three or more distinct places (1 cm apart) gets
   // its pose re-estimated from them and its prior, and the mirror takes the result.
-  if (simulator_) {
+  if (simulator_ && config_.refine) {
     for (const AttributedContact& a : out.contacts) {
       if (a.object < 0) continue;
       auto& points = touches_[a.object];
@@ -226,6 +248,7 @@ std::optional<std::string> PredictionService::OnTactile(const generators::Tactil
 
 std::optional<std::string> PredictionService::OnDepth(const generators::DepthImage& image) {
   if (!range_) return std::string("no depth camera in the robot config");
+  if (!Fused("range")) return std::nullopt;  // read but not fused: skip the 3 ms of work
   if (auto e = range_->Generate(image, mirror_->kinematics(), &batch_)) return e;
   if (seen_through_) {
     const scene::DepthCamera& cam = *mirror_->robot().depth_camera;

@@ -40,6 +40,10 @@ struct ServiceConfig {
   std::string simulator{"sampled"};  ///< sampled | mean_pose | off
   double inside_robot_margin{0.005};  ///< Null inside the robot's spheres shrunk by this (0: off)
   bool null_seen_through{true};       ///< Null where the latest depth image sees through
+  /// The generators whose hypotheses are fused (of ft, tactile, range, finger, motion); the
+  /// rest still read their sensors, and the F/T still paces the cycles with empty batches.
+  std::vector<std::string> sources{"ft", "tactile", "range", "finger", "motion"};
+  bool refine{true};  ///< refine an object's pose from its touches (needs the simulator)
 
   template <class Archive>
   void Serialize(Archive* a) {
@@ -50,6 +54,8 @@ struct ServiceConfig {
     a->Visit("simulator", &simulator);
     a->Visit("inside_robot_margin", &inside_robot_margin);
     a->Visit("null_seen_through", &null_seen_through);
+    a->Visit("sources", &sources);
+    a->Visit("refine", &refine);
   }
 };
 
@@ -75,6 +81,10 @@ class PredictionService {
  public:
   /// Loads `config_path` (relative paths resolve against its folder). @throws LoadError.
   explicit PredictionService(const std::string& config_path);
+  /// The same with `robot` instead of the config's robot file (e.g. a model with the
+  /// calibration errors of a real robot's, as the validation's mirror), and `config`'s
+  /// fields instead of the file's when given.
+  PredictionService(const std::string& config_path, scene::Robot robot, const std::optional<ServiceConfig>& config = {});
   ~PredictionService();
 
   /// Each input returns a reason when it is refused (nothing changes then).
@@ -108,6 +118,8 @@ class PredictionService {
   void Record(std::ostream* out);
 
  private:
+  void Build(const std::string& config_path, std::optional<scene::Robot> robot, const std::optional<ServiceConfig>& config);
+  bool Fused(const std::string& source) const;
   void Add(const std::string& source, fusion::HypothesisBatch* batch);
   void OnCycle(Timestamp stamp);
 
