@@ -17,7 +17,12 @@ contactfusion_library(contactfusion_predictor predictor
   src/simulation_predictor.cpp
   src/contact_attribution.cpp
   src/prediction_service.cpp
-  src/replay_command.cpp)
+  src/replay_command.cpp
+  src/simulated_sensors.cpp
+  src/validation_scenario.cpp
+  src/validation_runner.cpp
+  src/validate_command.cpp
+  src/validation_report.cpp)
 target_link_libraries(contactfusion_predictor PUBLIC contactfusion_fusion contactfusion_scene contactfusion_generators yaml-cpp nlohmann_json::nlohmann_json)
 # Default data (built-in robot, objects) is found from the source tree wherever the binary runs.
 target_compile_definitions(contactfusion_predictor PRIVATE CONTACTFUSION_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

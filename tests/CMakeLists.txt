@@ -35,7 +35,8 @@ if(CONTACTFUSION_BUILD_TESTS)
     scene/ray_caster_test.cpp
     scene/scene_mirror_test.cpp
     scene/sphere_model_test.cpp
-    scene/object_sdf_test.cpp)
+    scene/object_sdf_test.cpp
+    scene/simulated_world_test.cpp)
   target_link_libraries(scene_tests PRIVATE contactfusion_scene contactfusion_predictor nlohmann_json::nlohmann_json)
 
   contactfusion_add_test_binary(generators_tests
@@ -58,8 +59,11 @@ if(CONTACTFUSION_BUILD_TESTS)
     predictor/simulation_predictor_test.cpp
     predictor/contact_attribution_test.cpp
     predictor/prediction_service_test.cpp
-    predictor/replay_command_test.cpp)
-  target_link_libraries(predictor_tests PRIVATE contactfusion_predictor)
+    predictor/replay_command_test.cpp
+    predictor/validation_report_test.cpp)
+  # zlib: validation_report_test decodes Chromium's PNG screenshots.
+  find_package(ZLIB REQUIRED)
+  target_link_libraries(predictor_tests PRIVATE contactfusion_predictor ZLIB::ZLIB)
 
   # Own binary: it replaces malloc to count allocations.
   contactfusion_add_test_binary(allocation_tests

@@ -8,6 +8,7 @@
 #include "contactfusion/predictor/inspect_command.hpp"
 #include "contactfusion/predictor/render_command.hpp"
 #include "contactfusion/predictor/replay_command.hpp"
+#include "contactfusion/predictor/validate_command.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"contactfusion: contact detection and localization by fusing contact hypotheses"};
@@ -54,6 +55,16 @@ int main(int argc, char** argv) {
   replay_cmd->add_option("--output", replay.output, "write the JSON document here instead of standard output");
   replay_cmd->add_option("--record", replay.record, "also write the fused batches as fuse JSON Lines");
 
+  contactfusion::predictor::ValidateOptions validate;
+  CLI::App* validate_cmd = app.add_subcommand("validate", "Run the validation experiment (paper Table I) on a simulated robot");
+  validate_cmd->add_option("--scenario", validate.scenario, "scenario YAML (default: config/scenarios/builtin.yaml)");
+  auto* seed_opt = validate_cmd->add_option("--seed", validate.seed, "the seed of the run (default 1)");
+  validate_cmd->add_option("--seeds", validate.seeds, "A-B: every seed from A to B; the table is their median")->excludes(seed_opt);
+  validate_cmd->add_option("--jobs", validate.jobs, "threads (default 2)");
+  validate_cmd->add_option("--report", validate.report, "output folder for results.json, timing.json, report.html (default: validation-report)");
+  bool no_progress = false;
+  validate_cmd->add_flag("--no-progress", no_progress, "no progress bar on standard error");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -65,5 +76,9 @@ int main(int argc, char** argv) {
   if (*inspect_cmd) return contactfusion::predictor::RunInspect(inspect, std::cout, std::cerr);
   if (*render_cmd) return contactfusion::predictor::RunRender(render, std::cout, std::cerr);
   if (*replay_cmd) return contactfusion::predictor::RunReplay(replay, std::cin, std::cout, std::cerr);
+  if (*validate_cmd) {
+    validate.progress = !no_progress;
+    return contactfusion::predictor::RunValidate(validate, std::cout, std::cerr);
+  }
   return 1;
 }

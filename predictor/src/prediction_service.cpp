@@ -52,22 +52,21 @@ std::string SettingsJson(const fusion::SourceSettings& s) {
 
 }  // namespace
 
-PredictionService::PredictionService(const std::string& config_path) { Build(config_path, std::nullopt, std::nullopt); }
+PredictionService::PredictionService(const std::string& config_path) { Build(config_path, {}); }
 
-PredictionService::PredictionService(const std::string& config_path, scene::Robot robot,
-                                     const std::optional<ServiceConfig>& config) {
-  Build(config_path, std::move(robot), config);
+PredictionService::PredictionService(const std::string& config_path, Overrides overrides) {
+  Build(config_path, std::move(overrides));
 }
 
 bool PredictionService::Fused(const std::string& source) const {
   return std::find(config_.sources.begin(), config_.sources.end(), source) != config_.sources.end();
 }
 
-void PredictionService::Build(const std::string& config_path, std::optional<scene::Robot> robot_override,
-                              const std::optional<ServiceConfig>& config) {
+void PredictionService::Build(const std::string& config_path, Overrides overrides) {
   const fs::path dir = fs::absolute(config_path).parent_path();
-  if (config)
-    config_ = *config;
+  std::optional<scene::Robot>& robot_override = overrides.robot;
+  if (overrides.config)
+    config_ = *overrides.config;
   else
     ReadStrict(LoadYamlFile(config_path, "service configuration"), config_path, &config_);
   CF_THROW_UNLESS(robot_override || !config_.robot.empty(), config_path, ": robot: expected a robot config or URDF path");
@@ -78,7 +77,10 @@ void PredictionService::Build(const std::string& config_path, std::optional<scen
                   config_path, ": simulator: got '", config_.simulator, "', expected sampled, mean_pose or off");
   const FuseConfig fusion_config = LoadFuseConfig(Resolve(config_.fusion, dir));
   condenser_ = fusion_config.condenser;
-  if (!config_.generators.empty()) generators_config_ = LoadGeneratorsConfig(Resolve(config_.generators, dir));
+  if (overrides.generators)
+    generators_config_ = *overrides.generators;
+  else if (!config_.generators.empty())
+    generators_config_ = LoadGeneratorsConfig(Resolve(config_.generators, dir));
   std::vector<scene::SceneObject> objects;
   if (!config_.objects.empty()) objects = LoadObjects(Resolve(config_.objects, dir));
   mirror_ = std::make_unique<scene::SceneMirror>(robot_override ? std::move(*robot_override) : LoadRobot(Resolve(config_.robot, dir)),

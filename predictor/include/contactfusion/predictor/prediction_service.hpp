@@ -81,10 +81,13 @@ class PredictionService {
  public:
   /// Loads `config_path` (relative paths resolve against its folder). @throws LoadError.
   explicit PredictionService(const std::string& config_path);
-  /// The same with `robot` instead of the config's robot file (e.g. a model with the
-  /// calibration errors of a real robot's, as the validation's mirror), and `config`'s
-  /// fields instead of the file's when given.
-  PredictionService(const std::string& config_path, scene::Robot robot, const std::optional<ServiceConfig>& config = {});
+  /// What replaces parts of the config file (the validation's rows use it).
+  struct Overrides {
+    std::optional<scene::Robot> robot;  ///< e.g. a model with a real robot's calibration errors
+    std::optional<ServiceConfig> config;  ///< instead of the file's fields (paths still resolve against it)
+    std::optional<generators::GeneratorsConfig> generators;
+  };
+  PredictionService(const std::string& config_path, Overrides overrides);
   ~PredictionService();
 
   /// Each input returns a reason when it is refused (nothing changes then).
@@ -111,6 +114,8 @@ class PredictionService {
   std::vector<fusion::SourceStatus> Health() const { return integrator_->Sources(); }
   const scene::SceneMirror& mirror() const { return *mirror_; }
   const StageTimes& stage_times() const { return times_; }
+  const fusion::HypothesisSpace& space() const { return integrator_->space(); }
+  const fusion::CondenserSpec& condenser() const { return condenser_; }
 
   /// From now on, writes every batch (after plug events for every source, with their
   /// settings) as `fuse` JSON Lines. Replay it with a `fuse` config that declares no sources
@@ -118,7 +123,7 @@ class PredictionService {
   void Record(std::ostream* out);
 
  private:
-  void Build(const std::string& config_path, std::optional<scene::Robot> robot, const std::optional<ServiceConfig>& config);
+  void Build(const std::string& config_path, Overrides overrides);
   bool Fused(const std::string& source) const;
   void Add(const std::string& source, fusion::HypothesisBatch* batch);
   void OnCycle(Timestamp stamp);

@@ -85,6 +85,8 @@ class RobotModel {
   /// Records that joint `joint` mimics the joint named `master` (resolved in Finalize).
   void SetMimic(int joint, const std::string& master, double multiplier, double offset);
   void Finalize(const std::string& context);
+  /// Moves a joint's origin in its parent link (e.g. a calibration error).
+  void SetJointOrigin(int joint, const Eigen::Isometry3d& X_PJ) { joints_.at(static_cast<std::size_t>(joint)).X_PJ = X_PJ; }
 
  private:
   std::string name_;

@@ -1,0 +1,65 @@
+#include "contactfusion/predictor/validate_command.hpp"
+
+#include <filesystem>
+#include <ostream>
+
+#include "contactfusion/common/error.hpp"
+#include "contactfusion/predictor/validation_report.hpp"
+#include "contactfusion/predictor/validation_runner.hpp"
+
+namespace contactfusion::predictor {
+namespace {
+
+std::vector<int> ParseSeeds(const ValidateOptions& o) {
+  if (o.seeds.empty()) return {o.seed};
+  const auto dash = o.seeds.find('-');
+  int a = 0, b = 0;
+  try {
+    a = std::stoi(o.seeds.substr(0, dash));
+    b = dash == std::string::npos ? a : std::stoi(o.seeds.substr(dash + 1));
+  } catch (const std::exception&) {
+    internal::ThrowLoadError("--seeds: got '", o.seeds, "', expected A-B (e.g. 1-5)");
+  }
+  CF_THROW_UNLESS(a <= b && b - a < 100, "--seeds: got '", o.seeds, "', expected A-B with A <= B (at most 100 seeds)");
+  std::vector<int> seeds;
+  for (int s = a; s <= b; ++s) seeds.push_back(s);
+  return seeds;
+}
+
+}  // namespace
+
+int RunValidate(const ValidateOptions& options, std::ostream& out, std::ostream& err) {
+  try {
+    const std::string path =
+        options.scenario.empty() ? std::string(CONTACTFUSION_SOURCE_DIR) + "/config/scenarios/builtin.yaml" : options.scenario;
+    const ScenarioConfig scenario = LoadScenario(path);
+    CF_THROW_UNLESS(options.jobs >= 1 && options.jobs <= 64, "--jobs: expected 1..64, got ", options.jobs);
+    ValidationOptions run;
+    run.seeds = ParseSeeds(options);
+    run.jobs = options.jobs;
+    if (options.progress)
+      run.progress = [&err](double fraction, const std::string& what) {
+        const int width = 30, filled = static_cast<int>(fraction * width + 0.5);
+        err << "\r[" << std::string(static_cast<std::size_t>(filled), '#') << std::string(static_cast<std::size_t>(width - filled), '.')
+            << "] " << static_cast<int>(fraction * 100 + 0.5) << "% " << what << "        " << std::flush;
+      };
+    const std::string dir = options.report.empty() ? "validation-report" : options.report;
+    std::filesystem::create_directories(dir);
+    ValidationTiming timing;
+    const ValidationResults results = RunValidation(scenario, run, &timing);
+    if (options.progress) err << "\n";
+    WriteResultsJson(results, dir + "/results.json");
+    WriteTimingJson(timing, dir + "/timing.json");
+    WriteReportHtml(results, dir + "/report.html");
+    out << TableText(results);
+    out << "touches: " << results.touches.size() << " (" << results.dropped << " dropped, "
+        << results.two_region_touches << " with two contact regions); " << timing.total_s << " s with " << timing.jobs
+        << " jobs\nwritten: " << dir << "/results.json, " << dir << "/timing.json, " << dir << "/report.html\n";
+    return 0;
+  } catch (const LoadError& e) {
+    err << "\ncontactfusion validate: " << e.what() << "\n";
+    return 2;
+  }
+}
+
+}  // namespace contactfusion::predictor
