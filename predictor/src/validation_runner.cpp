@@ -275,7 +275,7 @@ Recording SimulateTouch(const Setup& s, const std::string& object, int direction
       rec.readings.push_back(std::move(r));
       next_tactile += 1.0 / sc.noise.tactile_rate;
     }
-    if (s.robot.depth_camera && t + 1e-9 >= next_depth) {
+    if (s.robot.depth_camera && sc.noise.depth_rate > 0 && t + 1e-9 >= next_depth) {
       in_flight.emplace_back(t + sc.noise.depth_delay, std::make_shared<generators::DepthImage>(sensors.Depth(stamp)));
       next_depth += 1.0 / sc.noise.depth_rate;
     }
@@ -373,6 +373,7 @@ RowRun ReplayRow(const Setup& s, const RowConfig& row, const std::vector<Recordi
     run.free_time += std::max(0.0, free_end - rec.move_start);
     TouchRowResult& result = run.touches[ti];
     bool measured = false;
+    bool had_contacts = false;
     const bool want_view = std::find(view_touches.begin(), view_touches.end(), static_cast<int>(ti)) != view_touches.end();
     for (const Reading& r : rec.readings) {
       switch (r.kind) {
@@ -385,9 +386,10 @@ RowRun ReplayRow(const Setup& s, const RowConfig& row, const std::vector<Recordi
       svc.TakeCycles(&cycles);
       for (const CycleOutput& c : cycles) {
         const double t = ToSeconds(c.stamp);
-        if (t >= rec.move_start && t < free_end)
-          for (const ContactEvent& e : c.events)
-            if (e.kind == ContactEvent::Kind::kMade) run.false_contacts += 1;
+        // A false contact: an onset during free motion (a cycle with contacts after one
+        // without), so a flickering or id-churning contact is not counted every cycle.
+        if (t >= rec.move_start && t < free_end && !c.contacts.empty() && !had_contacts) run.false_contacts += 1;
+        had_contacts = !c.contacts.empty();
         if (dropped || measured || t < rec.stop - 1e-9 || c.contacts.empty()) continue;
         // ε at the first cycle at or after the stop: each region's nearest contact.
         double error = 0, sigma = 0, nearest_any = 1e9;

@@ -30,7 +30,7 @@ struct SensorNoiseConfig {
   double tactile_kernel{0.002};   ///< m, σ of the pressure spread
   double tactile_noise{0.01};     ///< fraction of full scale
   double tactile_full_scale_force{2.0};  ///< N at one taxel's centre for a full-scale reading
-  double depth_rate{30};          ///< Hz
+  double depth_rate{30};          ///< Hz (0: no depth images)
   double depth_delay{0.04};       ///< s between capture and delivery
   double depth_lateral_px{0.8};   ///< px, σ of the ray jitter
   double depth_max_incidence_deg{75};
