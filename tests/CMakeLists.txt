@@ -61,7 +61,8 @@ if(CONTACTFUSION_BUILD_TESTS)
     predictor/prediction_service_test.cpp
     predictor/replay_command_test.cpp
     predictor/validation_report_test.cpp
-    predictor/validation_runner_test.cpp)
+    predictor/validation_runner_test.cpp
+    predictor/simulated_sensors_test.cpp)
   # zlib: validation_report_test decodes Chromium's PNG screenshots.
   find_package(ZLIB REQUIRED)
   target_link_libraries(predictor_tests PRIVATE contactfusion_predictor ZLIB::ZLIB)

@@ -8,6 +8,11 @@ namespace contactfusion::predictor {
 
 double KinectAxialSigma(double z) { return 0.0012 + 0.0019 * (z - 0.4) * (z - 0.4); }
 double KinectQuantisationStep(double z) { return 2.85e-3 * z * z; }
+// Depth from an integer disparity level k: z = C / k, so neighbouring depths are z²/C apart.
+double KinectQuantise(double z) {
+  constexpr double C = 1.0 / 2.85e-3;
+  return z > 0 ? C / std::max(1.0, std::round(C / z)) : z;
+}
 
 SimulatedSensors::SimulatedSensors(const scene::SimulatedWorld& world, const SensorNoiseConfig& config, std::uint64_t seed)
     : world_(world), config_(config), rng_(seed) {
@@ -99,8 +104,7 @@ generators::DepthImage SimulatedSensors::Depth(Timestamp stamp) {
     if (-ray.dot(h.n_W) < cos_max) continue;  // grazing: the projector's pattern is lost
     const double z = (h.p_W - X_WC.translation()).dot(axis);
     const double noisy = z + KinectAxialSigma(z) * normal_(rng_);
-    const double q = KinectQuantisationStep(noisy);
-    image.depth[static_cast<std::size_t>(i)] = static_cast<float>(std::round(noisy / q) * q);
+    image.depth[static_cast<std::size_t>(i)] = static_cast<float>(KinectQuantise(noisy));
   }
   return image;
 }

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <iostream>
+
 #include "contactfusion/predictor/robot_config_yaml.hpp"
 #include "contactfusion/predictor/scene_config_yaml.hpp"
 #include "contactfusion/scene/inverse_kinematics.hpp"
@@ -83,6 +85,8 @@ TEST_F(PressFixture, PressingOneCentimetreFollowsTheStiffnessAndTheReactionWrenc
   double tool_depth = top_W.z() - (world.kinematics().X_WL[palm] * tool_L).z();
   const double expected = 500 * (0.01 + tool_depth);
   EXPECT_NEAR(contact.force.norm(), expected, 0.2 * expected) << "tool below the top by " << tool_depth;
+  std::cout << "press: contact force " << contact.force.norm() << " N, stiffness predicts " << expected << " N; reading "
+            << reading.force.transpose() << " vs contacts + weight " << (contact.force + weight).transpose() << "\n";
 }
 
 }  // namespace

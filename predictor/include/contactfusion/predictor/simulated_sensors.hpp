@@ -58,6 +58,8 @@ struct SensorNoiseConfig {
 double KinectAxialSigma(double z);
 /// Kinect v1 disparity quantisation step at depth z, m.
 double KinectQuantisationStep(double z);
+/// z on the disparity grid: C / round(C / z) with C = 1 / 2.85·10⁻³ m (steps of 2.85·10⁻³ z²).
+double KinectQuantise(double z);
 
 class SimulatedSensors {
  public:

@@ -1,0 +1,88 @@
+// SimulatedSensors: the contract's noise statistics (../shared/VALIDATION.md), within
+// sampling error.
+#include "contactfusion/predictor/simulated_sensors.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "contactfusion/predictor/robot_config_yaml.hpp"
+#include "contactfusion/predictor/scene_config_yaml.hpp"
+
+namespace contactfusion::predictor {
+namespace {
+
+const std::string kDir = CONTACTFUSION_SOURCE_DIR "/config/";
+
+TEST(SimulatedSensors, WrenchAndEncoderNoiseHaveTheContractsSigma) {
+  const scene::Robot robot = LoadRobot(kDir + "robots/builtin.yaml");
+  const auto objects = LoadObjects(kDir + "scenes/builtin_objects.yaml");
+  scene::SimulatedWorld world(robot, objects);  // at rest at q = 0, out of contact
+  SensorNoiseConfig config;
+  config.force_bias_drift = 0;  // white noise alone first
+  SimulatedSensors sensors(world, config, 7);
+  const scene::SimWrench truth = world.SensorWrench();
+  const int n = 4000;
+  double f2 = 0, t2 = 0, q2 = 0;
+  std::vector<std::string> names;
+  std::vector<double> q;
+  for (int i = 0; i < n; ++i) {
+    const generators::WrenchReading r = sensors.Wrench(Timestamp(i), 0.001);
+    f2 += (r.force_S - truth.force).squaredNorm() / 3;
+    t2 += (r.torque_S - truth.torque).squaredNorm() / 3;
+    sensors.Encoders(&names, &q);
+    for (int j = 0; j < robot.model.num_positions(); ++j) q2 += (q[j] - world.q()[j]) * (q[j] - world.q()[j]) / robot.model.num_positions();
+  }
+  // σ estimated from 12,000 samples: relative error ≈ 1/√(2·12000) ≈ 0.7 %; 5 % is generous.
+  EXPECT_NEAR(std::sqrt(f2 / n), 0.2, 0.01);
+  EXPECT_NEAR(std::sqrt(t2 / n), 0.01, 0.0005);
+  EXPECT_NEAR(std::sqrt(q2 / n), 0.001, 0.00005);
+
+  // The bias walk: after 1 s at 0.05 N/√s each axis has drifted with σ = 0.05 N.
+  config.force_bias_drift = 0.05;
+  config.force_sigma = 0;
+  double b2 = 0;
+  const int walks = 300;
+  for (int w = 0; w < walks; ++w) {
+    SimulatedSensors drift(world, config, 100 + w);
+    generators::WrenchReading r;
+    for (int i = 0; i < 1000; ++i) r = drift.Wrench(Timestamp(i), 0.001);
+    b2 += (r.force_S - truth.force).squaredNorm() / 3;
+  }
+  EXPECT_NEAR(std::sqrt(b2 / walks), 0.05, 0.005);
+}
+
+TEST(SimulatedSensors, KinectModelsFollowNguyen2012) {
+  EXPECT_NEAR(KinectAxialSigma(0.4), 0.0012, 1e-12);
+  EXPECT_NEAR(KinectAxialSigma(1.4), 0.0012 + 0.0019, 1e-12);
+  EXPECT_NEAR(KinectQuantisationStep(1.0), 2.85e-3, 1e-12);
+  EXPECT_NEAR(KinectQuantisationStep(2.0), 4 * 2.85e-3, 1e-12);
+}
+
+TEST(SimulatedSensors, DepthImageSeesTheSceneWithNoiseAndQuantisation) {
+  const scene::Robot robot = LoadRobot(kDir + "robots/builtin.yaml");
+  const auto objects = LoadObjects(kDir + "scenes/builtin_objects.yaml");
+  scene::SimulatedWorld world(robot, objects);
+  SimulatedSensors sensors(world, {}, 3);
+  const generators::DepthImage a = sensors.Depth(Timestamp(1)), b = sensors.Depth(Timestamp(2));
+  ASSERT_EQ(a.depth.size(), 320u * 240u);
+  int valid = 0, differ = 0;
+  std::vector<float> band;
+  for (std::size_t i = 0; i < a.depth.size(); ++i) {
+    if (a.depth[i] <= 0 || b.depth[i] <= 0) continue;
+    ++valid;
+    band.push_back(a.depth[i]);
+    if (a.depth[i] != b.depth[i]) ++differ;
+  }
+  EXPECT_GT(valid, 20000) << "the head camera sees the table and the objects";
+  // Disparity quantisation: every depth is C / k for an integer disparity level k, so
+  // neighbouring depths are 2.85e-3 z² apart.
+  ASSERT_GT(band.size(), 1000u);
+  const double C = 1.0 / 2.85e-3;
+  for (float z : band) EXPECT_NEAR(C / z, std::round(C / z), 1e-3) << z << " m";
+  EXPECT_NEAR(KinectQuantise(1.0) - KinectQuantise(1.0 - 2.85e-3), 2.85e-3, 2e-5);
+}
+
+}  // namespace
+}  // namespace contactfusion::predictor
