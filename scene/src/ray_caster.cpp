@@ -7,6 +7,7 @@
 #include <BulletCollision/NarrowPhaseCollision/btVoronoiSimplexSolver.h>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "contactfusion/common/error.hpp"
@@ -30,7 +31,94 @@ btTransform Bt(const Eigen::Isometry3d& X) {
 struct Body {
   std::unique_ptr<btCollisionObject> object;
   Eigen::Isometry3d X_BS;
+  int primitive{-1};  // index into Impl::primitives; −1 for a mesh
 };
+
+// Bullet casts rays at convex shapes by a GJK-based sweep of a point (~2 µs per shape hit);
+// boxes, cylinders and spheres have closed-form intersections, exact and ~50× cheaper. So
+// primitives are cast here, meshes (BVH) by Bullet; the primitives stay in Bullet's world
+// in their own filter group for the GJK distance queries.
+constexpr int kMeshGroup = 1, kPrimitiveGroup = 2;
+
+struct Primitive {
+  Geometry::Kind kind;
+  Eigen::Vector3d half;  // box: half sizes; cylinder: (r, r, half length); sphere: (r, r, r)
+  Eigen::Isometry3d X_SW{Eigen::Isometry3d::Identity()};
+  Eigen::Matrix3d R_WS{Eigen::Matrix3d::Identity()};
+  Eigen::Vector3d c_W{Eigen::Vector3d::Zero()};  // bounding sphere
+  double radius{0};
+  BodyRef body;
+};
+
+// Smallest t in [0, 1] where from + t·(to − from) enters the primitive (shape frame), and the
+// outward normal there; false when the segment misses it or starts inside it.
+bool Intersect(const Primitive& p, const Eigen::Vector3d& o, const Eigen::Vector3d& d, double* t_out, Eigen::Vector3d* n_out) {
+  double best = 2.0;
+  Eigen::Vector3d n = Eigen::Vector3d::Zero();
+  auto consider = [&](double t, const Eigen::Vector3d& normal) {
+    if (t >= 0 && t <= 1 && t < best) {
+      best = t;
+      n = normal;
+    }
+  };
+  switch (p.kind) {
+    case Geometry::Kind::kBox: {
+      double t0 = -std::numeric_limits<double>::infinity(), t1 = std::numeric_limits<double>::infinity();
+      int axis = -1;
+      for (int i = 0; i < 3; ++i) {
+        if (std::abs(d[i]) < 1e-15) {
+          if (std::abs(o[i]) > p.half[i]) return false;
+          continue;
+        }
+        double a = (-p.half[i] - o[i]) / d[i], b = (p.half[i] - o[i]) / d[i];
+        if (a > b) std::swap(a, b);
+        if (a > t0) {
+          t0 = a;
+          axis = i;
+        }
+        t1 = std::min(t1, b);
+      }
+      if (axis < 0 || t0 > t1 || t0 < 0) return false;
+      Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+      normal[axis] = d[axis] > 0 ? -1.0 : 1.0;
+      consider(t0, normal);
+      break;
+    }
+    case Geometry::Kind::kSphere: {
+      const double r = p.half.x(), a = d.squaredNorm(), b = o.dot(d), c = o.squaredNorm() - r * r;
+      const double disc = b * b - a * c;
+      if (c < 0 || disc < 0) return false;
+      const double t = (-b - std::sqrt(disc)) / a;
+      consider(t, (o + t * d) / r);
+      break;
+    }
+    case Geometry::Kind::kCylinder: {
+      const double r = p.half.x(), h = p.half.z();
+      if (o.head<2>().squaredNorm() <= r * r && std::abs(o.z()) <= h) return false;  // inside
+      const double a = d.head<2>().squaredNorm(), b = o.head<2>().dot(d.head<2>()), c = o.head<2>().squaredNorm() - r * r;
+      if (a > 1e-15) {
+        const double disc = b * b - a * c;
+        if (disc >= 0) {
+          const double t = (-b - std::sqrt(disc)) / a;
+          const Eigen::Vector3d q = o + t * d;
+          if (std::abs(q.z()) <= h) consider(t, Eigen::Vector3d(q.x(), q.y(), 0) / r);
+        }
+      }
+      if (std::abs(d.z()) > 1e-15)
+        for (double cap : {-h, h}) {
+          const double t = (cap - o.z()) / d.z();
+          const Eigen::Vector3d q = o + t * d;
+          if (q.head<2>().squaredNorm() <= r * r && (cap > 0 ? d.z() < 0 : d.z() > 0)) consider(t, Eigen::Vector3d(0, 0, cap > 0 ? 1 : -1));
+        }
+      break;
+    }
+    case Geometry::Kind::kMesh: return false;
+  }
+  if (best > 1) return false;
+  *t_out = best;
+  *n_out = n;
+  return true;
+}
 
 }  // namespace
 
@@ -43,6 +131,18 @@ struct RayCaster::Impl {
   std::vector<std::unique_ptr<btTriangleMesh>> triangle_meshes;
   std::vector<std::vector<Body>> links;
   std::vector<std::vector<Body>> objects;
+  std::vector<Primitive> primitives;
+  bool has_meshes{false};
+
+  void Place(Body* b, const Eigen::Isometry3d& X_WS) {
+    b->object->setWorldTransform(Bt(X_WS));
+    world.updateSingleAabb(b->object.get());
+    if (b->primitive < 0) return;
+    Primitive& p = primitives[static_cast<std::size_t>(b->primitive)];
+    p.X_SW = X_WS.inverse();
+    p.R_WS = X_WS.linear();
+    p.c_W = X_WS.translation();
+  }
 
   btCollisionShape* MakeShape(const Geometry& g) {
     std::unique_ptr<btCollisionShape> shape;
@@ -74,7 +174,23 @@ struct RayCaster::Impl {
     b.object->setUserIndex(static_cast<int>(kind));
     b.object->setUserIndex2(index);
     b.X_BS = s.X_BS;
-    world.addCollisionObject(b.object.get());
+    const Geometry& g = s.geometry;
+    if (g.kind == Geometry::Kind::kMesh) {
+      world.addCollisionObject(b.object.get(), kMeshGroup, kMeshGroup);
+      has_meshes = true;
+    } else {
+      world.addCollisionObject(b.object.get(), kPrimitiveGroup, kPrimitiveGroup);
+      Primitive p;
+      p.kind = g.kind;
+      p.half = g.kind == Geometry::Kind::kBox        ? Eigen::Vector3d(g.size / 2)
+               : g.kind == Geometry::Kind::kCylinder ? Eigen::Vector3d(g.radius, g.radius, g.length / 2)
+                                                     : Eigen::Vector3d::Constant(g.radius);
+      p.radius = p.half.norm();
+      p.body = {kind, index};
+      b.primitive = static_cast<int>(primitives.size());
+      primitives.push_back(p);
+    }
+    Place(&b, X_WB * s.X_BS);
     return b;
   }
 };
@@ -106,31 +222,46 @@ int RayCaster::AddObject(const std::string& name, const std::vector<PlacedGeomet
 }
 
 void RayCaster::SetObjectPose(int object, const Eigen::Isometry3d& X_WO) {
-  for (auto& b : impl_->objects.at(object)) {
-    b.object->setWorldTransform(Bt(X_WO * b.X_BS));
-    impl_->world.updateSingleAabb(b.object.get());
-  }
+  for (auto& b : impl_->objects.at(object)) impl_->Place(&b, X_WO * b.X_BS);
 }
 
 void RayCaster::SetRobotPoses(const KinematicsData& data) {
   for (std::size_t l = 0; l < impl_->links.size(); ++l)
-    for (auto& b : impl_->links[l]) {
-      b.object->setWorldTransform(Bt(data.X_WL[l] * b.X_BS));
-      impl_->world.updateSingleAabb(b.object.get());
-    }
+    for (auto& b : impl_->links[l]) impl_->Place(&b, data.X_WL[l] * b.X_BS);
 }
 
 RayHit RayCaster::Cast(const Eigen::Vector3d& from_W, const Eigen::Vector3d& to_W) const {
-  btCollisionWorld::ClosestRayResultCallback cb(Bt(from_W), Bt(to_W));
-  impl_->world.rayTest(Bt(from_W), Bt(to_W), cb);
   RayHit hit;
-  if (!cb.hasHit()) return hit;
-  hit.hit = true;
-  hit.fraction = cb.m_closestHitFraction;
-  hit.p_W = Eig(cb.m_hitPointWorld);
-  hit.n_W = Eig(cb.m_hitNormalWorld).normalized();
-  hit.body.kind = static_cast<BodyRef::Kind>(cb.m_collisionObject->getUserIndex());
-  hit.body.index = cb.m_collisionObject->getUserIndex2();
+  if (impl_->has_meshes) {
+    btCollisionWorld::ClosestRayResultCallback cb(Bt(from_W), Bt(to_W));
+    cb.m_collisionFilterGroup = kMeshGroup;
+    cb.m_collisionFilterMask = kMeshGroup;
+    impl_->world.rayTest(Bt(from_W), Bt(to_W), cb);
+    if (cb.hasHit()) {
+      hit.hit = true;
+      hit.fraction = cb.m_closestHitFraction;
+      hit.p_W = Eig(cb.m_hitPointWorld);
+      hit.n_W = Eig(cb.m_hitNormalWorld).normalized();
+      hit.body.kind = static_cast<BodyRef::Kind>(cb.m_collisionObject->getUserIndex());
+      hit.body.index = cb.m_collisionObject->getUserIndex2();
+    }
+  }
+  const Eigen::Vector3d d_W = to_W - from_W;
+  const double len2 = d_W.squaredNorm();
+  if (len2 <= 0) return hit;
+  for (const Primitive& p : impl_->primitives) {
+    // Bounding sphere first: the segment's closest approach to its centre.
+    const double s = std::clamp((p.c_W - from_W).dot(d_W) / len2, 0.0, hit.fraction);
+    if ((from_W + s * d_W - p.c_W).squaredNorm() > p.radius * p.radius) continue;
+    double t;
+    Eigen::Vector3d n_S;
+    if (!Intersect(p, p.X_SW * from_W, p.X_SW.linear() * d_W, &t, &n_S) || t >= hit.fraction) continue;
+    hit.hit = true;
+    hit.fraction = t;
+    hit.p_W = from_W + t * d_W;
+    hit.n_W = (p.R_WS * n_S).normalized();
+    hit.body = p.body;
+  }
   return hit;
 }
 

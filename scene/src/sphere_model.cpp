@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 
 #include "contactfusion/common/error.hpp"
 
@@ -161,6 +162,17 @@ SphereModel::SphereModel(const RobotModel& model, const std::vector<int>& select
         case Geometry::Kind::kMesh: d.Mesh(*s.geometry.mesh, s.geometry.scale, s.X_BS); break;
       }
     }
+    for (const PlacedGeometry& g : model.links()[l].collisions) {
+      if (g.geometry.kind == Geometry::Kind::kMesh) {
+        link.primitives.clear();
+        break;
+      }
+      Primitive prim{g.geometry.kind, g.geometry.size / 2, g.X_BS.inverse()};
+      if (g.geometry.kind == Geometry::Kind::kCylinder)
+        prim.half_extents = Eigen::Vector3d(g.geometry.radius, g.geometry.radius, g.geometry.length / 2);
+      if (g.geometry.kind == Geometry::Kind::kSphere) prim.half_extents = Eigen::Vector3d::Constant(g.geometry.radius);
+      link.primitives.push_back(prim);
+    }
     for (const auto& sp : link.spheres) {
       link.bounds_L.extend(sp.c_L + Eigen::Vector3d::Constant(sp.radius));
       link.bounds_L.extend(sp.c_L - Eigen::Vector3d::Constant(sp.radius));
@@ -218,6 +230,31 @@ void SphereModel::Update(const KinematicsData& data) {
   }
 }
 
+// Exact signed distances of primitives in their own frame (negative inside).
+double SphereModel::PrimitiveDistance(const LinkModel& link, const Eigen::Vector3d& p_L) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const Primitive& prim : link.primitives) {
+    const Eigen::Vector3d p = prim.X_SL * p_L;
+    double d = 0;
+    switch (prim.kind) {
+      case Geometry::Kind::kBox: {
+        const Eigen::Vector3d q = p.cwiseAbs() - prim.half_extents;
+        d = q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0);
+        break;
+      }
+      case Geometry::Kind::kCylinder: {
+        const Eigen::Vector2d q(p.head<2>().norm() - prim.half_extents.x(), std::abs(p.z()) - prim.half_extents.z());
+        d = q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0);
+        break;
+      }
+      case Geometry::Kind::kSphere: d = p.norm() - prim.half_extents.x(); break;
+      case Geometry::Kind::kMesh: break;  // never stored
+    }
+    best = std::min(best, d);
+  }
+  return best;
+}
+
 double SphereModel::SignedDistance(const Eigen::Vector3d& p_W, double max_distance, int* link) const {
   double best = max_distance;
   if (link) *link = -1;
@@ -226,6 +263,14 @@ double SphereModel::SignedDistance(const Eigen::Vector3d& p_W, double max_distan
     if (m.spheres.empty()) continue;
     const Eigen::Vector3d p_L = m.X_LW * p_W;
     if (m.bounds_L.exteriorDistance(p_L) >= best) continue;
+    if (!m.primitives.empty()) {
+      const double d = PrimitiveDistance(m, p_L);
+      if (d < best) {
+        best = d;
+        if (link) *link = static_cast<int>(l);
+      }
+      continue;
+    }
     // A sphere whose surface lies within `best` of p overlaps the cube p ± best, so it is
     // registered in one of the cells that cube covers.
     VisitNear(m, p_L, std::max(best, 1e-9), [&](const LinkSphere& s) {

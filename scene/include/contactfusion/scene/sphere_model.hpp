@@ -50,8 +50,11 @@ class SphereModel {
   /// Moves the model to the link poses of `data`. O(links).
   void Update(const KinematicsData& data);
 
-  /// Distance from p_W to the union of spheres (the robot surface): positive outside,
-  /// negative inside; capped at `max_distance` (only spheres within it are examined).
+  /// Distance from p_W to the robot surface: positive outside, negative inside; capped at
+  /// `max_distance`. Links made of primitives (boxes, cylinders, spheres) answer exactly and
+  /// in closed form — the spheres' union is within max_deviation of it, and a query among
+  /// thousands of spheres costs 100× more; mesh links answer from their spheres (only those
+  /// within `max_distance` are examined).
   /// `link` receives the nearest link (−1 when none lies within max_distance).
   double SignedDistance(const Eigen::Vector3d& p_W, double max_distance = 0.1, int* link = nullptr) const;
   /// SignedDistance for a batch; `out` is resized.
@@ -60,8 +63,14 @@ class SphereModel {
   bool Contains(const Eigen::Vector3d& p_W, double margin) const;
 
  private:
+  struct Primitive {
+    Geometry::Kind kind;
+    Eigen::Vector3d half_extents;  // box: half sizes; cylinder: (radius, radius, half length); sphere: radius
+    Eigen::Isometry3d X_SL;        // link frame → shape frame
+  };
   struct LinkModel {
     std::vector<LinkSphere> spheres;
+    std::vector<Primitive> primitives;  // all of the link's shapes, when none is a mesh
     Eigen::AlignedBox3d bounds_L;                           // of the union
     double max_radius{0};
     std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> grid;  // cell -> spheres overlapping it
@@ -70,6 +79,7 @@ class SphereModel {
     Eigen::AlignedBox3d bounds_W;  // world box of bounds_L at the last Update (a cheap first test)
   };
   std::uint64_t CellKey(int x, int y, int z) const;
+  static double PrimitiveDistance(const LinkModel& link, const Eigen::Vector3d& p_L);
   void BuildGrid(LinkModel* link) const;
   template <class Visit>
   void VisitNear(const LinkModel& link, const Eigen::Vector3d& p_L, double reach, Visit&& visit) const;
