@@ -6,3 +6,6 @@ fusion: service_fusion.yaml       # integrator + condenser (the `contactfusion f
 simulator: sampled                 # sampled | mean_pose | off
 inside_robot_margin: 0.005         # Null inside the robot's spheres shrunk by this (m); 0: off
 null_seen_through: true            # Null where the latest depth image sees through
+sources: [ft, tactile, range, finger, motion]   # generators whose hypotheses are fused (the F/T always paces the cycles)
+refine: true                       # refine an object's pose from three or more distinct touches
+simulator_rate: 100                # Hz: simulator predictions (its Support looks 50 ms ahead)

@@ -29,10 +29,10 @@ mirror_errors:
   object_rotation_sigma_deg: 2.0       # per axis
 protocol:
   speed: 0.02                          # m/s guarded move
-  standoff: 0.04                       # m before the surface the mirror expects
+  standoff: 0.03                       # m before the surface the mirror expects (backed off when in contact)
   overshoot: 0.04                      # m past it: then the touch is dropped
   settle: 0.1                          # s at rest first; the F/T is tared at its end
-  hold: 0.3                            # s held after the stop (end of the touch window)
+  hold: 0.2                            # s held after the stop (end of the touch window)
   gap: 1.0                             # s between touches
   tool_link: palm
   tool_point: [0, 0, 0.2]              # the point moved along the approach (near the fingertips)

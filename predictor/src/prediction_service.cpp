@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <ostream>
 
@@ -70,6 +71,8 @@ void PredictionService::Build(const std::string& config_path, Overrides override
   else
     ReadStrict(LoadYamlFile(config_path, "service configuration"), config_path, &config_);
   CF_THROW_UNLESS(robot_override || !config_.robot.empty(), config_path, ": robot: expected a robot config or URDF path");
+  CF_THROW_UNLESS(config_.simulator_rate > 0 && std::isfinite(config_.simulator_rate), config_path,
+                  ": simulator_rate: expected a rate > 0 Hz, got ", config_.simulator_rate);
   for (const std::string& s : config_.sources)
     CF_THROW_UNLESS(s == "ft" || s == "tactile" || s == "range" || s == "finger" || s == "motion", config_path,
                     ": sources: got '", s, "', expected ft, tactile, range, finger or motion");
@@ -121,7 +124,8 @@ void PredictionService::Build(const std::string& config_path, Overrides override
     sim.mode = config_.simulator == "mean_pose" ? SimulationPredictorConfig::Mode::kMeanPose
                                                : SimulationPredictorConfig::Mode::kSampled;
     simulator_ = std::make_unique<SimulationPredictor>(mirror_.get(), sim, grid);
-    plug("simulator", Source(support, 0.01, 0.05, false, false));
+    // Its Support lives until the next prediction is due (and a half period more).
+    plug("simulator", Source(support, std::max(0.01, 1.5 / config_.simulator_rate), 0.05 + 1.0 / config_.simulator_rate, false, false));
   }
   integrator_ = std::make_unique<fusion::Integrator>(spec);
   if (config_.inside_robot_margin > 0)
@@ -207,14 +211,16 @@ std::optional<std::string> PredictionService::OnJointState(Timestamp stamp, cons
   robot_spheres_->Update(mirror_->kinematics());
   times_.joint_state_us = Since(start);
   if (motion_) {
-    if (auto e = motion_->AddJointState(stamp, mirror_->kinematics().q)) return e;
-    start = std::chrono::steady_clock::now();
-    motion_->Generate(&batch_);
-    times_.motion_us = Since(start);
-    Add("motion", &batch_);
+    if (auto e = motion_->AddJointState(stamp, mirror_->kinematics().q)) return e;  // the velocity, also for the simulator
+    if (Fused("motion")) {
+      start = std::chrono::steady_clock::now();
+      motion_->Generate(&batch_);
+      times_.motion_us = Since(start);
+      Add("motion", &batch_);
+    }
   }
   start = std::chrono::steady_clock::now();
-  if (finger_ && !finger_->Generate(stamp, mirror_->kinematics(), &batch_)) {
+  if (finger_ && Fused("finger") && !finger_->Generate(stamp, mirror_->kinematics(), &batch_)) {
     times_.finger_us = Since(start);
     Add("finger", &batch_);
   }
@@ -227,7 +233,10 @@ std::optional<std::string> PredictionService::OnWrench(const generators::WrenchR
     ft_->Tare(reading, mirror_->kinematics());
     tare_next_ = false;
   }
-  if (simulator_) {
+  // Due, or time went back by more than a second (a new recording): predict.
+  if (simulator_ && (!next_prediction_ || reading.stamp >= *next_prediction_ ||
+                     reading.stamp.ns() < next_prediction_->ns() - 1000000000)) {
+    next_prediction_ = Timestamp(reading.stamp.ns() + static_cast<std::int64_t>(1e9 / config_.simulator_rate));
     const auto start = std::chrono::steady_clock::now();
     simulator_->Predict(reading.stamp, mirror_->kinematics(), motion_ ? motion_->Velocity() : no_velocity_, &last_support_);
     times_.simulator_us = Since(start);
@@ -268,7 +277,10 @@ std::optional<std::string> PredictionService::OnObjectPose(const std::string& ob
   return std::nullopt;
 }
 
-void PredictionService::Tare() { tare_next_ = true; }
+void PredictionService::Tare() {
+  tare_next_ = true;
+  if (finger_) finger_->Reset(mirror_->kinematics());  // the fingers at rest are the reference
+}
 
 namespace {
 std::optional<std::string> FirstReason(const fusion::UpdateResult& r) {

@@ -27,6 +27,8 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double Seconds(Clock::time_point a) { return std::chrono::duration<double>(Clock::now() - a).count(); }
+constexpr int kBackOffs = 2;         // times a start in contact is moved back
+constexpr double kBackOff = 0.03;    // m each time
 Timestamp At(double t) { return Timestamp(static_cast<std::int64_t>(std::llround(t * 1e9))); }
 double ToSeconds(Timestamp t) { return static_cast<double>(t.ns()) * 1e-9; }
 
@@ -197,23 +199,31 @@ Recording SimulateTouch(const Setup& s, const std::string& object, int direction
     if (auto it = p.posture.find(j.name); it != p.posture.end()) seed_q[i] = it->second;
     if (auto it = p.home.find(j.name); it != p.home.end()) seed_q[i] = it->second;
   }
-  const std::vector<Eigen::VectorXd> path = PlanApproach(s, surface - p.standoff * d, surface + p.overshoot * d, d, seed_q, arm);
-  if (path.empty()) {
-    rec.touch.dropped = true;
-    rec.touch.drop_reason = "unreachable: no IK solution along the approach";
-    return rec;
+  // Back off when the object is nearer than the standoff (the mirror's error is 2 cm σ):
+  // a real robot would start further away.
+  std::vector<Eigen::VectorXd> path;
+  std::unique_ptr<scene::SimulatedWorld> world_ptr;
+  double standoff = p.standoff;
+  for (int attempt = 0; attempt <= kBackOffs; ++attempt, standoff += kBackOff) {
+    path = PlanApproach(s, surface - standoff * d, surface + p.overshoot * d, d, seed_q, arm);
+    if (path.empty()) {
+      rec.touch.dropped = true;
+      rec.touch.drop_reason = "unreachable: no IK solution along the approach";
+      return rec;
+    }
+    world_ptr = std::make_unique<scene::SimulatedWorld>(s.robot, s.objects);
+    world_ptr->Reset(path.front());
+    world_ptr->SetStiffnessPoint(*m.FindLink(p.tool_link), p.tool_point);
+    world_ptr->Step();
+    if (world_ptr->Contacts().empty()) break;
+    if (attempt == kBackOffs) {
+      rec.touch.dropped = true;
+      rec.touch.drop_reason = "starts in contact even backed off by " + std::to_string(kBackOffs * kBackOff) + " m";
+      return rec;
+    }
   }
-  scene::SimulatedWorld world(s.robot, s.objects);
+  scene::SimulatedWorld& world = *world_ptr;
   SimulatedSensors sensors(world, sc.noise, seed);
-  const int tool = *m.FindLink(p.tool_link);
-  world.Reset(path.front());
-  world.SetStiffnessPoint(tool, p.tool_point);
-  world.Step();
-  if (!world.Contacts().empty()) {
-    rec.touch.dropped = true;
-    rec.touch.drop_reason = "starts in contact: the object is nearer than the standoff";
-    return rec;
-  }
   rec.simulated = true;
   // The robot's own detector: the F/T generator on its (mirror) model and noisy readings.
   generators::HandModel hand_model(s.mirror_robot, s.voxel_size);
@@ -226,7 +236,7 @@ Recording SimulateTouch(const Setup& s, const std::string& object, int direction
   std::vector<std::pair<double, std::shared_ptr<const generators::DepthImage>>> in_flight;  // delivery time, image
 
   const double dt = scene::SimulatedWorldConfig{}.dt;  // the world's step: the F/T rate
-  const double path_length = (p.standoff + p.overshoot);
+  const double path_length = standoff + p.overshoot;
   const double segment = path_length / static_cast<double>(path.size() - 1);
   double travelled = 0, next_tactile = 0, next_depth = 0, stop_at = -1;
   bool tared = false;
@@ -367,7 +377,6 @@ RowRun ReplayRow(const Setup& s, const RowConfig& row, const std::vector<Recordi
       }
       poses_sent = true;
     }
-    svc.Reset();
     const bool dropped = rec.touch.dropped;
     const double free_end = dropped ? rec.end : rec.onset;
     run.free_time += std::max(0.0, free_end - rec.move_start);
@@ -377,7 +386,10 @@ RowRun ReplayRow(const Setup& s, const RowConfig& row, const std::vector<Recordi
     const bool want_view = std::find(view_touches.begin(), view_touches.end(), static_cast<int>(ti)) != view_touches.end();
     for (const Reading& r : rec.readings) {
       switch (r.kind) {
-        case Reading::Kind::kJoints: svc.OnJointState(r.stamp, s.names, r.q); break;
+        case Reading::Kind::kJoints:
+          svc.OnJointState(r.stamp, s.names, r.q);
+          if (&r == &rec.readings.front()) svc.Reset();  // finger references: this touch's posture
+          break;
         case Reading::Kind::kWrench: svc.OnWrench(r.wrench); break;
         case Reading::Kind::kTactile: svc.OnTactile(r.tactile); break;
         case Reading::Kind::kDepth: svc.OnDepth(*r.depth); break;
@@ -528,7 +540,8 @@ ValidationResults RunValidation(const ScenarioConfig& sc, const ValidationOption
     for (const TouchTargetConfig& t : sc.targets)
       for (std::size_t k = 0; k < t.approaches.size(); ++k) jobs.push_back({t.object, static_cast<int>(k), t.approaches[k]});
     const int n = static_cast<int>(jobs.size());
-    const double slot = sc.protocol.settle + (sc.protocol.standoff + sc.protocol.overshoot) / sc.protocol.speed +
+    const double slot = sc.protocol.settle +
+                        (sc.protocol.standoff + kBackOffs * kBackOff + sc.protocol.overshoot) / sc.protocol.speed +
                         sc.protocol.hold + sc.protocol.gap;
     std::vector<Recording> recs(static_cast<std::size_t>(n));
     const int rows = static_cast<int>(sc.rows.size());

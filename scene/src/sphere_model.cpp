@@ -295,6 +295,10 @@ bool SphereModel::Contains(const Eigen::Vector3d& p_W, double margin) const {
     if (m.spheres.empty() || !m.bounds_W.contains(p_W)) continue;
     const Eigen::Vector3d p_L = m.X_LW * p_W;
     if (!m.bounds_L.contains(p_L)) continue;
+    if (!m.primitives.empty()) {  // exact, as SignedDistance
+      if (PrimitiveDistance(m, p_L) < -margin) return true;
+      continue;
+    }
     bool inside = false;
     const double h = spec_.grid_cell;
     auto it = m.grid.find(CellKey(int(std::floor(p_L.x() / h)), int(std::floor(p_L.y() / h)), int(std::floor(p_L.z() / h))));

@@ -44,6 +44,9 @@ struct ServiceConfig {
   /// rest still read their sensors, and the F/T still paces the cycles with empty batches.
   std::vector<std::string> sources{"ft", "tactile", "range", "finger", "motion"};
   bool refine{true};  ///< refine an object's pose from its touches (needs the simulator)
+  /// Hz: how often the simulator predicts (at most the F/T rate). Its Support looks 50 ms
+  /// ahead, so 100 Hz loses little and costs a tenth of predicting every F/T reading.
+  double simulator_rate{100};
 
   template <class Archive>
   void Serialize(Archive* a) {
@@ -56,6 +59,7 @@ struct ServiceConfig {
     a->Visit("null_seen_through", &null_seen_through);
     a->Visit("sources", &sources);
     a->Visit("refine", &refine);
+    a->Visit("simulator_rate", &simulator_rate);
   }
 };
 
@@ -153,6 +157,7 @@ class PredictionService {
   std::size_t cycles_used_ = 0;
   fusion::RejectionCounts pending_;
   bool tare_next_{false};
+  std::optional<Timestamp> next_prediction_;  // the simulator's next due stamp
   // Distinct contact points per object (refinement input), and how many were used last.
   std::map<int, std::vector<Eigen::Vector3d>> touches_;
   std::map<int, std::size_t> refined_with_;

@@ -47,10 +47,10 @@ struct MirrorErrorConfig {
 
 struct ProtocolConfig {
   double speed{0.02};       ///< m/s, the guarded move
-  double standoff{0.04};    ///< m before the surface the mirror expects
+  double standoff{0.03};    ///< m before the surface the mirror expects (backed off 3 cm at a time when already in contact)
   double overshoot{0.04};   ///< m past it before the touch is given up
   double settle{0.1};       ///< s at rest before the move (the F/T is tared at its end)
-  double hold{0.3};         ///< s held after the stop (the touch window's end)
+  double hold{0.2};         ///< s held after the stop (the touch window's end)
   double gap{1.0};          ///< s between touches
   std::string tool_link{"palm"};
   Eigen::Vector3d tool_point{0, 0, 0.2};  ///< in tool_link; it moves along the direction

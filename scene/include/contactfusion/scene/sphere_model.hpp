@@ -59,7 +59,8 @@ class SphereModel {
   double SignedDistance(const Eigen::Vector3d& p_W, double max_distance = 0.1, int* link = nullptr) const;
   /// SignedDistance for a batch; `out` is resized.
   void SignedDistances(const std::vector<Eigen::Vector3d>& points_W, double max_distance, std::vector<double>* out) const;
-  /// True iff p_W lies in the robot's interior: inside some sphere shrunk by `margin` (m).
+  /// True iff p_W lies in the robot's interior: inside some sphere shrunk by `margin` (m);
+  /// for a link of primitives, deeper than `margin` inside one of them (exact).
   bool Contains(const Eigen::Vector3d& p_W, double margin) const;
 
  private:
