@@ -5,9 +5,11 @@ name: builtin
 robot: ../robots/builtin.yaml          # the true robot (the mirror's gets link-offset errors)
 objects: ../scenes/builtin_objects.yaml  # the true world: objects at their true poses, fixed
 service: ../service.yaml               # what watches it: generators, fusion, mirror objects
-targets:                               # objects touched; `directions: N` generates N approach
-  - {object: box, directions: 15}      #   directions (3 elevations × azimuths over ±60° around +x),
-  - {object: cylinder, directions: 15} #   or `approaches: [[x, y, z], ...]` lists the motion directions
+targets:            # objects touched; `directions: N` generates N approach directions (3 elevations ×
+                    # azimuths over ±azimuth_span_deg/2 around +x, default 120), or `approaches:
+                    # [[x, y, z], ...]` lists the motion directions; aim_height overrides protocol's
+  - {object: box, directions: 15}
+  - {object: cylinder, directions: 15, azimuth_span_deg: 60, aim_height: 0.7}   # between the others, short
   - {object: sprayer, directions: 15}
 noise:                                 # sensor noise (VALIDATION.md "Sensor noise and errors")
   force_sigma: 0.2                     # N
@@ -36,6 +38,7 @@ protocol:
   gap: 1.0                             # s between touches
   tool_link: palm
   tool_point: [0, 0, 0.2]              # the point moved along the approach (near the fingertips)
+  aim_height: 0.5                      # aim at this fraction of the object's height, centred
   posture: {finger1_proximal_joint: 0.5, finger2_proximal_joint: 0.5, finger3_proximal_joint: 0.5,
             finger1_distal_joint: 0.3, finger2_distal_joint: 0.3, finger3_distal_joint: 0.3}
   home: {joint2: 0.5, joint4: 1.5}     # IK seed (rad)

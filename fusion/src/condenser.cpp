@@ -35,7 +35,7 @@ void AddSources(const Voxel& v, std::vector<SourceId>* sources) {
 
 // Fills a contact from its members (indices into scratch.selected, in key order).
 void FillContact(const HypothesisSpace& space, const CondenseScratch& s, const std::vector<std::uint32_t>& members,
-                 Contact* out) {
+                 double peak_fraction, Contact* out) {
   // Start from a default contact but keep the vectors' storage, so a steady cycle does not allocate.
   std::vector<VoxelKey> voxels = std::move(out->voxels);
   std::vector<SourceId> sources = std::move(out->sources);
@@ -48,12 +48,17 @@ void FillContact(const HypothesisSpace& space, const CondenseScratch& s, const s
   Eigen::Vector3d weighted = Eigen::Vector3d::Zero();
   Eigen::Vector3d force = Eigen::Vector3d::Zero();
   double force_weight = 0.0;
+  for (std::uint32_t i : members) c.peak_likelihood = std::max(c.peak_likelihood, s.selected[i].likelihood);
+  const double floor = peak_fraction * c.peak_likelihood;  // voxels below it do not move the centroid
+  double centroid_weight = 0.0;
   for (std::uint32_t i : members) {
     const auto& sel = s.selected[i];
     const Eigen::Vector3d x = space.grid().CenterOf(sel.key);
-    weighted += sel.likelihood * x;
+    if (sel.likelihood >= floor) {
+      weighted += sel.likelihood * x;
+      centroid_weight += sel.likelihood;
+    }
     c.total_likelihood += sel.likelihood;
-    c.peak_likelihood = std::max(c.peak_likelihood, sel.likelihood);
     c.voxels.push_back(sel.key);
     AddSources(*sel.voxel, &c.sources);
     for (const Entry& e : sel.voxel->entries) {
@@ -63,13 +68,13 @@ void FillContact(const HypothesisSpace& space, const CondenseScratch& s, const s
     }
   }
   c.voxel_count = members.size();
-  c.centroid_W = weighted / c.total_likelihood;
+  c.centroid_W = weighted / centroid_weight;
   double spread = 0.0;
   for (std::uint32_t i : members) {
     const auto& sel = s.selected[i];
-    spread += sel.likelihood * (space.grid().CenterOf(sel.key) - c.centroid_W).squaredNorm();
+    if (sel.likelihood >= floor) spread += sel.likelihood * (space.grid().CenterOf(sel.key) - c.centroid_W).squaredNorm();
   }
-  c.sigma_m = std::sqrt(spread / c.total_likelihood);
+  c.sigma_m = std::sqrt(spread / centroid_weight);
   if (force_weight > 0.0) c.f_W = force / force_weight;
   std::sort(c.sources.begin(), c.sources.end());
   c.sources.erase(std::unique(c.sources.begin(), c.sources.end()), c.sources.end());
@@ -111,6 +116,8 @@ ConfigProblems Validate(const CondenserSpec& spec) {
     problems.push_back({"t_high", text(spec.t_high), "a likelihood in (0, 1]"});
   if (!(spec.connect_distance >= 1.0 && spec.connect_distance <= 3.0))
     problems.push_back({"connect_distance", text(spec.connect_distance), "a distance in [1, 3] voxel sizes"});
+  if (!(spec.peak_fraction >= 0.0 && spec.peak_fraction < 1.0))
+    problems.push_back({"peak_fraction", text(spec.peak_fraction), "a fraction in [0, 1)"});
   return problems;
 }
 
@@ -151,7 +158,7 @@ void Condense(const CondenserSpec& spec, const HypothesisSpace& space, CondenseS
   if (spec.method == CondenseMethod::kThreshold) {
     for (std::uint32_t i = 0; i < n; ++i) {
       s.members.assign(1, i);
-      FillContact(space, s, s.members, NextContact(contacts, &used));
+      FillContact(space, s, s.members, spec.peak_fraction, NextContact(contacts, &used));
     }
     contacts->resize(used);
     std::sort(contacts->begin(), contacts->end(), ContactOrder);
@@ -225,7 +232,7 @@ void Condense(const CondenserSpec& spec, const HypothesisSpace& space, CondenseS
   for (std::uint32_t i = 0; i < n; ++i) s.ordered[s.queue[static_cast<std::size_t>(s.label[i])]++] = i;
   for (int c = 0; c < clusters; ++c) {
     s.members.assign(s.ordered.begin() + s.cluster_start[c], s.ordered.begin() + s.cluster_start[c + 1]);
-    FillContact(space, s, s.members, NextContact(contacts, &used));
+    FillContact(space, s, s.members, spec.peak_fraction, NextContact(contacts, &used));
   }
   contacts->resize(used);
   std::sort(contacts->begin(), contacts->end(), ContactOrder);

@@ -71,13 +71,17 @@ int FindObject(const std::vector<scene::SceneObject>& objects, const std::string
   return -1;
 }
 
-Eigen::Vector3d ShapesCenter(const scene::SceneObject& o) {
+// The aim point in the object frame: the centre of its bounds, raised to `height` of the
+// way up (the object's z; low on a short object the hand would hit the table first).
+Eigen::Vector3d AimPoint(const scene::SceneObject& o, double height) {
   Eigen::AlignedBox3d box;
   for (const scene::PlacedGeometry& g : o.shapes) {
     const Eigen::AlignedBox3d b = g.geometry.Bounds();
     for (int c = 0; c < 8; ++c) box.extend(g.X_BS * b.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
   }
-  return box.center();
+  Eigen::Vector3d p = box.center();
+  p.z() = box.min().z() + height * box.sizes().z();
+  return p;
 }
 
 // The mirror's robot: every joint origin off by U(±e) per axis (a real robot's calibration).
@@ -172,7 +176,7 @@ std::vector<Eigen::VectorXd> PlanApproach(const Setup& s, const Eigen::Vector3d&
 }
 
 Recording SimulateTouch(const Setup& s, const std::string& object, int direction, const Eigen::Vector3d& d,
-                        std::uint64_t seed, double t0) {
+                        double aim_height, std::uint64_t seed, double t0) {
   const ScenarioConfig& sc = *s.scenario;
   const ProtocolConfig& p = sc.protocol;
   const scene::RobotModel& m = s.robot.model;
@@ -186,7 +190,7 @@ Recording SimulateTouch(const Setup& s, const std::string& object, int direction
   const scene::PoseEstimate& believed = s.mirror_poses.at(object);
   scene::RayCaster aim;
   aim.AddObject(object, s.objects[o].shapes, believed.X_WO);
-  const Eigen::Vector3d centre = believed.X_WO * ShapesCenter(s.objects[o]);
+  const Eigen::Vector3d centre = believed.X_WO * AimPoint(s.objects[o], aim_height);
   const scene::RayHit hit = aim.Cast(centre - d, centre);
   const Eigen::Vector3d surface = hit.hit ? hit.p_W : centre;
 
@@ -215,10 +219,13 @@ Recording SimulateTouch(const Setup& s, const std::string& object, int direction
     world_ptr->Reset(path.front());
     world_ptr->SetStiffnessPoint(*m.FindLink(p.tool_link), p.tool_point);
     world_ptr->Step();
-    if (world_ptr->Contacts().empty()) break;
+    const std::vector<scene::SimContact> initial = world_ptr->Contacts();
+    if (initial.empty()) break;
     if (attempt == kBackOffs) {
       rec.touch.dropped = true;
-      rec.touch.drop_reason = "starts in contact even backed off by " + std::to_string(kBackOffs * kBackOff) + " m";
+      rec.touch.drop_reason = "starts in contact with " + s.objects[initial.front().object].name + " (link " +
+                              m.links()[initial.front().link].name + ") even backed off by " +
+                              std::to_string(static_cast<int>(kBackOffs * kBackOff * 100)) + " cm";
       return rec;
     }
   }
@@ -535,10 +542,11 @@ ValidationResults RunValidation(const ScenarioConfig& sc, const ValidationOption
       std::string object;
       int direction;
       Eigen::Vector3d d;
+      double aim_height;
     };
     std::vector<Job> jobs;
     for (const TouchTargetConfig& t : sc.targets)
-      for (std::size_t k = 0; k < t.approaches.size(); ++k) jobs.push_back({t.object, static_cast<int>(k), t.approaches[k]});
+      for (std::size_t k = 0; k < t.approaches.size(); ++k) jobs.push_back({t.object, static_cast<int>(k), t.approaches[k], t.aim_height.value_or(sc.protocol.aim_height)});
     const int n = static_cast<int>(jobs.size());
     const double slot = sc.protocol.settle +
                         (sc.protocol.standoff + kBackOffs * kBackOff + sc.protocol.overshoot) / sc.protocol.speed +
@@ -556,7 +564,7 @@ ValidationResults RunValidation(const ScenarioConfig& sc, const ValidationOption
         n, options.jobs,
         [&](int i) {
           const std::uint64_t touch_seed = static_cast<std::uint64_t>(seed) * 1000003ull + static_cast<std::uint64_t>(i);
-          recs[static_cast<std::size_t>(i)] = SimulateTouch(s, jobs[i].object, jobs[i].direction, jobs[i].d, touch_seed, 1.0 + i * slot);
+          recs[static_cast<std::size_t>(i)] = SimulateTouch(s, jobs[i].object, jobs[i].direction, jobs[i].d, jobs[i].aim_height, touch_seed, 1.0 + i * slot);
           ++done_touches;
         },
         [&] { report("simulating touches"); });

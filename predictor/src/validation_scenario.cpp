@@ -33,13 +33,13 @@ std::vector<RowConfig> ContractRows() {
           row("All + Simulator + Refinement", all, "line_of_action", "sampled", true, std::nullopt)};
 }
 
-std::vector<Eigen::Vector3d> GenerateApproaches(int count) {
+std::vector<Eigen::Vector3d> GenerateApproaches(int count, double azimuth_span_deg) {
   const double elevations[] = {0.0, 30.0, 55.0};
   std::vector<Eigen::Vector3d> out;
   const int per = (count + 2) / 3;
   for (int e = 0; e < 3 && static_cast<int>(out.size()) < count; ++e)
     for (int k = 0; k < per && static_cast<int>(out.size()) < count; ++k) {
-      const double az = (per == 1 ? 0.0 : -60.0 + 120.0 * k / (per - 1)) * M_PI / 180;
+      const double az = (per == 1 ? 0.0 : azimuth_span_deg * (static_cast<double>(k) / (per - 1) - 0.5)) * M_PI / 180;
       const double el = elevations[e] * M_PI / 180;
       out.emplace_back(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), -std::sin(el));
     }
@@ -65,7 +65,9 @@ ScenarioConfig LoadScenario(const std::string& path) {
     CF_THROW_UNLESS(!t.object.empty(), path, ": ", key, ".object: expected an object name");
     if (t.approaches.empty()) {
       CF_THROW_UNLESS(t.directions > 0 && t.directions <= 100, path, ": ", key, ".directions: expected 1..100, got ", t.directions);
-      t.approaches = GenerateApproaches(t.directions);
+      CF_THROW_UNLESS(t.azimuth_span_deg >= 0 && t.azimuth_span_deg <= 180, path, ": ", key,
+                      ".azimuth_span_deg: expected 0..180, got ", t.azimuth_span_deg);
+      t.approaches = GenerateApproaches(t.directions, t.azimuth_span_deg);
     }
     for (Eigen::Vector3d& d : t.approaches) {
       CF_THROW_UNLESS(d.allFinite() && d.norm() > 1e-9, path, ": ", key, ".approaches: expected non-zero directions");

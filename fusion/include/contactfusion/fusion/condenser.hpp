@@ -29,6 +29,11 @@ struct CondenserSpec {
   /// cluster: voxels are connected when their centres are at most this many voxel sizes
   /// apart; 1.5 connects faces and edges, not corners.
   double connect_distance{1.5};
+  /// cluster: the centroid and σ use only the voxels with H ≥ peak_fraction × the
+  /// cluster's peak (0: every voxel, the paper's centroid). A broad weak tail — e.g. range
+  /// evidence over the object surface near the hand — then no longer drags the contact
+  /// away from where the sources agree.
+  double peak_fraction{0.0};
 
   template <class Archive>
   void Serialize(Archive* a) {
@@ -36,6 +41,7 @@ struct CondenserSpec {
     a->Visit("t_low", &t_low);
     a->Visit("t_high", &t_high);
     a->Visit("connect_distance", &connect_distance);
+    a->Visit("peak_fraction", &peak_fraction);
   }
 };
 

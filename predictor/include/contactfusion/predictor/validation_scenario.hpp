@@ -22,12 +22,16 @@ struct TouchTargetConfig {
   std::string object;
   int directions{15};
   std::vector<Eigen::Vector3d> approaches;  ///< unit motion directions (world); overrides `directions`
+  double azimuth_span_deg{120};  ///< generated azimuths spread over ± half of this around +x
+  std::optional<double> aim_height;  ///< instead of protocol.aim_height
 
   template <class Archive>
   void Serialize(Archive* a) {
     a->Visit("object", &object);
     a->Visit("directions", &directions);
     a->Visit("approaches", &approaches);
+    a->Visit("azimuth_span_deg", &azimuth_span_deg);
+    a->Visit("aim_height", &aim_height);
   }
 };
 
@@ -54,6 +58,7 @@ struct ProtocolConfig {
   double gap{1.0};          ///< s between touches
   std::string tool_link{"palm"};
   Eigen::Vector3d tool_point{0, 0, 0.2};  ///< in tool_link; it moves along the direction
+  double aim_height{0.5};  ///< aim at this fraction of the object's height (its bounds' z), centred
   std::map<std::string, double> posture;  ///< hand joints held during the move (rad)
   std::map<std::string, double> home;     ///< the IK seed (rad); unnamed joints 0
   double region_distance{0.015};  ///< m: ground-truth contact points this close are one region
@@ -70,6 +75,7 @@ struct ProtocolConfig {
     a->Visit("gap", &gap);
     a->Visit("tool_link", &tool_link);
     a->Visit("tool_point", &tool_point);
+    a->Visit("aim_height", &aim_height);
     a->Visit("posture", &posture);
     a->Visit("home", &home);
     a->Visit("region_distance", &region_distance);
@@ -130,7 +136,7 @@ ScenarioConfig LoadScenario(const std::string& path);
 std::vector<RowConfig> ContractRows();
 
 /// `count` approach directions toward an object in front of the robot: three elevations
-/// (horizontal, 30° and 55° from above) × azimuths spread over ±60° around +x.
-std::vector<Eigen::Vector3d> GenerateApproaches(int count);
+/// (horizontal, 30° and 55° from above) × azimuths spread over ±span/2 around +x.
+std::vector<Eigen::Vector3d> GenerateApproaches(int count, double azimuth_span_deg = 120);
 
 }  // namespace contactfusion::predictor
