@@ -11,3 +11,4 @@ condenser:
   t_low: 0.02
   t_high: 0.6
   connect_distance: 1.5
+  peak_fraction: 0.5
