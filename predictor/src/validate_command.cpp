@@ -1,6 +1,8 @@
 #include "contactfusion/predictor/validate_command.hpp"
 
 #include <filesystem>
+#include <iomanip>
+#include <sstream>
 #include <ostream>
 
 #include "contactfusion/common/error.hpp"
@@ -24,6 +26,32 @@ std::vector<int> ParseSeeds(const ValidateOptions& o) {
   std::vector<int> seeds;
   for (int s = a; s <= b; ++s) seeds.push_back(s);
   return seeds;
+}
+
+// The rows compared on the touches both detect (VALIDATION.md "Rows"): each row against
+// the first fused row ("All"), so a row that detects only easy touches cannot look better.
+std::string PairedComparison(const ValidationResults& r) {
+  std::size_t base = r.rows.size();
+  for (std::size_t i = 0; i < r.rows.size(); ++i)
+    if (r.rows[i].name == "All") base = i;
+  if (base == r.rows.size()) return "";
+  std::ostringstream os;
+  os << std::fixed << std::setprecision(2) << "\nOn the touches both detect (first seed), ε [cm] of each row vs All:\n";
+  for (std::size_t i = 0; i < r.rows.size(); ++i) {
+    if (i == base) continue;
+    double a = 0, b = 0;
+    int n = 0;
+    for (const TouchResult& t : r.touches) {
+      if (t.dropped || t.rows.size() != r.rows.size() || !t.rows[i].detected || !t.rows[base].detected) continue;
+      a += t.rows[i].error_m;
+      b += t.rows[base].error_m;
+      ++n;
+    }
+    os << "  " << std::left << std::setw(30) << r.rows[i].name << std::right << " n = " << std::setw(2) << n;
+    if (n > 0) os << "   " << std::setw(5) << 100 * a / n << " vs " << std::setw(5) << 100 * b / n;
+    os << "\n";
+  }
+  return os.str();
 }
 
 }  // namespace
@@ -51,7 +79,7 @@ int RunValidate(const ValidateOptions& options, std::ostream& out, std::ostream&
     WriteResultsJson(results, dir + "/results.json");
     WriteTimingJson(timing, dir + "/timing.json");
     WriteReportHtml(results, dir + "/report.html");
-    out << TableText(results);
+    out << TableText(results) << PairedComparison(results);
     out << "touches: " << results.touches.size() << " (" << results.dropped << " dropped, "
         << results.two_region_touches << " with two contact regions); " << timing.total_s << " s with " << timing.jobs
         << " jobs\nwritten: " << dir << "/results.json, " << dir << "/timing.json, " << dir << "/report.html\n";
