@@ -46,3 +46,5 @@ condenser:
   t_high: 0.6                # threshold: voxels with H >= t_high are contacts
   connect_distance: 1.5      # cluster: neighbours within this many voxel sizes (1.5: faces
                              # and edges, not corners), in [1, 3]
+  peak_fraction: 0.0         # cluster: centroid and σ from the voxels with H >= this × the
+                             # cluster's peak, in [0, 1); 0 = every voxel (the paper's centroid)

@@ -11,4 +11,4 @@ condenser:
   t_low: 0.02
   t_high: 0.6
   connect_distance: 1.5
-  peak_fraction: 0.5
+  peak_fraction: 0.5   # centroid from the voxels above half the cluster's peak (README "Validation")

@@ -329,10 +329,12 @@ function drawChart() {
       const x = chart.scales.x;
       ctx.save();
       ctx.textAlign = 'center';
-      ctx.font = 'bold 12px sans-serif';
+      ctx.font = 'bold 10px sans-serif';
       ctx.fillStyle = '#333333';
-      groups.forEach((g) => {
-        ctx.fillText(g.name, (x.getPixelForValue(g.first) + x.getPixelForValue(g.last)) / 2, chart.height - 6);
+      // Two staggered lines, so nine row names fit under a narrow chart.
+      groups.forEach((g, i) => {
+        ctx.fillText(g.name, (x.getPixelForValue(g.first) + x.getPixelForValue(g.last)) / 2,
+                     chart.height - 4 - (i % 2) * 13);
       });
       ctx.font = '12px sans-serif';
       ctx.fillStyle = '#999999';
@@ -357,7 +359,7 @@ function drawChart() {
         animation: false,
         responsive: true,
         maintainAspectRatio: false,
-        layout: {padding: {bottom: 22}},
+        layout: {padding: {bottom: 34}},
         scales: {
           x: {ticks: {autoSkip: true, maxRotation: 0}, grid: {display: false},
               title: {display: true, text: 'touch (× not detected)'}},

@@ -167,3 +167,35 @@ TEST(CondenserTest, ValidateNamesBadKeys) {
 
 }  // namespace
 }  // namespace contactfusion::fusion
+
+namespace contactfusion::fusion {
+namespace {
+
+// peak_fraction: a weak broad tail no longer drags the centroid; 0 keeps the paper's
+// Σ H x / Σ H over the whole cluster.
+TEST(CondenserTest, PeakFractionTakesTheCentroidWhereTheEvidencePeaks) {
+  SpaceBuilder b;
+  b.Put(Cell(0, 0, 0), 0.9);
+  b.Put(Cell(1, 0, 0), 0.9);
+  for (int i = 2; i < 10; ++i) b.Put(Cell(i, 0, 0), 0.2);  // a tail along +x, connected
+  CondenserSpec spec;
+  spec.t_low = 0.1;
+  auto contacts = CondenseAll(spec, b.space);
+  ASSERT_EQ(contacts.size(), 1u);
+  const double paper = (0.9 * Cell(0, 0, 0).x() + 0.9 * Cell(1, 0, 0).x() +
+                        [&] { double s = 0; for (int i = 2; i < 10; ++i) s += 0.2 * Cell(i, 0, 0).x(); return s; }()) /
+                       (1.8 + 8 * 0.2);
+  EXPECT_NEAR(contacts[0].centroid_W.x(), paper, 1e-12);
+  spec.peak_fraction = 0.5;
+  contacts = CondenseAll(spec, b.space);
+  ASSERT_EQ(contacts.size(), 1u);
+  EXPECT_NEAR(contacts[0].centroid_W.x(), 0.5 * (Cell(0, 0, 0).x() + Cell(1, 0, 0).x()), 1e-12);
+  EXPECT_NEAR(contacts[0].sigma_m, 0.5 * (Cell(1, 0, 0).x() - Cell(0, 0, 0).x()), 1e-12);
+  EXPECT_EQ(contacts[0].voxel_count, 10u) << "the tail still belongs to the contact";
+  EXPECT_NEAR(contacts[0].total_likelihood, 1.8 + 8 * 0.2, 1e-12);
+  spec.peak_fraction = 1.0;
+  EXPECT_FALSE(Validate(spec).empty()) << "peak_fraction must be below 1";
+}
+
+}  // namespace
+}  // namespace contactfusion::fusion
