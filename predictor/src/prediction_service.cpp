@@ -113,7 +113,9 @@ void PredictionService::Build(const std::string& config_path, Overrides override
   robot_spheres_ = std::make_unique<scene::SphereModel>(robot.model);
   if (robot.depth_camera) {
     range_ = std::make_unique<generators::RangeGenerator>(robot, robot_spheres_.get(), generators_config_.range, grid);
-    plug("range", Source(regular, 0.07, 0.2, false, false));
+    // A depth image arrives late (a Kinect: ≈ 40 ms) every 33 ms: its entries must outlive
+    // delay + period, or the evidence blinks off before each new image.
+    plug("range", Source(regular, 0.1, 0.2, false, false));
   }
   if (!robot.compliant_joints.empty()) {
     finger_ = std::make_unique<generators::FingerPoseGenerator>(robot, generators_config_.finger_pose, grid);
