@@ -580,10 +580,17 @@ ValidationResults RunValidation(const ScenarioConfig& sc, const ValidationOption
         }
     }
     std::vector<RowRun> runs(static_cast<std::size_t>(rows));
+    // Heaviest rows first (more sources, the simulator), so no thread is left with a big
+    // row at the end; each row is independent, so the results do not depend on the order.
+    std::vector<int> order(static_cast<std::size_t>(rows));
+    std::iota(order.begin(), order.end(), 0);
+    auto cost = [&](int r) { return static_cast<int>(sc.rows[r].sources.size()) + (sc.rows[r].simulator != "off" ? 2 : 0); };
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return cost(a) > cost(b); });
     auto t_fusion = Clock::now();
     ParallelFor(
         rows, options.jobs,
-        [&](int r) {
+        [&](int k) {
+          const int r = order[static_cast<std::size_t>(k)];
           runs[r] = ReplayRow(s, sc.rows[r], recs, r == rows - 1 || r == 5 ? view_touches : std::vector<int>{});
           ++done_rows;
         },
