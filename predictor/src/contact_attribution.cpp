@@ -26,10 +26,7 @@ void ContactAttributor::Attribute(Timestamp stamp, const std::vector<fusion::Con
     a.p_L.setZero();
     a.n_W = Eigen::Vector3d::UnitZ();
     a.object = -1;
-    // Near first: a query's cost grows with its reach (every sphere within it is visited),
-    // and condensed contacts lie on or near the surface.
-    double d0 = spheres_.SignedDistance(c.centroid_W, 0.02, &a.link);
-    if (a.link < 0) d0 = spheres_.SignedDistance(c.centroid_W, 0.1, &a.link);
+    spheres_.SignedDistance(c.centroid_W, 0.1, &a.link);
     if (a.link >= 0) {
       a.p_L = data.X_WL[a.link].inverse() * c.centroid_W;
       // The outward normal: the gradient of the robot's distance field at the contact.
@@ -38,8 +35,7 @@ void ContactAttributor::Attribute(Timestamp stamp, const std::vector<fusion::Con
       for (int i = 0; i < 3; ++i) {
         Eigen::Vector3d d = Eigen::Vector3d::Zero();
         d[i] = h;
-        const double reach = d0 + 2 * h + 1e-3;  // the distance changes by at most h: the same minimum
-        g[i] = spheres_.SignedDistance(c.centroid_W + d, reach) - spheres_.SignedDistance(c.centroid_W - d, reach);
+        g[i] = spheres_.SignedDistance(c.centroid_W + d, 0.1) - spheres_.SignedDistance(c.centroid_W - d, 0.1);
       }
       if (g.norm() > 0) a.n_W = g.normalized();
     }

@@ -18,12 +18,7 @@ SimulationPredictor::SimulationPredictor(const scene::SceneMirror* mirror, const
     objects_.push_back(static_cast<int>(o));
     sdf_.push_back(std::make_unique<scene::ObjectSdf>(obj.shapes, config.sdf_resolution,
                                                       config.near_contact_distance + 2 * config.sdf_resolution));
-    Eigen::AlignedBox3d box;
-    for (const auto& s : obj.shapes) {
-      const Eigen::AlignedBox3d b = s.geometry.Bounds();
-      for (int c = 0; c < 8; ++c) box.extend(s.X_BS * b.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
-    }
-    object_bounds_O_.push_back(box);
+    object_bounds_O_.push_back(scene::Bounds(obj.shapes));
   }
   const scene::RobotModel& m = mirror->model();
   samples_.resize(m.links().size());

@@ -74,11 +74,7 @@ int FindObject(const std::vector<scene::SceneObject>& objects, const std::string
 // The aim point in the object frame: the centre of its bounds, raised to `height` of the
 // way up (the object's z; low on a short object the hand would hit the table first).
 Eigen::Vector3d AimPoint(const scene::SceneObject& o, double height) {
-  Eigen::AlignedBox3d box;
-  for (const scene::PlacedGeometry& g : o.shapes) {
-    const Eigen::AlignedBox3d b = g.geometry.Bounds();
-    for (int c = 0; c < 8; ++c) box.extend(g.X_BS * b.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
-  }
+  const Eigen::AlignedBox3d box = scene::Bounds(o.shapes);
   Eigen::Vector3d p = box.center();
   p.z() = box.min().z() + height * box.sizes().z();
   return p;

@@ -62,4 +62,13 @@ const char* Geometry::KindName() const {
   return "?";
 }
 
+Eigen::AlignedBox3d Bounds(const std::vector<PlacedGeometry>& shapes) {
+  Eigen::AlignedBox3d box;
+  for (const PlacedGeometry& s : shapes) {
+    const Eigen::AlignedBox3d b = s.geometry.Bounds();
+    for (int c = 0; c < 8; ++c) box.extend(s.X_BS * b.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
+  }
+  return box;
+}
+
 }  // namespace contactfusion::scene

@@ -10,11 +10,7 @@ namespace contactfusion::scene {
 
 ObjectSdf::ObjectSdf(const std::vector<PlacedGeometry>& shapes, double resolution, double margin) : h_(resolution) {
   CF_THROW_UNLESS(!shapes.empty() && resolution > 0 && margin >= 0, "ObjectSdf: expected shapes and a resolution > 0");
-  Eigen::AlignedBox3d box;
-  for (const auto& s : shapes) {
-    const Eigen::AlignedBox3d b = s.geometry.Bounds();
-    for (int c = 0; c < 8; ++c) box.extend(s.X_BS * b.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
-  }
+  const Eigen::AlignedBox3d box = Bounds(shapes);
   // A fractional offset keeps grid points off axis-aligned faces, where the inside test of a
   // point lying exactly on the surface would be ambiguous.
   origin_ = box.min() - Eigen::Vector3d::Constant(margin + 0.371 * resolution);

@@ -41,11 +41,7 @@ Eigen::Isometry3d Translation(const Eigen::Vector3d& t) {
 // Principal inertia of a link: the box of its collision shapes' bounds with its mass (the
 // URDFs' inertia tensors are not part of the model; the contact experiment is quasi-static).
 btVector3 BoxInertia(const Link& link, double mass) {
-  Eigen::AlignedBox3d box;
-  for (const PlacedGeometry& g : link.collisions) {
-    const Eigen::AlignedBox3d b = g.geometry.Bounds();
-    for (int c = 0; c < 8; ++c) box.extend(g.X_BS * b.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
-  }
+  const Eigen::AlignedBox3d box = Bounds(link.collisions);
   const Eigen::Vector3d s = box.isEmpty() ? Eigen::Vector3d::Constant(0.02) : Eigen::Vector3d(box.sizes().cwiseMax(0.01));
   return btVector3(mass / 12 * (s.y() * s.y() + s.z() * s.z()), mass / 12 * (s.x() * s.x() + s.z() * s.z()),
                    mass / 12 * (s.x() * s.x() + s.y() * s.y()));
@@ -370,10 +366,10 @@ std::vector<SimContact> SimulatedWorld::Contacts() const {
 
 SimWrench SimulatedWorld::ContactWrenchOnHand() const {
   const Eigen::Isometry3d X_WS = data_.X_WL[robot_.force_torque->first] * robot_.force_torque->second;
-  const std::vector<int> hand = Subtree(robot_.model, robot_.force_torque->first);
+  const std::vector<int>& hand = impl_->hand_links;  // beyond the sensor, found once
   SimWrench w;
   for (const SimContact& c : Contacts()) {
-    if (c.link == hand.front() || std::find(hand.begin(), hand.end(), c.link) == hand.end()) continue;
+    if (std::find(hand.begin(), hand.end(), c.link) == hand.end()) continue;
     w.force += X_WS.linear().transpose() * c.force_W;
     w.torque += X_WS.linear().transpose() * (c.p_W - X_WS.translation()).cross(c.force_W);
   }

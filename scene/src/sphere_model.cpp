@@ -271,15 +271,20 @@ double SphereModel::SignedDistance(const Eigen::Vector3d& p_W, double max_distan
       }
       continue;
     }
-    // A sphere whose surface lies within `best` of p overlaps the cube p ± best, so it is
-    // registered in one of the cells that cube covers.
-    VisitNear(m, p_L, std::max(best, 1e-9), [&](const LinkSphere& s) {
+    // A sphere whose surface lies within r of p overlaps the cube p ± r, so it is registered
+    // in one of the cells that cube covers. Near first: most queries are answered within one
+    // cell's reach, and a wide cube visits thousands of spheres; only if nothing is that near
+    // does the search widen to `best` (the same minimum either way).
+    const auto visit = [&](const LinkSphere& s) {
       const double d = (p_L - s.c_L).norm() - s.radius;
       if (d < best) {
         best = d;
         if (link) *link = static_cast<int>(l);
       }
-    });
+    };
+    const double near = std::min(best, spec_.grid_cell);
+    VisitNear(m, p_L, std::max(near, 1e-9), visit);
+    if (best > near) VisitNear(m, p_L, std::max(best, 1e-9), visit);
   }
   return best;
 }

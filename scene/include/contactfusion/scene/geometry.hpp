@@ -51,4 +51,7 @@ struct PlacedGeometry {
   Eigen::Isometry3d X_BS{Eigen::Isometry3d::Identity()};
 };
 
+/// The body-frame box holding every shape (empty for no shapes).
+Eigen::AlignedBox3d Bounds(const std::vector<PlacedGeometry>& shapes);
+
 }  // namespace contactfusion::scene
