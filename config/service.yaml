@@ -9,3 +9,5 @@ null_seen_through: true            # Null where the latest depth image sees thro
 sources: [ft, tactile, range, finger, motion]   # generators whose hypotheses are fused (the F/T always paces the cycles)
 refine: true                       # refine an object's pose from three or more distinct touches
 simulator_rate: 100                # Hz: simulator predictions (its Support looks 50 ms ahead)
+motion_rate: 100                   # Hz: motion-support predictions (its Support looks 50 ms ahead too)
+null_refresh_rate: 100             # Hz: stored entries re-checked against the moving robot interior

@@ -426,16 +426,30 @@ void Integrator::Expire() {
 }
 
 bool Integrator::InNullRegion(const Eigen::Vector3d& p_W) const {
-  for (const auto& [name, region] : null_regions_)
-    if (region->Contains(p_W)) return true;
+  for (const auto& [name, state] : null_regions_)
+    if (state.region->Contains(p_W)) return true;
   return false;
 }
 
 void Integrator::ApplyNullRegionsToStored(UpdateResult* result) {
-  if (null_regions_.empty()) return;
+  // Stored voxels passed every region when they arrived: only a region set or changed since
+  // the last check can hold one now.
+  changed_regions_.clear();
+  for (auto& [name, state] : null_regions_) {
+    const std::uint64_t version = state.region->version();
+    if (state.checked == version) continue;
+    state.checked = version;
+    changed_regions_.push_back(state.region.get());
+  }
+  if (changed_regions_.empty()) return;
   region_hits_.clear();
   space_.ForEachVoxel([&](const Voxel& v) {
-    if (InNullRegion(space_.grid().CenterOf(v.key))) region_hits_.push_back(v.key.Packed());
+    const Eigen::Vector3d p = space_.grid().CenterOf(v.key);
+    for (const NullRegion* region : changed_regions_)
+      if (region->Contains(p)) {
+        region_hits_.push_back(v.key.Packed());
+        break;
+      }
   });
   for (std::uint64_t packed : region_hits_) {
     Voxel* v = space_.FindMutable(VoxelKey::FromPacked(packed));
@@ -464,7 +478,7 @@ void Integrator::EraseIfEmpty() {
 
 void Integrator::SetNullRegion(const std::string& name, std::shared_ptr<const NullRegion> region) {
   CF_DEMAND(region != nullptr);
-  null_regions_[name] = std::move(region);
+  null_regions_[name] = RegionState{std::move(region), std::nullopt};
 }
 
 void Integrator::RemoveNullRegion(const std::string& name) { null_regions_.erase(name); }

@@ -5,6 +5,7 @@
 namespace contactfusion::predictor {
 
 void SeenThroughRegion::Update(const generators::DepthImage& image, const Eigen::Isometry3d& X_WC) {
+  ++version_;
   X_CW_ = X_WC.inverse();
   width_ = image.width;
   height_ = image.height;
@@ -29,6 +30,7 @@ bool SeenThroughRegion::Contains(const Eigen::Vector3d& p_W) const {
 }
 
 void VolumeRegion::Refresh(const scene::KinematicsData* data) {
+  ++version_;
   for (auto& [box, X_BW] : boxes_) {
     const Eigen::Isometry3d X_WF = box.link >= 0 && data ? data->X_WL[box.link] : Eigen::Isometry3d::Identity();
     X_BW = (X_WF * box.X_FB).inverse();

@@ -51,6 +51,16 @@ std::string SettingsJson(const fusion::SourceSettings& s) {
          (s.single_contact ? "true" : "false") + "}";
 }
 
+// True when a stage running at `rate` Hz is due at `stamp` (5 % of a period early counts, so
+// readings at that very rate with jitter are all taken), or time went back by more than a
+// second (a new recording); then schedules its next stamp.
+bool Due(std::optional<Timestamp>* next, Timestamp stamp, double rate) {
+  const auto period = static_cast<std::int64_t>(1e9 / rate);
+  if (*next && stamp.ns() + period / 20 < (*next)->ns() && stamp.ns() >= (*next)->ns() - 1000000000) return false;
+  *next = Timestamp(stamp.ns() + period);
+  return true;
+}
+
 }  // namespace
 
 PredictionService::PredictionService(const std::string& config_path) { Build(config_path, {}); }
@@ -71,8 +81,9 @@ void PredictionService::Build(const std::string& config_path, Overrides override
   else
     ReadStrict(LoadYamlFile(config_path, "service configuration"), config_path, &config_);
   CF_THROW_UNLESS(robot_override || !config_.robot.empty(), config_path, ": robot: expected a robot config or URDF path");
-  CF_THROW_UNLESS(config_.simulator_rate > 0 && std::isfinite(config_.simulator_rate), config_path,
-                  ": simulator_rate: expected a rate > 0 Hz, got ", config_.simulator_rate);
+  for (const auto& [key, rate] : {std::pair<const char*, double>{"simulator_rate", config_.simulator_rate},
+                                  {"motion_rate", config_.motion_rate}, {"null_refresh_rate", config_.null_refresh_rate}})
+    CF_THROW_UNLESS(rate > 0 && std::isfinite(rate), config_path, ": ", key, ": expected a rate > 0 Hz, got ", rate);
   for (const std::string& s : config_.sources)
     CF_THROW_UNLESS(s == "ft" || s == "tactile" || s == "range" || s == "finger" || s == "motion", config_path,
                     ": sources: got '", s, "', expected ft, tactile, range, finger or motion");
@@ -104,7 +115,8 @@ void PredictionService::Build(const std::string& config_path, Overrides override
     ft_ = std::make_unique<generators::ForceTorqueGenerator>(hand_.get(), generators_config_.force_torque, grid);
     motion_ = std::make_unique<generators::MotionSupportGenerator>(hand_.get(), generators_config_.motion_support, grid);
     plug("ft", Source(regular, 0.01, 0.005, true, true));
-    plug("motion", Source(support, 0.01, 0.05, false, false));
+    // Its Support lives until the next prediction is due (and a half period more).
+    plug("motion", Source(support, std::max(0.01, 1.5 / config_.motion_rate), 0.05 + 1.0 / config_.motion_rate, false, false));
   }
   if (!robot.tactile_pads.empty()) {
     tactile_ = std::make_unique<generators::TactileGenerator>(robot, generators_config_.tactile, grid);
@@ -130,8 +142,10 @@ void PredictionService::Build(const std::string& config_path, Overrides override
     plug("simulator", Source(support, std::max(0.01, 1.5 / config_.simulator_rate), 0.05 + 1.0 / config_.simulator_rate, false, false));
   }
   integrator_ = std::make_unique<fusion::Integrator>(spec);
-  if (config_.inside_robot_margin > 0)
-    integrator_->SetNullRegion("inside_robot", std::make_shared<InsideRobotRegion>(robot_spheres_.get(), config_.inside_robot_margin));
+  if (config_.inside_robot_margin > 0) {
+    inside_robot_ = std::make_shared<InsideRobotRegion>(robot_spheres_.get(), config_.inside_robot_margin);
+    integrator_->SetNullRegion("inside_robot", inside_robot_);
+  }
   if (config_.null_seen_through && robot.depth_camera && Fused("range")) {
     seen_through_ = std::make_shared<SeenThroughRegion>(*robot.depth_camera, grid.voxel_size());
     integrator_->SetNullRegion("seen_through", seen_through_);
@@ -211,10 +225,11 @@ std::optional<std::string> PredictionService::OnJointState(Timestamp stamp, cons
   auto start = std::chrono::steady_clock::now();
   if (auto e = mirror_->SetJointPositions(names, positions, stamp)) return e->message;
   robot_spheres_->Update(mirror_->kinematics());
+  if (inside_robot_ && Due(&next_null_refresh_, stamp, config_.null_refresh_rate)) inside_robot_->Moved();
   times_.joint_state_us = Since(start);
   if (motion_) {
     if (auto e = motion_->AddJointState(stamp, mirror_->kinematics().q)) return e;  // the velocity, also for the simulator
-    if (Fused("motion")) {
+    if (Fused("motion") && Due(&next_motion_, stamp, config_.motion_rate)) {
       start = std::chrono::steady_clock::now();
       motion_->Generate(&batch_);
       times_.motion_us = Since(start);
@@ -235,10 +250,7 @@ std::optional<std::string> PredictionService::OnWrench(const generators::WrenchR
     ft_->Tare(reading, mirror_->kinematics());
     tare_next_ = false;
   }
-  // Due, or time went back by more than a second (a new recording): predict.
-  if (simulator_ && (!next_prediction_ || reading.stamp >= *next_prediction_ ||
-                     reading.stamp.ns() < next_prediction_->ns() - 1000000000)) {
-    next_prediction_ = Timestamp(reading.stamp.ns() + static_cast<std::int64_t>(1e9 / config_.simulator_rate));
+  if (simulator_ && Due(&next_prediction_, reading.stamp, config_.simulator_rate)) {
     const auto start = std::chrono::steady_clock::now();
     simulator_->Predict(reading.stamp, mirror_->kinematics(), motion_ ? motion_->Velocity() : no_velocity_, &last_support_);
     times_.simulator_us = Since(start);

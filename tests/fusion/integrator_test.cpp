@@ -179,6 +179,34 @@ TEST(IntegratorTest, NullRegionDeletesAndDropsWithoutMaterialisingVoxels) {
   EXPECT_DOUBLE_EQ(LikelihoodAt(acc, Cell(0, 0, 0)), 0.4);
 }
 
+// A moving region: stored voxels are re-checked only after its version changes (they passed
+// it on arrival), so a region that moves without saying so leaves them alone.
+TEST(IntegratorTest, StoredVoxelsAreRecheckedWhenANullRegionChanges) {
+  struct MovingBox final : NullRegion {
+    Eigen::Vector3d centre{Eigen::Vector3d::Constant(1.0)};
+    std::uint64_t v{0};
+    bool Contains(const Eigen::Vector3d& p) const override { return ((p - centre).cwiseAbs().array() <= 0.02).all(); }
+    std::uint64_t version() const override { return v; }
+  };
+  Integrator in{IntegratorSpec{}};
+  const auto ids = PlugAll(in, {{"range", Settings(kRegular, 1000, 1000, false, Retention::kAccumulate)}});
+  auto box = std::make_shared<MovingBox>();
+  in.SetNullRegion("hand", box);
+  in.Add(Batch(ids[0], 1, kRegular, {{Cell(0, 0, 0), 0.9}}));
+  ASSERT_DOUBLE_EQ(LikelihoodAt(in, Cell(0, 0, 0)), 0.9);
+  box->centre = Cell(0, 0, 0);  // moved onto the stored voxel, version unchanged
+  UpdateResult r = in.Add(Batch(ids[0], 2, kRegular, {{Cell(10, 0, 0), 0.9}}));
+  EXPECT_EQ(r.rejected[RejectReason::kNulled], 0u);
+  EXPECT_DOUBLE_EQ(LikelihoodAt(in, Cell(0, 0, 0)), 0.9);
+  box->v = 1;  // now it says so: the next cycle deletes the stored entry
+  r = in.Add(Batch(ids[0], 3, kRegular, {{Cell(10, 0, 0), 0.9}}));
+  EXPECT_EQ(r.rejected[RejectReason::kNulled], 1u);
+  EXPECT_EQ(LikelihoodAt(in, Cell(0, 0, 0)), -1.0);
+  // Arrivals are always checked against the current region.
+  r = in.Add(Batch(ids[0], 4, kRegular, {{Cell(1, 0, 0), 0.9}}));
+  EXPECT_EQ(r.rejected[RejectReason::kInNull], 1u);
+}
+
 // A cycle fires right after the record that leaves every active gating source buffered.
 TEST(IntegratorTest, CycleFiresWhenEveryActiveGatingSourceDelivered) {
   Integrator in{IntegratorSpec{}};

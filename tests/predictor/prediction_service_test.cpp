@@ -119,6 +119,28 @@ TEST(PredictionServiceTest, BadInputIsRefusedWithAReason) {
   generators::TactileReading t;
   EXPECT_NE(service.OnTactile(t)->find("pad_count"), std::string::npos);
   EXPECT_THROWS_MESSAGE(PredictionService(ServiceYaml("simulator: maybe\n")), LoadError, "simulator: got .maybe.");
+  for (const char* key : {"simulator_rate", "motion_rate", "null_refresh_rate"})
+    EXPECT_THROWS_MESSAGE(PredictionService(ServiceYaml(std::string(key) + ": 0\n")), LoadError,
+                          std::string(key) + ": expected a rate > 0 Hz, got 0");
+}
+
+// Motion support predicts at motion_rate. Drive's joint states: one at 1 ms (before the
+// recording), then 30 recorded ones at 1.5, 2.5, …, 30.5 ms. At 1000 Hz all but the first
+// (0.5 ms after the one before) are due; at 100 Hz, 10.5, 20.5 and 30.5 ms (5 % early counts).
+TEST(PredictionServiceTest, MotionSupportPredictsAtItsRate) {
+  auto batches = [](const std::string& rate) {
+    std::ostringstream record;
+    Drive drive(ServiceYaml("simulator: off\nmotion_rate: " + rate + "\n"), &record);
+    int n = 0;
+    std::istringstream lines(record.str());
+    for (std::string line; std::getline(lines, line);) {
+      const auto j = nlohmann::json::parse(line);
+      if (j.value("source", "") == "motion" && !j.contains("event")) ++n;
+    }
+    return n;
+  };
+  EXPECT_EQ(batches("1000"), 29);
+  EXPECT_EQ(batches("100"), 3);
 }
 
 }  // namespace

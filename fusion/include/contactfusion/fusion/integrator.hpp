@@ -157,7 +157,12 @@ class Integrator {
   IntegratorSpec spec_;
   HypothesisSpace space_;
   std::vector<Source> sources_;  // sorted by id (ids increase)
-  std::map<std::string, std::shared_ptr<const NullRegion>> null_regions_;
+  struct RegionState {
+    std::shared_ptr<const NullRegion> region;
+    std::optional<std::uint64_t> checked;  // version the stored voxels were last checked against
+  };
+  std::map<std::string, RegionState> null_regions_;
+  std::vector<const NullRegion*> changed_regions_;  // scratch of ApplyNullRegionsToStored
   std::optional<Timestamp> now_;
   std::uint32_t next_id_{1};
   std::uint64_t next_seq_{1};

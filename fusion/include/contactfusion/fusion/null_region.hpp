@@ -6,15 +6,21 @@
 
 #include <Eigen/Core>
 
+#include <cstdint>
+
 namespace contactfusion::fusion {
 
 /// A region where contact is impossible or benign. Implementations must be cheap: the
-/// integrator asks once per arriving merged hypothesis and once per stored voxel per cycle.
+/// integrator asks once per arriving merged hypothesis, and once per stored voxel at the
+/// first cycle after the region is set or its version() changes.
 class NullRegion {
  public:
   virtual ~NullRegion() = default;
   /// True iff the voxel centred at p_W (world frame, m) lies in the region.
   virtual bool Contains(const Eigen::Vector3d& p_W) const = 0;
+  /// Changes whenever Contains may answer differently (a region that moves). Stored voxels
+  /// were checked when they arrived, so they are re-checked only after a change.
+  virtual std::uint64_t version() const { return 0; }
 };
 
 /// An axis-aligned box in the world frame, e.g. a permanent benign contact.

@@ -20,13 +20,17 @@ namespace contactfusion::predictor {
 /// Inside the robot's links: the sphere model shrunk by `margin` (m).
 class InsideRobotRegion final : public fusion::NullRegion {
  public:
-  /// @pre `spheres` outlives the region and is moved by its owner (SphereModel::Update).
+  /// @pre `spheres` outlives the region and is moved by its owner (SphereModel::Update),
+  /// who calls Moved() whenever stored entries should be re-checked against the new pose.
   InsideRobotRegion(const scene::SphereModel* spheres, double margin) : spheres_(spheres), margin_(margin) {}
   bool Contains(const Eigen::Vector3d& p_W) const override { return spheres_->Contains(p_W, margin_); }
+  std::uint64_t version() const override { return version_; }
+  void Moved() { ++version_; }
 
  private:
   const scene::SphereModel* spheres_;
   double margin_;
+  std::uint64_t version_{0};
 };
 
 /// Space the latest depth image sees through: a point projected into the image lies in
@@ -38,6 +42,7 @@ class SeenThroughRegion final : public fusion::NullRegion {
   /// The image and the camera pose it was taken from (world frame).
   void Update(const generators::DepthImage& image, const Eigen::Isometry3d& X_WC);
   bool Contains(const Eigen::Vector3d& p_W) const override;
+  std::uint64_t version() const override { return version_; }
   static double AxialSigma(double z) { return 0.0012 + 0.0019 * (z - 0.4) * (z - 0.4); }
 
  private:
@@ -46,6 +51,7 @@ class SeenThroughRegion final : public fusion::NullRegion {
   Eigen::Isometry3d X_CW_{Eigen::Isometry3d::Identity()};
   std::vector<float> threshold_;  // per pixel: measured depth − (3σ + voxel); 0 = never
   int width_{0}, height_{0};
+  std::uint64_t version_{0};
 };
 
 /// Configured volumes for permanent, benign contacts (e.g. the robot base on the table):
@@ -67,9 +73,11 @@ class VolumeRegion final : public fusion::NullRegion {
   /// Moves link-frame volumes to the poses of `data`.
   void Update(const scene::KinematicsData& data) { Refresh(&data); }
   bool Contains(const Eigen::Vector3d& p_W) const override;
+  std::uint64_t version() const override { return version_; }
 
  private:
   void Refresh(const scene::KinematicsData* data);
+  std::uint64_t version_{0};
   std::vector<std::pair<Box, Eigen::Isometry3d>> boxes_;   // with X_BW
   std::vector<std::pair<Sphere, Eigen::Vector3d>> spheres_;  // with the centre in W
 };

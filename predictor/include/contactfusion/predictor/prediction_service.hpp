@@ -47,6 +47,12 @@ struct ServiceConfig {
   /// Hz: how often the simulator predicts (at most the F/T rate). Its Support looks 50 ms
   /// ahead, so 100 Hz loses little and costs a tenth of predicting every F/T reading.
   double simulator_rate{100};
+  /// Hz: how often motion support predicts (its velocity still takes every joint state). Its
+  /// Support also looks 50 ms ahead, over which 10 ms of motion moves little.
+  double motion_rate{100};
+  /// Hz: how often stored entries are re-checked against the robot's moving interior
+  /// (incoming hypotheses are checked at every cycle; a new depth image re-checks at once).
+  double null_refresh_rate{100};
 
   template <class Archive>
   void Serialize(Archive* a) {
@@ -60,6 +66,8 @@ struct ServiceConfig {
     a->Visit("sources", &sources);
     a->Visit("refine", &refine);
     a->Visit("simulator_rate", &simulator_rate);
+    a->Visit("motion_rate", &motion_rate);
+    a->Visit("null_refresh_rate", &null_refresh_rate);
   }
 };
 
@@ -146,6 +154,7 @@ class PredictionService {
   std::unique_ptr<SimulationPredictor> simulator_;
   std::unique_ptr<fusion::Integrator> integrator_;
   std::shared_ptr<SeenThroughRegion> seen_through_;
+  std::shared_ptr<InsideRobotRegion> inside_robot_;
   std::unique_ptr<ContactAttributor> attributor_;
   SurpriseDetector surprise_;
   fusion::CondenseScratch scratch_;
@@ -158,6 +167,8 @@ class PredictionService {
   fusion::RejectionCounts pending_;
   bool tare_next_{false};
   std::optional<Timestamp> next_prediction_;  // the simulator's next due stamp
+  std::optional<Timestamp> next_motion_;      // motion support's next due stamp
+  std::optional<Timestamp> next_null_refresh_;  // the robot interior's next re-check of stored entries
   // Distinct contact points per object (refinement input), and how many were used last.
   std::map<int, std::vector<Eigen::Vector3d>> touches_;
   std::map<int, std::size_t> refined_with_;
