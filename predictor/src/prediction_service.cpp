@@ -150,6 +150,9 @@ void PredictionService::Build(const std::string& config_path, Overrides override
     seen_through_ = std::make_shared<SeenThroughRegion>(*robot.depth_camera, grid.voxel_size());
     integrator_->SetNullRegion("seen_through", seen_through_);
   }
+  for (const char* name : {"ft", "tactile", "finger"})
+    if (Fused(name))
+      if (auto id = integrator_->FindSource(name)) touch_sources_.push_back(*id);
   attributor_ = std::make_unique<ContactAttributor>(mirror_.get());
   robot_spheres_->Update(mirror_->kinematics());
 }
@@ -199,20 +202,41 @@ void PredictionService::OnCycle(Timestamp stamp) {
     surprise_.Detect(stamp, out.contacts, last_support_, penetrations_, &out.surprises);
   }
   times_.attribution_us = Since(start);
-  // Scene refinement: an object touched at three or more distinct places (1 cm apart) gets
-  // its pose re-estimated from them and its prior, and the mirror takes the result.
+  // Scene refinement from earlier touches: an object touched at three or more distinct places
+  // (1 cm apart) gets its pose re-estimated from them and its prior, and the mirror takes the
+  // result. A touch is an episode of contacts a touch sensor (F/T, tactile, finger) felt — range
+  // evidence near the hand is not one — and it counts once it is over, as the mean over its
+  // cycles of the strongest such contact: refining from the touch still going on would pull
+  // the object onto that very contact, and the Support would then confirm it.
   if (simulator_ && config_.refine) {
+    const AttributedContact* strongest = nullptr;
     for (const AttributedContact& a : out.contacts) {
-      if (a.object < 0) continue;
-      auto& points = touches_[a.object];
-      const bool distinct = std::all_of(points.begin(), points.end(),
-                                        [&](const Eigen::Vector3d& p) { return (p - a.contact.centroid_W).norm() > 0.01; });
-      if (distinct) points.push_back(a.contact.centroid_W);
+      const auto& sources = a.contact.sources;
+      const bool felt = std::any_of(touch_sources_.begin(), touch_sources_.end(),
+                                    [&](fusion::SourceId id) { return std::binary_search(sources.begin(), sources.end(), id); });
+      if (felt && (strongest == nullptr || a.contact.total_likelihood > strongest->contact.total_likelihood)) strongest = &a;
     }
+    if (strongest != nullptr && strongest->object >= 0) {
+      if (episode_.object != strongest->object) episode_ = {strongest->object, Eigen::Vector3d::Zero(), 0};
+      episode_.sum += strongest->contact.centroid_W;
+      ++episode_.cycles;
+    } else if (strongest == nullptr && episode_.object >= 0) {  // the touch is over
+      const Eigen::Vector3d point = episode_.sum / episode_.cycles;
+      auto& points = touches_[episode_.object];
+      if (std::all_of(points.begin(), points.end(), [&](const Eigen::Vector3d& p) { return (p - point).norm() > 0.01; }))
+        points.push_back(point);
+      episode_ = {};
+    }
+    RefinerConfig refiner;
+    refiner.contact_sigma = 0.005;
+    refiner.robust_scale = 0.01;
     for (auto& [object, points] : touches_) {
       const scene::ObjectSdf* sdf = simulator_->Sdf(object);
       if (sdf == nullptr || points.size() < 3 || refined_with_[object] == points.size()) continue;
-      const RefinedPose r = RefinePose(*sdf, mirror_->Snapshot().objects[object], points);
+      // From the estimate before the touches (refining the refined pose again would count
+      // the same touches twice).
+      if (!touch_prior_.count(object)) touch_prior_[object] = mirror_->Snapshot().objects[object];
+      const RefinedPose r = RefinePose(*sdf, touch_prior_[object], points, refiner);
       if (!mirror_->SetObjectEstimate(object, r.estimate)) out.refined.emplace_back(object, r.estimate);
       refined_with_[object] = points.size();
     }
@@ -280,6 +304,11 @@ std::optional<std::string> PredictionService::OnDepth(const generators::DepthIma
     const Eigen::Isometry3d X_WC = cam.link < 0 ? cam.X_LC : Eigen::Isometry3d(mirror_->kinematics().X_WL[cam.link] * cam.X_LC);
     seen_through_->Update(image, X_WC);
   }
+  if (simulator_) {  // what the camera sees of the objects near the robot narrows the prediction
+    observed_.clear();
+    for (const fusion::Hypothesis& h : batch_.hypotheses) observed_.push_back(h.p_W);
+    simulator_->Observe(observed_);
+  }
   Add("range", &batch_);
   return std::nullopt;
 }
@@ -288,6 +317,8 @@ std::optional<std::string> PredictionService::OnObjectPose(const std::string& ob
   const auto index = mirror_->FindObject(object);
   if (!index) return "unknown object '" + object + "'";
   if (auto e = mirror_->SetObjectEstimate(*index, estimate)) return e->message;
+  touch_prior_.erase(*index);  // a new prior: the touches refine this one
+  refined_with_.erase(*index);
   return std::nullopt;
 }
 

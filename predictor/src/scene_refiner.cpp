@@ -51,9 +51,12 @@ RefinedPose RefinePose(const scene::ObjectSdf& sdf, const scene::PoseEstimate& p
         Eigen::Matrix<double, 1, 6> J;
         J.head<3>() = -grad_O.transpose() * Rt;
         J.tail<3>() = grad_O.transpose() * Rt * Skew(v);
-        H += w * J.transpose() * J;
-        g += w * J.transpose() * d;
-        cost += w * d * d;
+        // Cauchy: ρ(d) = c² log(1 + d²/c²), weight ρ'/(2d) = 1 / (1 + d²/c²) (IRLS).
+        const double c2 = config.robust_scale * config.robust_scale;
+        const double wi = c2 > 0 ? w / (1.0 + d * d / c2) : w;
+        H += wi * J.transpose() * J;
+        g += wi * J.transpose() * d;
+        cost += c2 > 0 ? w * c2 * std::log1p(d * d / c2) : w * d * d;
       }
       const Vector6d step = -H.ldlt().solve(g);
       delta += step;
@@ -67,7 +70,7 @@ RefinedPose RefinePose(const scene::ObjectSdf& sdf, const scene::PoseEstimate& p
   // Contacts near an edge of the prior pose can be pulled onto the wrong face: start from the
   // prior mean and from ±1σ along each translation axis, keep the lowest posterior cost.
   std::vector<Vector6d> starts{Vector6d::Zero()};
-  for (int a = 0; a < 3; ++a)
+  for (int a = 0; a < 3 && config.multi_start; ++a)
     for (double sign : {-1.0, 1.0}) {
       Vector6d s = Vector6d::Zero();
       s[a] = sign * std::sqrt(std::max(prior.covariance(a, a), 0.0));

@@ -2,8 +2,13 @@
 
 #include <algorithm>
 #include <bitset>
+#include <cmath>
+#include <limits>
+
+#include <Eigen/Eigenvalues>
 
 #include "contactfusion/common/error.hpp"
+#include "contactfusion/predictor/scene_refiner.hpp"
 
 namespace contactfusion::predictor {
 
@@ -16,10 +21,14 @@ SimulationPredictor::SimulationPredictor(const scene::SceneMirror* mirror, const
     const scene::SceneObject& obj = mirror->objects()[o];
     if (obj.environment) continue;
     objects_.push_back(static_cast<int>(o));
+    // The field reaches past the near-contact band to where observed points of a 2 cm-off
+    // estimate still find the surface (beyond it, Distance is a lower bound).
     sdf_.push_back(std::make_unique<scene::ObjectSdf>(obj.shapes, config.sdf_resolution,
-                                                      config.near_contact_distance + 2 * config.sdf_resolution));
+                                                      std::max(0.04, config.near_contact_distance + 2 * config.sdf_resolution)));
     object_bounds_O_.push_back(scene::Bounds(obj.shapes));
   }
+  posterior_.resize(objects_.size());
+  assigned_.resize(objects_.size());
   const scene::RobotModel& m = mirror->model();
   samples_.resize(m.links().size());
   link_bounds_L_.resize(m.links().size());
@@ -51,6 +60,67 @@ void SimulationPredictor::Accumulate(const scene::KinematicsData& data, int entr
       hits_[*index].second |= std::uint64_t{1} << sample;
     }
   }
+}
+
+void SimulationPredictor::Observe(const std::vector<Eigen::Vector3d>& points_W) {
+  if (config_.mode != SimulationPredictorConfig::Mode::kSampled || !config_.condition_on_depth) return;
+  mirror_->Snapshot(&snapshot_);
+  for (auto& a : assigned_) a.clear();
+  for (const Eigen::Vector3d& p : points_W) {
+    bool environment = false;
+    for (int o = 0; o < static_cast<int>(mirror_->objects().size()) && !environment; ++o)
+      environment = mirror_->objects()[o].environment && mirror_->collision().DistanceToObject(p, o, 0.01) <= 0.01;
+    if (environment) continue;
+    int best = -1;
+    double best_d = std::numeric_limits<double>::infinity();
+    for (std::size_t e = 0; e < objects_.size(); ++e) {
+      const scene::PoseEstimate& est = snapshot_.objects[objects_[e]];
+      const double sigma = std::sqrt(std::max(0.0, Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(
+                                                       est.covariance.topLeftCorner<3, 3>(), Eigen::EigenvaluesOnly)
+                                                       .eigenvalues()
+                                                       .maxCoeff()));
+      const double d = std::abs(sdf_[e]->Distance(est.X_WO.inverse() * p));
+      if (d <= 3 * sigma + 0.01 && d < best_d) {
+        best_d = d;
+        best = static_cast<int>(e);
+      }
+    }
+    if (best >= 0) assigned_[static_cast<std::size_t>(best)].push_back(p);
+  }
+  RefinerConfig refiner;
+  refiner.contact_sigma = config_.depth_sigma;
+  refiner.robust_scale = config_.depth_robust_scale;
+  refiner.multi_start = false;
+  refiner.max_iterations = 15;
+  for (std::size_t e = 0; e < objects_.size(); ++e) {
+    Posterior& post = posterior_[e];
+    std::vector<Eigen::Vector3d>& pts = assigned_[e];
+    post.valid = static_cast<int>(pts.size()) >= config_.depth_min_points;
+    if (!post.valid) continue;
+    if (static_cast<int>(pts.size()) > config_.depth_max_points) {  // evenly subsampled, in order
+      const double step = static_cast<double>(pts.size()) / config_.depth_max_points;
+      for (int i = 0; i < config_.depth_max_points; ++i) pts[static_cast<std::size_t>(i)] = pts[static_cast<std::size_t>(i * step)];
+      pts.resize(static_cast<std::size_t>(config_.depth_max_points));
+    }
+    post.prior = snapshot_.objects[objects_[e]];
+    post.posterior = RefinePose(*sdf_[e], post.prior, pts, refiner).estimate;
+  }
+}
+
+const scene::PoseEstimate& SimulationPredictor::SamplingEstimate(int object) const {
+  mirror_->Snapshot(&snapshot_);
+  for (std::size_t e = 0; e < objects_.size(); ++e)
+    if (objects_[e] == object) return FromSnapshot(e);
+  return snapshot_.objects.at(static_cast<std::size_t>(object));
+}
+
+const scene::PoseEstimate& SimulationPredictor::FromSnapshot(std::size_t entry) const {
+  const Posterior& post = posterior_[entry];
+  const scene::PoseEstimate& prior = snapshot_.objects[static_cast<std::size_t>(objects_[entry])];
+  // A posterior of an estimate since replaced (refinement, a new pose message) is stale.
+  const bool current =
+      post.valid && post.prior.X_WO.matrix() == prior.X_WO.matrix() && post.prior.covariance == prior.covariance;
+  return current && config_.condition_on_depth ? post.posterior : prior;
 }
 
 const scene::ObjectSdf* SimulationPredictor::Sdf(int object) const {
@@ -101,7 +171,7 @@ void SimulationPredictor::Predict(Timestamp stamp, const scene::KinematicsData& 
     // Seeded per cycle and object, so a replay gives the same Support.
     const std::uint64_t seed = static_cast<std::uint64_t>(stamp.ns()) * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(object);
     if (sampled) {
-      mirror_->SampleObjectPoses(object, k, seed, &poses_);
+      scene::SamplePoses(FromSnapshot(e), k, seed, &poses_);
     } else {
       poses_.assign(1, snapshot_.objects[object].X_WO);
     }

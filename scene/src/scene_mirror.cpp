@@ -84,9 +84,12 @@ std::vector<Eigen::Isometry3d> SceneMirror::SampleObjectPoses(int object, int co
   return out;
 }
 
-void SceneMirror::SampleObjectPoses(int object, int count, std::uint64_t seed, std::vector<Eigen::Isometry3d>* out_ptr) const {
+void SceneMirror::SampleObjectPoses(int object, int count, std::uint64_t seed, std::vector<Eigen::Isometry3d>* out) const {
+  SamplePoses(estimates_.at(object), count, seed, out);
+}
+
+void SamplePoses(const PoseEstimate& e, int count, std::uint64_t seed, std::vector<Eigen::Isometry3d>* out_ptr) {
   std::vector<Eigen::Isometry3d>& out = *out_ptr;
-  const PoseEstimate& e = estimates_.at(object);
   // δ = V √Λ z: valid for singular (PSD) covariances too.
   Eigen::SelfAdjointEigenSolver<Matrix6d> eig(e.covariance);
   const Eigen::Matrix<double, 6, 1> sd = eig.eigenvalues().cwiseMax(0.0).cwiseSqrt();

@@ -257,10 +257,12 @@ TEST(PredictionServiceTest, TouchesRefineTheObjectPose) {
   }
   service.TakeCycles();
   bool refined = false;
-  for (double z : {0.012, 0.03, 0.048}) {  // three places along the phalanx, 18 mm apart
+  // Three touches at places along the phalanx 18 mm apart, each 20 ms and followed by 30 ms
+  // without contact: a touch counts once it is over (its evidence has expired).
+  for (double z : {0.012, 0.03, 0.048}) {
     const Eigen::Vector3d p_W = d.X_WL[tip] * Eigen::Vector3d(0.009, 0, z);
     const Eigen::Vector3d f_S = X_WS.linear().transpose() * (d.X_WL[tip].linear() * Eigen::Vector3d(-4, 0, 0));
-    for (int i = 0; i < 25; ++i) {
+    for (int i = 0; i < 50; ++i) {
       generators::WrenchReading r;
       r.stamp = Timestamp(t += 1'000'000);
       r.force_S = g + (i < 20 ? f_S : Eigen::Vector3d::Zero());

@@ -98,5 +98,38 @@ TEST_F(SimulationPredictorTest, SampledSpreadsOverPosesAndIsSeededByStamp) {
   std::printf("simulation predictor, sampled K = 16: %.2f ms per cycle\n", ms);
 }
 
+// Depth points of the true top face near the hand pull the sampled mode's distribution to the
+// truth along what they constrain (the height) and leave the rest to the prior; points of
+// something else barely move it; too few points, or a new estimate, fall back to the prior.
+TEST_F(SimulationPredictorTest, SampledDrawsFromThePosteriorGivenDepthPoints) {
+  SimulationPredictor predictor(&mirror_, {}, grid_);
+  const Eigen::Vector3d true_top = tip_ - Eigen::Vector3d(0, 0, 0.005);
+  const Eigen::Vector3d believed_top = true_top + Eigen::Vector3d(0.01, -0.01, 0.015);
+  PlaceCylinder(believed_top, 0.02);
+  const scene::PoseEstimate prior = mirror_.Snapshot().objects[cylinder_];
+  std::vector<Eigen::Vector3d> seen;
+  for (double x = -0.03; x <= 0.03; x += 0.005)
+    for (double y = -0.03; y <= 0.03; y += 0.005)
+      if (std::hypot(x, y) < 0.035) seen.push_back(true_top + Eigen::Vector3d(x, y, 0));
+  for (int i = 0; i < 8; ++i) seen.push_back(true_top + Eigen::Vector3d(0.045, 0.01 * i - 0.04, 0.03));  // another thing
+  predictor.Observe(seen);
+  const scene::PoseEstimate& post = predictor.SamplingEstimate(cylinder_);
+  const Eigen::Vector3d moved = post.X_WO.translation() - prior.X_WO.translation();
+  EXPECT_NEAR(post.X_WO.translation().z() + 0.18, true_top.z(), 0.003);
+  EXPECT_LT(std::abs(moved.x()), 0.004);  // a flat face says little about x and y
+  EXPECT_LT(std::abs(moved.y()), 0.004);
+  EXPECT_LT(post.covariance(2, 2), 0.1 * prior.covariance(2, 2));
+  // The Support follows: at least one sampled pose now touches the hand (none above 1 cm).
+  fusion::HypothesisBatch batch;
+  predictor.Predict(Timestamp(2), mirror_.kinematics(), Eigen::VectorXd::Zero(mirror_.model().num_positions()), &batch);
+  EXPECT_FALSE(batch.hypotheses.empty());
+
+  predictor.Observe(std::vector<Eigen::Vector3d>(seen.begin(), seen.begin() + 5));  // too few
+  EXPECT_EQ(predictor.SamplingEstimate(cylinder_).X_WO.matrix(), prior.X_WO.matrix());
+  predictor.Observe(seen);
+  PlaceCylinder(believed_top + Eigen::Vector3d(0, 0, 0.001), 0.02);  // a new estimate: the posterior is stale
+  EXPECT_EQ(predictor.SamplingEstimate(cylinder_).X_WO.matrix(), mirror_.Snapshot().objects[cylinder_].X_WO.matrix());
+}
+
 }  // namespace
 }  // namespace contactfusion::predictor

@@ -155,6 +155,7 @@ class PredictionService {
   std::unique_ptr<fusion::Integrator> integrator_;
   std::shared_ptr<SeenThroughRegion> seen_through_;
   std::shared_ptr<InsideRobotRegion> inside_robot_;
+  std::vector<Eigen::Vector3d> observed_;  // the latest range hypotheses' points, for the simulator
   std::unique_ptr<ContactAttributor> attributor_;
   SurpriseDetector surprise_;
   fusion::CondenseScratch scratch_;
@@ -171,7 +172,14 @@ class PredictionService {
   std::optional<Timestamp> next_null_refresh_;  // the robot interior's next re-check of stored entries
   // Distinct contact points per object (refinement input), and how many were used last.
   std::map<int, std::vector<Eigen::Vector3d>> touches_;
+  std::vector<fusion::SourceId> touch_sources_;  // ft, tactile, finger: the sources that feel a touch
   std::map<int, std::size_t> refined_with_;
+  std::map<int, scene::PoseEstimate> touch_prior_;  // the estimate before any touch refined it
+  struct TouchEpisode {  // the touch going on: the sum of its strongest contact's centroids
+    int object{-1};  // −1: no touch with an attributed object going on
+    Eigen::Vector3d sum{Eigen::Vector3d::Zero()};
+    int cycles{0};
+  } episode_;
   StageTimes times_;
   std::ostream* record_{nullptr};
 };

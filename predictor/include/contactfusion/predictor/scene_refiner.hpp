@@ -17,6 +17,12 @@ namespace contactfusion::predictor {
 struct RefinerConfig {
   double contact_sigma{0.003};  ///< σ of a contact point off the surface (m)
   int max_iterations{30};
+  /// > 0: a Cauchy loss of this scale (m), so points that belong to something else (another
+  /// object, the robot) lose their pull; 0: plain least squares.
+  double robust_scale{0.0};
+  /// Also start from ±1σ along each translation axis and keep the best (few points near an
+  /// edge can fall onto the wrong face); false: from the prior mean only.
+  bool multi_start{true};
 };
 
 struct RefinedPose {

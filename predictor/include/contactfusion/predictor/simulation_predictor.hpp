@@ -4,8 +4,11 @@
 /// contacts in the scene mirror, at the current configuration and at the one predicted
 /// `horizon` seconds ahead, emitted as Support on the robot's surface. `mean_pose` is the
 /// paper's (binary 0.5 at the mean object pose); `sampled` spreads over K poses drawn from each
-/// object's covariance: p = weight × fraction / max fraction. Fast path: a signed distance
-/// field per object (built once) queried at the robot's surface samples.
+/// object's pose distribution: p = weight × fraction / max fraction. That distribution is the
+/// mirror's estimate (the prior) or, once depth points of the object near the robot have been
+/// observed, the posterior given them (Observe): sensing narrows what the simulator predicts.
+/// Fast path: a signed distance field per object (built once) queried at the robot's surface
+/// samples.
 
 #include <Eigen/Core>
 
@@ -30,6 +33,12 @@ struct SimulationPredictorConfig {
   double weight{0.5};                  ///< the paper's value
   double horizon{0.05};                ///< s
   double sdf_resolution{0.005};        ///< m
+  /// Sampled mode: draw from each object's posterior given the observed depth points (below).
+  bool condition_on_depth{true};
+  double depth_sigma{0.01};       ///< m, of an observed point off the object's surface (voxel, camera error)
+  double depth_robust_scale{0.01};  ///< m, Cauchy scale: points of other things lose their pull
+  int depth_max_points{60};       ///< per object, evenly subsampled (bounds cost and overconfidence)
+  int depth_min_points{10};       ///< fewer constrain too little: the prior is used
 };
 
 class SimulationPredictor {
@@ -42,6 +51,16 @@ class SimulationPredictor {
   /// q + horizon · `velocity`; poses are drawn with a seed derived from `stamp`.
   void Predict(Timestamp stamp, const scene::KinematicsData& current, const Eigen::VectorXd& velocity,
                fusion::HypothesisBatch* batch);
+
+  /// Object surface points seen by the depth camera near the robot (world frame), e.g. the
+  /// range generator's hypotheses. Each is given to the object whose surface at its estimate
+  /// lies nearest (within 3σ of its position + 1 cm; points on environment objects such as the
+  /// table are left out), and each object with enough points gets the posterior pose: MAP by
+  /// RefinePose with a Cauchy loss, covariance H⁻¹. Kept until the next call; an object whose
+  /// estimate changes meanwhile falls back to its prior. Sampled mode with condition_on_depth.
+  void Observe(const std::vector<Eigen::Vector3d>& points_W);
+  /// The distribution the sampled mode draws object `object` from (prior or posterior).
+  const scene::PoseEstimate& SamplingEstimate(int object) const;
 
   /// A robot surface point that the mirror puts inside an object (at its mean pose).
   struct Penetration {
@@ -58,6 +77,7 @@ class SimulationPredictor {
 
  private:
   void Accumulate(const scene::KinematicsData& data, int object, int sample, const Eigen::Isometry3d& X_WO);
+  const scene::PoseEstimate& FromSnapshot(std::size_t entry) const;  // SamplingEstimate on snapshot_
 
   const scene::SceneMirror* mirror_;
   SimulationPredictorConfig config_;
@@ -73,6 +93,13 @@ class SimulationPredictor {
   Eigen::VectorXd q_ahead_;
   fusion::internal::FlatKeyMap index_;
   std::vector<std::pair<fusion::VoxelKey, std::uint64_t>> hits_;  // voxel, bit per pose sample
+  struct Posterior {
+    bool valid{false};
+    scene::PoseEstimate prior;  // the estimate it was computed from
+    scene::PoseEstimate posterior;
+  };
+  std::vector<Posterior> posterior_;                     // per entry of objects_
+  std::vector<std::vector<Eigen::Vector3d>> assigned_;    // per entry: its observed points
 };
 
 }  // namespace contactfusion::predictor

@@ -34,6 +34,10 @@ struct PoseEstimate {
   Timestamp stamp;
 };
 
+/// `count` poses drawn from `estimate` with a seeded generator (same seed, same poses), into
+/// `out` (its storage is reused). Valid for singular (PSD) covariances too.
+void SamplePoses(const PoseEstimate& estimate, int count, std::uint64_t seed, std::vector<Eigen::Isometry3d>* out);
+
 /// Why an update was refused (nothing changed).
 struct MirrorError {
   std::string message;
