@@ -228,7 +228,7 @@ void PredictionService::OnCycle(Timestamp stamp) {
       episode_ = {};
     }
     RefinerConfig refiner;
-    refiner.contact_sigma = 0.005;
+    refiner.contact_sigma = 0.01;  // a condensed contact is good to about a centimetre, not to a probe's 3 mm
     refiner.robust_scale = 0.01;
     for (auto& [object, points] : touches_) {
       const scene::ObjectSdf* sdf = simulator_->Sdf(object);
