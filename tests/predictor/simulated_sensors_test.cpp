@@ -9,6 +9,7 @@
 
 #include "contactfusion/predictor/robot_config_yaml.hpp"
 #include "contactfusion/predictor/scene_config_yaml.hpp"
+#include "contactfusion/scene/ray_caster.hpp"
 
 namespace contactfusion::predictor {
 namespace {
@@ -82,6 +83,67 @@ TEST(SimulatedSensors, DepthImageSeesTheSceneWithNoiseAndQuantisation) {
   const double C = 1.0 / 2.85e-3;
   for (float z : band) EXPECT_NEAR(C / z, std::round(C / z), 1e-3) << z << " m";
   EXPECT_NEAR(KinectQuantise(1.0) - KinectQuantise(1.0 - 2.85e-3), 2.85e-3, 2e-5);
+}
+
+// No depth where the surface is seen at more than 75° incidence (the projector's pattern is
+// lost): checked per pixel against an exact cast of the same ray (no lateral jitter here).
+TEST(SimulatedSensors, DepthIsInvalidBeyondTheMaximumIncidence) {
+  const scene::Robot robot = LoadRobot(kDir + "robots/builtin.yaml");
+  const auto objects = LoadObjects(kDir + "scenes/builtin_objects.yaml");
+  scene::SimulatedWorld world(robot, objects);
+  SensorNoiseConfig still;
+  still.depth_lateral_px = 0;
+  SimulatedSensors sensors(world, still, 5);
+  const generators::DepthImage image = sensors.Depth(Timestamp(1));
+  scene::RayCaster caster;
+  caster.AddRobot(robot.model);
+  for (const scene::SceneObject& o : objects) caster.AddObject(o.name, o.shapes, o.X_WO);
+  caster.SetRobotPoses(world.kinematics());
+  const scene::DepthCamera& cam = *robot.depth_camera;
+  const Eigen::Isometry3d X_WC = world.kinematics().X_WL[cam.link] * cam.X_LC;
+  int grazing = 0, grazing_valid = 0, facing = 0, facing_valid = 0;
+  for (int v = 0; v < cam.height; ++v)
+    for (int u = 0; u < cam.width; ++u) {
+      const Eigen::Vector3d dir_W = X_WC.linear() * Eigen::Vector3d((u - cam.cx) / cam.fx, (v - cam.cy) / cam.fy, 1.0);
+      const scene::RayHit h = caster.Cast(X_WC.translation(), X_WC.translation() + 5.0 * dir_W);
+      if (!h.hit) continue;
+      const double incidence = std::acos(std::clamp(-dir_W.normalized().dot(h.n_W), -1.0, 1.0)) * 180 / M_PI;
+      const bool valid = image.depth[static_cast<std::size_t>(v * cam.width + u)] > 0;
+      if (incidence > 76) {
+        ++grazing;
+        grazing_valid += valid;
+      } else if (incidence < 74) {
+        ++facing;
+        facing_valid += valid;
+      }
+    }
+  EXPECT_GT(grazing, 100) << "object sides and the cylinder's silhouette are seen grazing";
+  EXPECT_EQ(grazing_valid, 0);
+  EXPECT_GT(facing, 20000);
+  EXPECT_EQ(facing_valid, facing);
+}
+
+// Lateral noise (0.8 px σ of the ray jitter): between two images of a still scene, pixels at
+// silhouettes flip between the object and what lies behind it; without it only the axial
+// noise (millimetres) differs.
+TEST(SimulatedSensors, LateralJitterFlipsPixelsAtSilhouettes) {
+  const scene::Robot robot = LoadRobot(kDir + "robots/builtin.yaml");
+  const auto objects = LoadObjects(kDir + "scenes/builtin_objects.yaml");
+  scene::SimulatedWorld world(robot, objects);
+  auto flips = [&](double lateral_px) {
+    SensorNoiseConfig c;
+    c.depth_lateral_px = lateral_px;
+    SimulatedSensors sensors(world, c, 9);
+    const generators::DepthImage a = sensors.Depth(Timestamp(1)), b = sensors.Depth(Timestamp(2));
+    int n = 0;
+    for (std::size_t i = 0; i < a.depth.size(); ++i)
+      if (a.depth[i] > 0 && b.depth[i] > 0 && std::abs(a.depth[i] - b.depth[i]) > 0.05) ++n;  // 5 cm: not axial noise
+    return n;
+  };
+  const int without = flips(0.0), with = flips(0.8);
+  EXPECT_EQ(without, 0);
+  EXPECT_GT(with, 100) << "the silhouettes of three objects, a few hundred pixels long";
+  std::printf("pixels flipping by > 5 cm between two images: %d with 0.8 px jitter, %d without\n", with, without);
 }
 
 }  // namespace
