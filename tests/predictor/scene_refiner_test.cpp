@@ -49,12 +49,37 @@ TEST(SceneRefinerTest, ThreeContactsFixTheBoxPosition) {
   const int within_1cm = static_cast<int>(std::count_if(errors.begin(), errors.end(), [](double e) { return e < 0.01; }));
   std::printf("refinement: %d of 50 within 5 mm, %d within 1 cm, median %.1f mm, worst %.1f mm\n", good, within_1cm,
               errors[25] * 1e3, worst * 1e3);
-  // Issue 5 asks for < 5 mm in 90 %. Not reached (reported in the issue): three contacts each
-  // fix one direction, so N(0, 3 mm) per axis of contact noise alone gives a 3D position error
-  // whose 90th percentile is ≈ 2.5 × 3 mm = 7.5 mm; a few trials also slide to a wrong local
-  // minimum. These guards hold the measured level.
+  // Issue 5 asks for < 5 mm in 90 %. Not reachable (the bound below): three contacts each fix
+  // one direction, and the rotation, known only to 2°, moves the origin too; a few trials also
+  // slide to a wrong local minimum. These guards hold the measured level.
   EXPECT_LT(errors[25], 0.008);
   EXPECT_GE(within_1cm, 40);
+
+  // What any estimator can reach here (Cramér–Rao, linearised at the truth): each contact d =
+  // n·(δp + δθ × r) + noise, prior 2 cm / 2°. The origin's error is Gaussian with the
+  // translation block of (Σ JᵀJ / σ² + prior information)⁻¹; its chance of < 5 mm bounds the
+  // fraction of trials any unbiased estimator gets within 5 mm.
+  const std::vector<Eigen::Vector3d> normals{Eigen::Vector3d::UnitX(), -Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ()};
+  scene::Matrix6d information = scene::Matrix6d::Zero();
+  information.diagonal() << 1 / 4e-4, 1 / 4e-4, 1 / 4e-4, 1 / std::pow(2 * deg, 2), 1 / std::pow(2 * deg, 2), 1 / std::pow(2 * deg, 2);
+  for (std::size_t i = 0; i < on_box.size(); ++i) {
+    const Eigen::Vector3d n = truth.linear() * normals[i], r = truth.linear() * on_box[i];
+    Eigen::Matrix<double, 6, 1> J;
+    J << n, r.cross(n);
+    information += J * J.transpose() / (0.003 * 0.003);
+  }
+  const Eigen::Matrix3d bound = information.inverse().topLeftCorner<3, 3>();
+  const Eigen::Matrix3d L = bound.llt().matrixL();
+  std::mt19937 mc(7);
+  std::normal_distribution<double> z(0.0, 1.0);
+  int reachable = 0;
+  const int draws = 20000;
+  for (int i = 0; i < draws; ++i) reachable += (L * Eigen::Vector3d(z(mc), z(mc), z(mc))).norm() < 0.005;
+  const double best = static_cast<double>(reachable) / draws;
+  std::printf("Cramér–Rao: σ of the origin %.1f / %.1f / %.1f mm; at best %.0f %% of trials within 5 mm (issue 5 asks 90 %%)\n",
+              std::sqrt(bound(0, 0)) * 1e3, std::sqrt(bound(1, 1)) * 1e3, std::sqrt(bound(2, 2)) * 1e3, 100 * best);
+  EXPECT_LT(best, 0.9);  // the target is beyond any estimator with this information
+  EXPECT_GE(good, static_cast<int>(0.5 * best * 50));  // and ours is not far from the bound
 }
 
 }  // namespace
