@@ -329,12 +329,27 @@ function drawChart() {
       const x = chart.scales.x;
       ctx.save();
       ctx.textAlign = 'center';
-      ctx.font = 'bold 10px sans-serif';
       ctx.fillStyle = '#333333';
-      // Two staggered lines, so nine row names fit under a narrow chart.
-      groups.forEach((g, i) => {
-        ctx.fillText(g.name, (x.getPixelForValue(g.first) + x.getPixelForValue(g.last)) / 2,
-                     chart.height - 4 - (i % 2) * 13);
+      // Each row's name within its own group's width: wrapped at spaces onto up to three
+      // lines, the font stepping down until the longest word fits (nine names, narrow chart).
+      groups.forEach((g) => {
+        const left = x.getPixelForValue(g.first), right = x.getPixelForValue(g.last);
+        const width = Math.max(20, right - left + 4);
+        let size = 10, lines = [];
+        for (; size >= 7; --size) {
+          ctx.font = 'bold ' + size + 'px sans-serif';
+          lines = [];
+          g.name.split(' ').forEach((word) => {
+            const last = lines.length ? lines[lines.length - 1] + ' ' + word : null;
+            if (last !== null && ctx.measureText(last).width <= width) lines[lines.length - 1] = last;
+            else lines.push(word);
+          });
+          if (lines.length <= 3 && lines.every((l) => ctx.measureText(l).width <= width)) break;
+        }
+        const lineHeight = size + 2;
+        lines.slice(0, 3).forEach((line, k) => {
+          ctx.fillText(line, (left + right) / 2, chart.height - 4 - (Math.min(lines.length, 3) - 1 - k) * lineHeight);
+        });
       });
       ctx.font = '12px sans-serif';
       ctx.fillStyle = '#999999';
@@ -359,7 +374,7 @@ function drawChart() {
         animation: false,
         responsive: true,
         maintainAspectRatio: false,
-        layout: {padding: {bottom: 34}},
+        layout: {padding: {bottom: 40}},
         scales: {
           x: {ticks: {autoSkip: true, maxRotation: 0}, grid: {display: false},
               title: {display: true, text: 'touch (× not detected)'}},
