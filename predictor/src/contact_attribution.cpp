@@ -16,6 +16,10 @@ void ContactAttributor::Attribute(Timestamp stamp, const std::vector<fusion::Con
   spheres_.Update(data);
   mirror_->Snapshot(&snapshot_);
   const scene::MirrorSnapshot& snapshot = snapshot_;
+  bool estimates_unchanged = previous_objects_.size() == snapshot.objects.size();
+  for (std::size_t o = 0; estimates_unchanged && o < snapshot.objects.size(); ++o)
+    estimates_unchanged = snapshot.objects[o].X_WO.matrix() == previous_objects_[o].X_WO.matrix() &&
+                          snapshot.objects[o].covariance == previous_objects_[o].covariance;
   std::vector<bool>& matched = matched_;
   matched.assign(previous_.size(), false);
   for (std::size_t k = 0; k < contacts.size(); ++k) {
@@ -40,8 +44,15 @@ void ContactAttributor::Attribute(Timestamp stamp, const std::vector<fusion::Con
       if (g.norm() > 0) a.n_W = g.normalized();
     }
     // The object: nearest mirror object whose surface is within 3σ of its position estimate.
+    // A contact that has not moved (0.5 mm) since last cycle, with the same estimates, keeps
+    // its object: the exact distances cost microseconds per object, every cycle.
+    const AttributedContact* same = nullptr;
+    if (estimates_unchanged)
+      for (const AttributedContact& p : previous_)
+        if ((p.contact.centroid_W - c.centroid_W).squaredNorm() < 0.0005 * 0.0005) same = &p;
+    if (same != nullptr) a.object = same->object;
     double best = std::numeric_limits<double>::infinity();
-    for (int o = 0; o < static_cast<int>(mirror_->objects().size()); ++o) {
+    for (int o = 0; same == nullptr && o < static_cast<int>(mirror_->objects().size()); ++o) {
       if (mirror_->objects()[o].environment) continue;
       const Eigen::Matrix3d P = snapshot.objects[o].covariance.topLeftCorner<3, 3>();
       const double sigma = std::sqrt(std::max(0.0, Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(P).eigenvalues().maxCoeff()));
@@ -76,6 +87,7 @@ void ContactAttributor::Attribute(Timestamp stamp, const std::vector<fusion::Con
       events->push_back({ContactEvent::Kind::kBroken, previous_[i].id, stamp, previous_[i].link, previous_[i].object,
                          previous_[i].contact.centroid_W});
   previous_ = *out;
+  previous_objects_ = snapshot.objects;
 }
 
 void SurpriseDetector::Detect(Timestamp stamp, const std::vector<AttributedContact>& sensed,

@@ -51,6 +51,10 @@ void SimulationPredictor::Accumulate(const scene::KinematicsData& data, int entr
     for (int c = 0; c < 8; ++c) link_W.extend(data.X_WL[l] * link_bounds_L_[l].corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
     if (!link_W.intersects(object_W)) continue;
     const Eigen::Isometry3d X_OL = X_OW * data.X_WL[l];
+    // The distance field is 1-Lipschitz (and a lower bound off its grid): a link whose centre
+    // is farther than its radius + near (+ a cell for interpolation) has no sample within near.
+    const double radius = 0.5 * link_bounds_L_[l].diagonal().norm();
+    if (sdf_[entry]->Distance(X_OL * link_bounds_L_[l].center()) > radius + near + config_.sdf_resolution) continue;
     for (const auto& s : samples_[l]) {
       if (sdf_[entry]->Distance(X_OL * s.p_L) > near) continue;
       const auto key = grid_.KeyOf(data.X_WL[l] * s.p_L);

@@ -53,6 +53,7 @@ class ContactAttributor {
   std::vector<AttributedContact> previous_;
   std::uint64_t next_id_{1};
   scene::MirrorSnapshot snapshot_;
+  std::vector<scene::PoseEstimate> previous_objects_;  // the estimates previous_ was attributed with
   std::vector<bool> matched_;
 };
 
