@@ -55,13 +55,17 @@ void SimulationPredictor::Accumulate(const scene::KinematicsData& data, int entr
     // is farther than its radius + near (+ a cell for interpolation) has no sample within near.
     const double radius = 0.5 * link_bounds_L_[l].diagonal().norm();
     if (sdf_[entry]->Distance(X_OL * link_bounds_L_[l].center()) > radius + near + config_.sdf_resolution) continue;
+    const double lambda2 = config_.graded_lambda * config_.graded_lambda;
     for (const auto& s : samples_[l]) {
-      if (sdf_[entry]->Distance(X_OL * s.p_L) > near) continue;
+      const double d = sdf_[entry]->Distance(X_OL * s.p_L);
+      if (d > near) continue;
       const auto key = grid_.KeyOf(data.X_WL[l] * s.p_L);
       if (!key) continue;
       auto [index, inserted] = index_.Insert(key->Packed(), static_cast<std::uint32_t>(hits_.size()));
-      if (inserted) hits_.emplace_back(*key, 0);
-      hits_[*index].second |= std::uint64_t{1} << sample;
+      if (inserted) hits_.push_back({*key, 0, 0.0});
+      Hit& hit = hits_[*index];
+      hit.samples |= std::uint64_t{1} << sample;
+      hit.closeness = std::max(hit.closeness, lambda2 > 0 && d > 0 ? lambda2 / (lambda2 + d * d) : 1.0);
     }
   }
 }
@@ -185,13 +189,13 @@ void SimulationPredictor::Predict(Timestamp stamp, const scene::KinematicsData& 
     }
   }
   int max_count = 0;
-  for (const auto& h : hits_) max_count = std::max(max_count, static_cast<int>(std::bitset<64>(h.second).count()));
-  std::sort(hits_.begin(), hits_.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  for (const auto& [key, mask] : hits_) {
-    const int count = static_cast<int>(std::bitset<64>(mask).count());
+  for (const Hit& h : hits_) max_count = std::max(max_count, static_cast<int>(std::bitset<64>(h.samples).count()));
+  std::sort(hits_.begin(), hits_.end(), [](const Hit& a, const Hit& b) { return a.key < b.key; });
+  for (const Hit& hit : hits_) {
+    const int count = static_cast<int>(std::bitset<64>(hit.samples).count());
     fusion::Hypothesis h;
-    h.p_W = grid_.CenterOf(key);
-    h.likelihood = sampled ? config_.weight * count / std::max(1, max_count) : config_.weight;
+    h.p_W = grid_.CenterOf(hit.key);
+    h.likelihood = sampled ? config_.weight * hit.closeness * count / std::max(1, max_count) : config_.weight;
     batch->hypotheses.push_back(h);
   }
 }

@@ -98,6 +98,34 @@ TEST_F(SimulationPredictorTest, SampledSpreadsOverPosesAndIsSeededByStamp) {
   std::printf("simulation predictor, sampled K = 16: %.2f ms per cycle\n", ms);
 }
 
+// Sampled Support is graded by the robot point's distance to the object (λ = 5 mm): with every
+// pose sample alike, points in contact get the full weight, points up to 1 cm away less; with
+// graded_lambda 0 it is binary like mean_pose.
+TEST_F(SimulationPredictorTest, SampledSupportIsGradedByDistance) {
+  PlaceCylinder(tip_ - Eigen::Vector3d(0, 0, 0.002), 0.0);
+  const Eigen::VectorXd still = Eigen::VectorXd::Zero(mirror_.model().num_positions());
+  auto range = [&](double lambda) {
+    SimulationPredictorConfig config;
+    config.graded_lambda = lambda;
+    SimulationPredictor predictor(&mirror_, config, grid_);
+    fusion::HypothesisBatch batch;
+    predictor.Predict(Timestamp(2), mirror_.kinematics(), still, &batch);
+    double low = 1, high = 0;
+    for (const auto& h : batch.hypotheses) {
+      low = std::min(low, h.likelihood);
+      high = std::max(high, h.likelihood);
+    }
+    EXPECT_FALSE(batch.hypotheses.empty());
+    return std::make_pair(low, high);
+  };
+  const auto graded = range(0.005), binary = range(0.0);
+  EXPECT_DOUBLE_EQ(graded.second, 0.5);
+  EXPECT_LT(graded.first, 0.5 * 0.5);  // λ²/(λ² + d²) < 1/2 beyond 5 mm
+  EXPECT_GE(graded.first, 0.5 * 0.2 - 1e-9);  // d ≤ 1 cm: at least 1/5
+  EXPECT_DOUBLE_EQ(binary.first, 0.5);
+  EXPECT_DOUBLE_EQ(binary.second, 0.5);
+}
+
 // Depth points of the true top face near the hand pull the sampled mode's distribution to the
 // truth along what they constrain (the height) and leave the rest to the prior; points of
 // something else barely move it; too few points, or a new estimate, fall back to the prior.

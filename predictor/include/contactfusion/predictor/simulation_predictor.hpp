@@ -33,6 +33,9 @@ struct SimulationPredictorConfig {
   double weight{0.5};                  ///< the paper's value
   double horizon{0.05};                ///< s
   double sdf_resolution{0.005};        ///< m
+  /// Sampled mode: > 0 grades the Support by the robot point's distance d to the object,
+  /// λ²/(λ² + d²) (1 in contact), as Eq. (5) grades range evidence; 0: binary within near.
+  double graded_lambda{0.005};
   /// Sampled mode: draw from each object's posterior given the observed depth points (below).
   bool condition_on_depth{true};
   double depth_sigma{0.01};       ///< m, of an observed point off the object's surface (voxel, camera error)
@@ -92,7 +95,12 @@ class SimulationPredictor {
   std::vector<Eigen::Isometry3d> poses_;
   Eigen::VectorXd q_ahead_;
   fusion::internal::FlatKeyMap index_;
-  std::vector<std::pair<fusion::VoxelKey, std::uint64_t>> hits_;  // voxel, bit per pose sample
+  struct Hit {
+    fusion::VoxelKey key;
+    std::uint64_t samples;  // bit per pose sample
+    double closeness;       // graded mode: the largest λ²/(λ² + d²) of its robot points
+  };
+  std::vector<Hit> hits_;
   struct Posterior {
     bool valid{false};
     scene::PoseEstimate prior;  // the estimate it was computed from
