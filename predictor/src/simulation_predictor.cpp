@@ -74,6 +74,12 @@ void SimulationPredictor::Observe(const std::vector<Eigen::Vector3d>& points_W) 
   if (config_.mode != SimulationPredictorConfig::Mode::kSampled || !config_.condition_on_depth) return;
   mirror_->Snapshot(&snapshot_);
   for (auto& a : assigned_) a.clear();
+  association_radius_.resize(objects_.size());
+  for (std::size_t e = 0; e < objects_.size(); ++e) {  // 3σ of the position estimate + 1 cm
+    const Eigen::Matrix3d P = snapshot_.objects[objects_[e]].covariance.topLeftCorner<3, 3>();
+    const double sigma2 = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(P, Eigen::EigenvaluesOnly).eigenvalues().maxCoeff();
+    association_radius_[e] = 3 * std::sqrt(std::max(0.0, sigma2)) + 0.01;
+  }
   for (const Eigen::Vector3d& p : points_W) {
     bool environment = false;
     for (int o = 0; o < static_cast<int>(mirror_->objects().size()) && !environment; ++o)
@@ -82,13 +88,8 @@ void SimulationPredictor::Observe(const std::vector<Eigen::Vector3d>& points_W) 
     int best = -1;
     double best_d = std::numeric_limits<double>::infinity();
     for (std::size_t e = 0; e < objects_.size(); ++e) {
-      const scene::PoseEstimate& est = snapshot_.objects[objects_[e]];
-      const double sigma = std::sqrt(std::max(0.0, Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(
-                                                       est.covariance.topLeftCorner<3, 3>(), Eigen::EigenvaluesOnly)
-                                                       .eigenvalues()
-                                                       .maxCoeff()));
-      const double d = std::abs(sdf_[e]->Distance(est.X_WO.inverse() * p));
-      if (d <= 3 * sigma + 0.01 && d < best_d) {
+      const double d = std::abs(sdf_[e]->Distance(snapshot_.objects[objects_[e]].X_WO.inverse() * p));
+      if (d <= association_radius_[e] && d < best_d) {
         best_d = d;
         best = static_cast<int>(e);
       }

@@ -108,6 +108,7 @@ class SimulationPredictor {
   };
   std::vector<Posterior> posterior_;                     // per entry of objects_
   std::vector<std::vector<Eigen::Vector3d>> assigned_;    // per entry: its observed points
+  std::vector<double> association_radius_;                // per entry, of the latest Observe (m)
 };
 
 }  // namespace contactfusion::predictor
