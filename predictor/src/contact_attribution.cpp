@@ -1,7 +1,5 @@
 #include "contactfusion/predictor/contact_attribution.hpp"
 
-#include <Eigen/Eigenvalues>
-
 #include <limits>
 
 namespace contactfusion::predictor {
@@ -20,6 +18,8 @@ void ContactAttributor::Attribute(Timestamp stamp, const std::vector<fusion::Con
   for (std::size_t o = 0; estimates_unchanged && o < snapshot.objects.size(); ++o)
     estimates_unchanged = snapshot.objects[o].X_WO.matrix() == previous_objects_[o].X_WO.matrix() &&
                           snapshot.objects[o].covariance == previous_objects_[o].covariance;
+  object_sigma_.resize(snapshot.objects.size());  // once per cycle, not per contact
+  for (std::size_t o = 0; o < snapshot.objects.size(); ++o) object_sigma_[o] = scene::PositionSigma(snapshot.objects[o]);
   std::vector<bool>& matched = matched_;
   matched.assign(previous_.size(), false);
   for (std::size_t k = 0; k < contacts.size(); ++k) {
@@ -54,9 +54,7 @@ void ContactAttributor::Attribute(Timestamp stamp, const std::vector<fusion::Con
     double best = std::numeric_limits<double>::infinity();
     for (int o = 0; same == nullptr && o < static_cast<int>(mirror_->objects().size()); ++o) {
       if (mirror_->objects()[o].environment) continue;
-      const Eigen::Matrix3d P = snapshot.objects[o].covariance.topLeftCorner<3, 3>();
-      const double sigma = std::sqrt(std::max(0.0, Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(P).eigenvalues().maxCoeff()));
-      const double within = 3 * sigma + c.sigma_m + 0.01;  // 1 cm: the grid and the contact's own spread
+      const double within = 3 * object_sigma_[static_cast<std::size_t>(o)] + c.sigma_m + 0.01;  // 1 cm: the grid and the contact's own spread
       const double d = mirror_->collision().DistanceToObject(c.centroid_W, o, within);
       if (d <= within && d < best) {
         best = d;

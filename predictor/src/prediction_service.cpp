@@ -202,44 +202,47 @@ void PredictionService::OnCycle(Timestamp stamp) {
     surprise_.Detect(stamp, out.contacts, last_support_, penetrations_, &out.surprises);
   }
   times_.attribution_us = Since(start);
-  // Scene refinement from earlier touches: an object touched at three or more distinct places
-  // (1 cm apart) gets its pose re-estimated from them and its prior, and the mirror takes the
-  // result. A touch is an episode of contacts a touch sensor (F/T, tactile, finger) felt — range
-  // evidence near the hand is not one — and it counts once it is over, as the mean over its
-  // cycles of the strongest such contact: refining from the touch still going on would pull
-  // the object onto that very contact, and the Support would then confirm it.
-  if (simulator_ && config_.refine) {
-    const AttributedContact* strongest = nullptr;
-    for (const AttributedContact& a : out.contacts) {
-      const auto& sources = a.contact.sources;
-      const bool felt = std::any_of(touch_sources_.begin(), touch_sources_.end(),
-                                    [&](fusion::SourceId id) { return std::binary_search(sources.begin(), sources.end(), id); });
-      if (felt && (strongest == nullptr || a.contact.total_likelihood > strongest->contact.total_likelihood)) strongest = &a;
-    }
-    if (strongest != nullptr && strongest->object >= 0) {
-      if (episode_.object != strongest->object) episode_ = {strongest->object, Eigen::Vector3d::Zero(), 0};
-      episode_.sum += strongest->contact.centroid_W;
-      ++episode_.cycles;
-    } else if (strongest == nullptr && episode_.object >= 0) {  // the touch is over
-      const Eigen::Vector3d point = episode_.sum / episode_.cycles;
-      auto& points = touches_[episode_.object];
-      if (std::all_of(points.begin(), points.end(), [&](const Eigen::Vector3d& p) { return (p - point).norm() > 0.01; }))
-        points.push_back(point);
-      episode_ = {};
-    }
-    RefinerConfig refiner;
-    refiner.contact_sigma = 0.01;  // a condensed contact is good to about a centimetre, not to a probe's 3 mm
-    refiner.robust_scale = 0.01;
-    for (auto& [object, points] : touches_) {
-      const scene::ObjectSdf* sdf = simulator_->Sdf(object);
-      if (sdf == nullptr || points.size() < 3 || refined_with_[object] == points.size()) continue;
-      // From the estimate before the touches (refining the refined pose again would count
-      // the same touches twice).
-      if (!touch_prior_.count(object)) touch_prior_[object] = mirror_->Snapshot().objects[object];
-      const RefinedPose r = RefinePose(*sdf, touch_prior_[object], points, refiner);
-      if (!mirror_->SetObjectEstimate(object, r.estimate)) out.refined.emplace_back(object, r.estimate);
-      refined_with_[object] = points.size();
-    }
+  if (simulator_ && config_.refine) RefineFromTouches(&out);
+}
+
+// Scene refinement from earlier touches: an object touched at three or more distinct places
+// (1 cm apart) gets its pose re-estimated from them and its prior, and the mirror takes the
+// result. A touch is an episode of contacts a touch sensor (F/T, tactile, finger) felt — range
+// evidence near the hand is not one — and it counts once it is over, as the mean over its
+// cycles of the strongest such contact: refining from the touch still going on would pull
+// the object onto that very contact, and the Support would then confirm it.
+void PredictionService::RefineFromTouches(CycleOutput* cycle) {
+  CycleOutput& out = *cycle;
+  const AttributedContact* strongest = nullptr;
+  for (const AttributedContact& a : out.contacts) {
+    const auto& sources = a.contact.sources;
+    const bool felt = std::any_of(touch_sources_.begin(), touch_sources_.end(),
+                                  [&](fusion::SourceId id) { return std::binary_search(sources.begin(), sources.end(), id); });
+    if (felt && (strongest == nullptr || a.contact.total_likelihood > strongest->contact.total_likelihood)) strongest = &a;
+  }
+  if (strongest != nullptr && strongest->object >= 0) {
+    if (episode_.object != strongest->object) episode_ = {strongest->object, Eigen::Vector3d::Zero(), 0};
+    episode_.sum += strongest->contact.centroid_W;
+    ++episode_.cycles;
+  } else if (strongest == nullptr && episode_.object >= 0) {  // the touch is over
+    const Eigen::Vector3d point = episode_.sum / episode_.cycles;
+    auto& points = touches_[episode_.object];
+    if (std::all_of(points.begin(), points.end(), [&](const Eigen::Vector3d& p) { return (p - point).norm() > 0.01; }))
+      points.push_back(point);
+    episode_ = {};
+  }
+  RefinerConfig refiner;
+  refiner.contact_sigma = 0.01;  // a condensed contact is good to about a centimetre, not to a probe's 3 mm
+  refiner.robust_scale = 0.01;
+  for (auto& [object, points] : touches_) {
+    const scene::ObjectSdf* sdf = simulator_->Sdf(object);
+    if (sdf == nullptr || points.size() < 3 || refined_with_[object] == points.size()) continue;
+    // From the estimate before the touches (refining the refined pose again would count
+    // the same touches twice).
+    if (!touch_prior_.count(object)) touch_prior_[object] = mirror_->Snapshot().objects[object];
+    const RefinedPose r = RefinePose(*sdf, touch_prior_[object], points, refiner);
+    if (!mirror_->SetObjectEstimate(object, r.estimate)) out.refined.emplace_back(object, r.estimate);
+    refined_with_[object] = points.size();
   }
 }
 

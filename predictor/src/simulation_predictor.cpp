@@ -5,8 +5,6 @@
 #include <cmath>
 #include <limits>
 
-#include <Eigen/Eigenvalues>
-
 #include "contactfusion/common/error.hpp"
 #include "contactfusion/predictor/scene_refiner.hpp"
 
@@ -75,11 +73,8 @@ void SimulationPredictor::Observe(const std::vector<Eigen::Vector3d>& points_W) 
   mirror_->Snapshot(&snapshot_);
   for (auto& a : assigned_) a.clear();
   association_radius_.resize(objects_.size());
-  for (std::size_t e = 0; e < objects_.size(); ++e) {  // 3σ of the position estimate + 1 cm
-    const Eigen::Matrix3d P = snapshot_.objects[objects_[e]].covariance.topLeftCorner<3, 3>();
-    const double sigma2 = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(P, Eigen::EigenvaluesOnly).eigenvalues().maxCoeff();
-    association_radius_[e] = 3 * std::sqrt(std::max(0.0, sigma2)) + 0.01;
-  }
+  for (std::size_t e = 0; e < objects_.size(); ++e)  // 3σ of the position estimate + 1 cm
+    association_radius_[e] = 3 * scene::PositionSigma(snapshot_.objects[objects_[e]]) + 0.01;
   for (const Eigen::Vector3d& p : points_W) {
     bool environment = false;
     for (int o = 0; o < static_cast<int>(mirror_->objects().size()) && !environment; ++o)

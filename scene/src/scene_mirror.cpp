@@ -2,6 +2,8 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 #include <sstream>
 
@@ -86,6 +88,11 @@ std::vector<Eigen::Isometry3d> SceneMirror::SampleObjectPoses(int object, int co
 
 void SceneMirror::SampleObjectPoses(int object, int count, std::uint64_t seed, std::vector<Eigen::Isometry3d>* out) const {
   SamplePoses(estimates_.at(object), count, seed, out);
+}
+
+double PositionSigma(const PoseEstimate& e) {
+  const Eigen::Matrix3d P = e.covariance.topLeftCorner<3, 3>();
+  return std::sqrt(std::max(0.0, Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(P, Eigen::EigenvaluesOnly).eigenvalues().maxCoeff()));
 }
 
 void SamplePoses(const PoseEstimate& e, int count, std::uint64_t seed, std::vector<Eigen::Isometry3d>* out_ptr) {

@@ -55,6 +55,7 @@ class ContactAttributor {
   scene::MirrorSnapshot snapshot_;
   std::vector<scene::PoseEstimate> previous_objects_;  // the estimates previous_ was attributed with
   std::vector<bool> matched_;
+  std::vector<double> object_sigma_;  // PositionSigma per object, this cycle
 };
 
 struct SurpriseEvent {

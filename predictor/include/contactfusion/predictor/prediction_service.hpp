@@ -139,6 +139,7 @@ class PredictionService {
   bool Fused(const std::string& source) const;
   void Add(const std::string& source, fusion::HypothesisBatch* batch);
   void OnCycle(Timestamp stamp);
+  void RefineFromTouches(CycleOutput* out);  // scene refinement from earlier touches (OnCycle)
 
   ServiceConfig config_;
   generators::GeneratorsConfig generators_config_;

@@ -34,6 +34,10 @@ struct PoseEstimate {
   Timestamp stamp;
 };
 
+/// σ of the position along its least certain direction (m): √ of the largest eigenvalue of
+/// the covariance's position block.
+double PositionSigma(const PoseEstimate& estimate);
+
 /// `count` poses drawn from `estimate` with a seeded generator (same seed, same poses), into
 /// `out` (its storage is reused). Valid for singular (PSD) covariances too.
 void SamplePoses(const PoseEstimate& estimate, int count, std::uint64_t seed, std::vector<Eigen::Isometry3d>* out);
