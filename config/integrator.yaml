@@ -48,3 +48,5 @@ condenser:
                              # and edges, not corners), in [1, 3]
   peak_fraction: 0.0         # cluster: centroid and σ from the voxels with H >= this × the
                              # cluster's peak, in [0, 1); 0 = every voxel (the paper's centroid)
+  split: false               # cluster: split a cluster where H dips below peak_fraction × its
+                             # peak, one contact per part above (two fingers, one object)

@@ -12,3 +12,4 @@ condenser:
   t_high: 0.6
   connect_distance: 1.5
   peak_fraction: 0.5   # centroid from the voxels above half the cluster's peak (README "Validation")
+  split: true          # and a cluster whose voxels above half its peak fall apart is that many contacts

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "contactfusion/common/keep_storage.hpp"
+
 namespace contactfusion::fusion {
 namespace {
 
@@ -34,8 +36,9 @@ void AddSources(const Voxel& v, std::vector<SourceId>* sources) {
 }
 
 // Fills a contact from its members (indices into scratch.selected, in key order).
+// Voxels below `floor` count in the totals but do not move the centroid or σ.
 void FillContact(const HypothesisSpace& space, const CondenseScratch& s, const std::vector<std::uint32_t>& members,
-                 double peak_fraction, Contact* out) {
+                 double floor, Contact* out) {
   // Start from a default contact but keep the vectors' storage, so a steady cycle does not allocate.
   std::vector<VoxelKey> voxels = std::move(out->voxels);
   std::vector<SourceId> sources = std::move(out->sources);
@@ -49,7 +52,6 @@ void FillContact(const HypothesisSpace& space, const CondenseScratch& s, const s
   Eigen::Vector3d force = Eigen::Vector3d::Zero();
   double force_weight = 0.0;
   for (std::uint32_t i : members) c.peak_likelihood = std::max(c.peak_likelihood, s.selected[i].likelihood);
-  const double floor = peak_fraction * c.peak_likelihood;  // voxels below it do not move the centroid
   double centroid_weight = 0.0;
   for (std::uint32_t i : members) {
     const auto& sel = s.selected[i];
@@ -80,9 +82,9 @@ void FillContact(const HypothesisSpace& space, const CondenseScratch& s, const s
   c.sources.erase(std::unique(c.sources.begin(), c.sources.end()), c.sources.end());
 }
 
-// The next contact slot of `contacts`: an existing one (reused) or a new one.
-Contact* NextContact(std::vector<Contact>* contacts, std::size_t* used) {
-  if (*used == contacts->size()) contacts->emplace_back();
+// The next contact slot of `contacts`: an existing or spare one (its storage reused) or a new one.
+Contact* NextContact(std::vector<Contact>* contacts, std::size_t* used, std::vector<Contact>* spare) {
+  if (*used == contacts->size()) common::ResizeKeepingStorage(contacts, *used + 1, spare);
   return &(*contacts)[(*used)++];
 }
 
@@ -139,6 +141,82 @@ void Union(std::vector<std::uint32_t>& parent, std::uint32_t a, std::uint32_t b)
   parent[b] = a;  // the smaller index (first in key order) stays root
 }
 
+// label[i] = the index of i's union-find set, numbered in key order of the sets' roots.
+int LabelRoots(CondenseScratch* scratch) {
+  CondenseScratch& s = *scratch;
+  const auto n = static_cast<std::uint32_t>(s.selected.size());
+  s.label.assign(n, -1);
+  int sets = 0;
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const std::uint32_t root = FindRoot(s.parent, i);
+    if (s.label[root] < 0) s.label[root] = sets++;
+    s.label[i] = s.label[root];
+  }
+  return sets;
+}
+
+// Splits each cluster at its valleys: the cluster's core (voxels with H ≥ its floor) falls
+// into connected parts, one contact each; every other voxel joins the part that reaches it
+// first, walking outwards breadth-first over the neighbourhood (ties: key order). Two fingers on one object,
+// whose evidence the object's surface between them joins into one cluster, stay two contacts
+// instead of one centroid between them. Returns the number of parts; label[i] is i's part.
+int SplitAtValleys(CondenseScratch* scratch) {
+  CondenseScratch& s = *scratch;
+  const auto n = static_cast<std::uint32_t>(s.selected.size());
+  auto core = [&](std::uint32_t i) { return s.selected[i].likelihood >= s.floor[i]; };
+  s.cluster.assign(s.label.begin(), s.label.end());
+  for (std::uint32_t i = 0; i < n; ++i) s.parent[i] = i;
+  for (const auto& [a, b] : s.edges)
+    if (core(a) && core(b)) Union(s.parent, a, b);
+  // Parts numbered by their cores' roots; the rest unlabelled until reached. A cluster whose
+  // core is in one piece is one part, with no walk (most clusters).
+  s.label.assign(n, -1);
+  s.cluster_part.assign(s.peak.size(), -1);  // its part; -2: several
+  int parts = 0;
+  for (std::uint32_t i = 0; i < n; ++i) {
+    if (!core(i)) continue;
+    const std::uint32_t root = FindRoot(s.parent, i);
+    if (s.label[root] < 0) {
+      s.label[root] = parts++;
+      int& part = s.cluster_part[static_cast<std::size_t>(s.cluster[i])];
+      part = part == -1 ? s.label[root] : -2;
+    }
+    s.label[i] = s.label[root];
+  }
+  auto several = [&](std::uint32_t i) { return s.cluster_part[static_cast<std::size_t>(s.cluster[i])] == -2; };
+  for (std::uint32_t i = 0; i < n; ++i)
+    if (s.label[i] < 0 && !several(i)) s.label[i] = s.cluster_part[static_cast<std::size_t>(s.cluster[i])];
+  // The rest: breadth-first from every core of those clusters at once (a FIFO queue seeded
+  // in key order), over their neighbour lists in compressed rows.
+  s.adjacency_start.assign(n + 1, 0);
+  for (const auto& [a, b] : s.edges)
+    if (several(a)) {
+      ++s.adjacency_start[a + 1];
+      ++s.adjacency_start[b + 1];
+    }
+  for (std::uint32_t i = 0; i < n; ++i) s.adjacency_start[i + 1] += s.adjacency_start[i];
+  s.adjacency.resize(s.adjacency_start[n]);
+  s.cursor.assign(s.adjacency_start.begin(), s.adjacency_start.end() - 1);
+  for (const auto& [a, b] : s.edges)
+    if (several(a)) {
+      s.adjacency[s.cursor[a]++] = b;
+      s.adjacency[s.cursor[b]++] = a;
+    }
+  s.queue.clear();
+  for (std::uint32_t i = 0; i < n; ++i)
+    if (core(i) && several(i)) s.queue.push_back(i);
+  for (std::size_t head = 0; head < s.queue.size(); ++head) {
+    const std::uint32_t i = s.queue[head];
+    for (std::uint32_t k = s.adjacency_start[i]; k < s.adjacency_start[i + 1]; ++k) {
+      const std::uint32_t j = s.adjacency[k];
+      if (s.label[j] >= 0) continue;
+      s.label[j] = s.label[i];
+      s.queue.push_back(j);
+    }
+  }
+  return parts;
+}
+
 }  // namespace
 
 void Condense(const CondenserSpec& spec, const HypothesisSpace& space, CondenseScratch* scratch,
@@ -158,9 +236,9 @@ void Condense(const CondenserSpec& spec, const HypothesisSpace& space, CondenseS
   if (spec.method == CondenseMethod::kThreshold) {
     for (std::uint32_t i = 0; i < n; ++i) {
       s.members.assign(1, i);
-      FillContact(space, s, s.members, spec.peak_fraction, NextContact(contacts, &used));
+      FillContact(space, s, s.members, 0.0, NextContact(contacts, &used, &s.spare));
     }
-    contacts->resize(used);
+    common::ResizeKeepingStorage(contacts, used, &s.spare);
     std::sort(contacts->begin(), contacts->end(), ContactOrder);
     return;
   }
@@ -176,6 +254,12 @@ void Condense(const CondenserSpec& spec, const HypothesisSpace& space, CondenseS
   }
   s.parent.resize(n);
   for (std::uint32_t i = 0; i < n; ++i) s.parent[i] = i;
+  s.edges.clear();
+  if (spec.split) s.edges.reserve(s.offsets.size() * n);  // at most this many: grows once, not in steps
+  auto connect = [&](std::uint32_t i, std::uint32_t j) {
+    Union(s.parent, i, j);
+    if (spec.split) s.edges.emplace_back(i, j);  // the split walks the same neighbourhood again
+  };
   if (n > 0) {
     int lo[3] = {65535, 65535, 65535}, hi[3] = {0, 0, 0};
     for (const auto& sel : s.selected)
@@ -198,7 +282,7 @@ void Condense(const CondenserSpec& spec, const HypothesisSpace& space, CondenseS
           const int x = k[0] + o.d[0], y = k[1] + o.d[1], z = k[2] + o.d[2];
           if (x > hi[0] || y < lo[1] || y > hi[1] || z < lo[2] || z > hi[2]) continue;
           const std::uint32_t j = s.grid[static_cast<std::size_t>(cell(x, y, z))];
-          if (j != 0) Union(s.parent, i, j - 1);
+          if (j != 0) connect(i, j - 1);
         }
       }
       for (const auto& sel : s.selected) s.grid[static_cast<std::size_t>(cell(sel.key.k[0], sel.key.k[1], sel.key.k[2]))] = 0;
@@ -209,21 +293,22 @@ void Condense(const CondenserSpec& spec, const HypothesisSpace& space, CondenseS
         for (const Offset& o : s.offsets) {
           const std::optional<VoxelKey> nb = Shift(s.selected[i].key, o);
           if (!nb) continue;
-          if (const std::uint32_t* j = s.index.Find(nb->Packed())) Union(s.parent, i, *j);
+          if (const std::uint32_t* j = s.index.Find(nb->Packed())) connect(i, *j);
         }
     }
   }
 
-  // Members of each cluster in key order (the selection is sorted), so sums do not depend
-  // on any traversal order.
-  s.label.assign(n, -1);
-  s.cluster_start.clear();
-  int clusters = 0;
+  int clusters = LabelRoots(&s);
+  s.peak.assign(static_cast<std::size_t>(clusters), 0.0);
   for (std::uint32_t i = 0; i < n; ++i) {
-    const std::uint32_t root = FindRoot(s.parent, i);
-    if (s.label[root] < 0) s.label[root] = clusters++;
-    s.label[i] = s.label[root];
+    double& peak = s.peak[static_cast<std::size_t>(s.label[i])];
+    peak = std::max(peak, s.selected[i].likelihood);
   }
+  s.floor.resize(n);
+  for (std::uint32_t i = 0; i < n; ++i) s.floor[i] = spec.peak_fraction * s.peak[static_cast<std::size_t>(s.label[i])];
+  if (spec.split) clusters = SplitAtValleys(&s);
+  // Members of each contact in key order (the selection is sorted), so sums do not depend
+  // on any traversal order.
   s.cluster_start.assign(static_cast<std::size_t>(clusters) + 1, 0);
   for (std::uint32_t i = 0; i < n; ++i) ++s.cluster_start[static_cast<std::size_t>(s.label[i]) + 1];
   for (int c = 0; c < clusters; ++c) s.cluster_start[c + 1] += s.cluster_start[c];
@@ -232,9 +317,9 @@ void Condense(const CondenserSpec& spec, const HypothesisSpace& space, CondenseS
   for (std::uint32_t i = 0; i < n; ++i) s.ordered[s.queue[static_cast<std::size_t>(s.label[i])]++] = i;
   for (int c = 0; c < clusters; ++c) {
     s.members.assign(s.ordered.begin() + s.cluster_start[c], s.ordered.begin() + s.cluster_start[c + 1]);
-    FillContact(space, s, s.members, spec.peak_fraction, NextContact(contacts, &used));
+    FillContact(space, s, s.members, s.floor[s.members.front()], NextContact(contacts, &used, &s.spare));
   }
-  contacts->resize(used);
+  common::ResizeKeepingStorage(contacts, used, &s.spare);
   std::sort(contacts->begin(), contacts->end(), ContactOrder);
 }
 

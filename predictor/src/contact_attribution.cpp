@@ -1,6 +1,9 @@
 #include "contactfusion/predictor/contact_attribution.hpp"
 
+#include <algorithm>
 #include <limits>
+
+#include "contactfusion/common/keep_storage.hpp"
 
 namespace contactfusion::predictor {
 
@@ -10,7 +13,7 @@ ContactAttributor::ContactAttributor(const scene::SceneMirror* mirror, double ma
 void ContactAttributor::Attribute(Timestamp stamp, const std::vector<fusion::Contact>& contacts, const scene::KinematicsData& data,
                                   std::vector<AttributedContact>* out, std::vector<ContactEvent>* events) {
   events->clear();
-  out->resize(contacts.size());  // elements are overwritten in place, reusing their storage
+  common::ResizeKeepingStorage(out, contacts.size(), &spare_);  // overwritten in place, storage reused
   spheres_.Update(data);
   mirror_->Snapshot(&snapshot_);
   const scene::MirrorSnapshot& snapshot = snapshot_;
@@ -84,7 +87,8 @@ void ContactAttributor::Attribute(Timestamp stamp, const std::vector<fusion::Con
     if (!matched[i])
       events->push_back({ContactEvent::Kind::kBroken, previous_[i].id, stamp, previous_[i].link, previous_[i].object,
                          previous_[i].contact.centroid_W});
-  previous_ = *out;
+  common::ResizeKeepingStorage(&previous_, out->size(), &spare_previous_);
+  std::copy(out->begin(), out->end(), previous_.begin());  // element-wise: their storage is reused
   previous_objects_ = snapshot.objects;
 }
 

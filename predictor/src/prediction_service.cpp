@@ -208,28 +208,44 @@ void PredictionService::OnCycle(Timestamp stamp) {
 // Scene refinement from earlier touches: an object touched at three or more distinct places
 // (1 cm apart) gets its pose re-estimated from them and its prior, and the mirror takes the
 // result. A touch is an episode of contacts a touch sensor (F/T, tactile, finger) felt — range
-// evidence near the hand is not one — and it counts once it is over, as the mean over its
-// cycles of the strongest such contact: refining from the touch still going on would pull
-// the object onto that very contact, and the Support would then confirm it.
+// evidence near the hand is not one — and it counts once it is over: each felt contact (by its
+// id, so two fingers are two places) present in at least half of the episode's cycles gives
+// the mean of its centroids. Only contacts with at least half the strongest one's total
+// likelihood count, so a stray voxel of F/T evidence is not a touch. Refining from the touch
+// still going on would pull the object onto that very contact, and the Support would then
+// confirm it.
 void PredictionService::RefineFromTouches(CycleOutput* cycle) {
   CycleOutput& out = *cycle;
-  const AttributedContact* strongest = nullptr;
-  for (const AttributedContact& a : out.contacts) {
+  auto felt = [&](const AttributedContact& a) {
     const auto& sources = a.contact.sources;
-    const bool felt = std::any_of(touch_sources_.begin(), touch_sources_.end(),
-                                  [&](fusion::SourceId id) { return std::binary_search(sources.begin(), sources.end(), id); });
-    if (felt && (strongest == nullptr || a.contact.total_likelihood > strongest->contact.total_likelihood)) strongest = &a;
-  }
-  if (strongest != nullptr && strongest->object >= 0) {
-    if (episode_.object != strongest->object) episode_ = {strongest->object, Eigen::Vector3d::Zero(), 0};
-    episode_.sum += strongest->contact.centroid_W;
-    ++episode_.cycles;
-  } else if (strongest == nullptr && episode_.object >= 0) {  // the touch is over
-    const Eigen::Vector3d point = episode_.sum / episode_.cycles;
-    auto& points = touches_[episode_.object];
-    if (std::all_of(points.begin(), points.end(), [&](const Eigen::Vector3d& p) { return (p - point).norm() > 0.01; }))
-      points.push_back(point);
-    episode_ = {};
+    return std::any_of(touch_sources_.begin(), touch_sources_.end(),
+                       [&](fusion::SourceId id) { return std::binary_search(sources.begin(), sources.end(), id); });
+  };
+  double strongest = 0.0;
+  for (const AttributedContact& a : out.contacts)
+    if (felt(a)) strongest = std::max(strongest, a.contact.total_likelihood);
+  if (strongest > 0.0) {
+    ++episode_cycles_;
+    for (const AttributedContact& a : out.contacts) {
+      if (a.object < 0 || !felt(a) || a.contact.total_likelihood < 0.5 * strongest) continue;
+      auto it = std::find_if(episode_.begin(), episode_.end(), [&](const EpisodeContact& e) { return e.id == a.id; });
+      if (it == episode_.end()) {
+        episode_.push_back({a.id, a.object, Eigen::Vector3d::Zero(), 0});
+        it = episode_.end() - 1;
+      }
+      it->sum += a.contact.centroid_W;
+      ++it->cycles;
+    }
+  } else if (episode_cycles_ > 0) {  // the touch is over
+    for (const EpisodeContact& e : episode_) {
+      if (2 * e.cycles < episode_cycles_) continue;  // a passing contact, not a place touched
+      const Eigen::Vector3d point = e.sum / e.cycles;
+      auto& points = touches_[e.object];
+      if (std::all_of(points.begin(), points.end(), [&](const Eigen::Vector3d& p) { return (p - point).norm() > 0.01; }))
+        points.push_back(point);
+    }
+    episode_.clear();
+    episode_cycles_ = 0;
   }
   RefinerConfig refiner;
   refiner.contact_sigma = 0.01;  // a condensed contact is good to about a centimetre, not to a probe's 3 mm

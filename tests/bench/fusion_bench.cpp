@@ -166,7 +166,7 @@ void BM_FuseCube(benchmark::State& s) { FuseWorkload(s, Cube(), Retention::kRepl
 void BM_OcTreeUpdateNodeCube(benchmark::State& s) { OcTreeWorkload(s, Cube(), true); }
 
 // (c) 5,000 occupied voxels in 3 clusters.
-void BM_Condense5000(benchmark::State& state) {
+void CondenseWorkload(benchmark::State& state, const CondenserSpec& spec) {
   HypothesisSpace space{HypothesisSpaceSpec{}};
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(0.2, 0.9);
@@ -195,19 +195,30 @@ void BM_Condense5000(benchmark::State& state) {
   }
   CondenseScratch scratch;
   std::vector<Contact> contacts;
-  Condense(CondenserSpec{}, space, &scratch, &contacts);  // warm-up
+  Condense(spec, space, &scratch, &contacts);  // warm-up
   CycleTimes times;
   for (auto _ : state) {
     const auto start = std::chrono::steady_clock::now();
-    Condense(CondenserSpec{}, space, &scratch, &contacts);
+    Condense(spec, space, &scratch, &contacts);
     times.us.push_back(
         std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count());
     benchmark::DoNotOptimize(contacts.data());
   }
-  if (contacts.size() != 3) state.SkipWithError("expected 3 clusters");
+  if (!spec.split && contacts.size() != 3) state.SkipWithError("expected 3 clusters");
   times.Report(state);
   state.counters["voxels"] = total;
   state.counters["contacts"] = static_cast<double>(contacts.size());
+}
+
+void BM_Condense5000(benchmark::State& s) { CondenseWorkload(s, CondenserSpec{}); }
+// The service's condenser (config/service_fusion.yaml): the centroid above half the peak and
+// clusters split at their valleys — here the likelihoods are uniform noise, so the split
+// finds many small parts, its worst case.
+void BM_Condense5000Split(benchmark::State& s) {
+  CondenserSpec spec;
+  spec.peak_fraction = 0.5;
+  spec.split = true;
+  CondenseWorkload(s, spec);
 }
 
 BENCHMARK(BM_FuseBlobs)->Unit(benchmark::kMicrosecond)->MinTime(1.0);
@@ -217,6 +228,7 @@ BENCHMARK(BM_FuseBlobsAccumulate)->Unit(benchmark::kMicrosecond)->MinTime(1.0);
 BENCHMARK(BM_FuseCube)->Unit(benchmark::kMicrosecond)->MinTime(1.0);
 BENCHMARK(BM_OcTreeUpdateNodeCube)->Unit(benchmark::kMicrosecond)->MinTime(1.0);
 BENCHMARK(BM_Condense5000)->Unit(benchmark::kMicrosecond)->MinTime(1.0);
+BENCHMARK(BM_Condense5000Split)->Unit(benchmark::kMicrosecond)->MinTime(1.0);
 
 }  // namespace
 }  // namespace contactfusion::fusion
@@ -229,7 +241,7 @@ int main(int argc, char** argv) {
   auto& p99 = reporter.p99;
   std::printf("\nSummary, per cycle of %d hypotheses (median / p99), this machine:\n", contactfusion::fusion::kPerCycle);
   for (const auto& [name, us] : p50) {
-    if (name == "BM_Condense5000") continue;
+    if (name.rfind("BM_Condense5000", 0) == 0) continue;
     std::printf("  %-38s %8.1f / %8.1f us   %6.1f ns per hypothesis\n", name.c_str(), us, p99[name],
                 us * 1000.0 / contactfusion::fusion::kPerCycle);
   }
@@ -245,6 +257,10 @@ int main(int argc, char** argv) {
   if (p50.count("BM_Condense5000"))
     std::printf("  %-38s %8.1f / %8.1f us per condensation of 5,000 voxels\n", "BM_Condense5000", p50["BM_Condense5000"],
                 p99["BM_Condense5000"]);
+  if (p50.count("BM_Condense5000Split"))
+    std::printf("  %-38s %8.1f / %8.1f us, split at valleys (%.2fx the plain clustering)\n", "BM_Condense5000Split",
+                p50["BM_Condense5000Split"], p99["BM_Condense5000Split"],
+                p50.count("BM_Condense5000") ? p50["BM_Condense5000Split"] / p50["BM_Condense5000"] : 0.0);
   benchmark::Shutdown();
   return 0;
 }

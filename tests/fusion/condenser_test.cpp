@@ -197,5 +197,78 @@ TEST(CondenserTest, PeakFractionTakesTheCentroidWhereTheEvidencePeaks) {
   EXPECT_FALSE(Validate(spec).empty()) << "peak_fraction must be below 1";
 }
 
+// split: two peaks joined by a weak bridge (two fingers on one object, the surface between
+// them seen by the camera) are two contacts, each at its own peak, with the bridge's voxels
+// shared out to the nearer peak; without split they are one centroid between the fingers.
+TEST(CondenserTest, SplitSeparatesPeaksJoinedByAValley) {
+  SpaceBuilder b;
+  for (int i = 0; i < 2; ++i) b.Put(Cell(i, 0, 0), 0.8);       // peak A
+  for (int i = 2; i < 9; ++i) b.Put(Cell(i, 0, 0), 0.2);       // valley, below 0.5 × 0.8
+  for (int i = 9; i < 12; ++i) b.Put(Cell(i, 0, 0), 0.6);      // peak B, above 0.5 × 0.8
+  CondenserSpec spec;
+  spec.t_low = 0.1;
+  spec.peak_fraction = 0.5;
+  auto contacts = CondenseAll(spec, b.space);
+  ASSERT_EQ(contacts.size(), 1u) << "without split, one cluster";
+  spec.split = true;
+  contacts = CondenseAll(spec, b.space);
+  ASSERT_EQ(contacts.size(), 2u);
+  // The valley is shared by distance: 2–4 are nearer A, 6–8 nearer B, and 5, reached by both
+  // in the same round, goes to the side met first in key order (A).
+  const Contact& a = contacts[0].centroid_W.x() < contacts[1].centroid_W.x() ? contacts[0] : contacts[1];
+  const Contact& c = &a == &contacts[0] ? contacts[1] : contacts[0];
+  EXPECT_NEAR(a.centroid_W.x(), 0.5 * (Cell(0, 0, 0).x() + Cell(1, 0, 0).x()), 1e-12);
+  EXPECT_NEAR(c.centroid_W.x(), Cell(10, 0, 0).x(), 1e-12);
+  EXPECT_EQ(a.voxel_count + c.voxel_count, 12u) << "every voxel belongs to one contact";
+  EXPECT_EQ(a.voxel_count, 6u);
+  EXPECT_EQ(c.voxel_count, 6u);
+  EXPECT_NEAR(a.total_likelihood, 1.6 + 4 * 0.2, 1e-12);
+  EXPECT_NEAR(c.total_likelihood, 1.8 + 3 * 0.2, 1e-12);
+  EXPECT_DOUBLE_EQ(a.peak_likelihood, 0.8);
+  EXPECT_DOUBLE_EQ(c.peak_likelihood, 0.6);
+  // A peak below the floor is not a contact of its own: it stays in the tail.
+  SpaceBuilder weak;
+  for (int i = 0; i < 2; ++i) weak.Put(Cell(i, 0, 0), 0.8);
+  for (int i = 2; i < 9; ++i) weak.Put(Cell(i, 0, 0), 0.2);
+  for (int i = 9; i < 12; ++i) weak.Put(Cell(i, 0, 0), 0.35);  // < 0.4
+  contacts = CondenseAll(spec, weak.space);
+  ASSERT_EQ(contacts.size(), 1u);
+  EXPECT_EQ(contacts[0].voxel_count, 12u);
+  // With peak_fraction 0 every voxel is core: split changes nothing.
+  spec.peak_fraction = 0.0;
+  const auto whole = CondenseAll(spec, b.space);
+  spec.split = false;
+  const auto paper = CondenseAll(spec, b.space);
+  ASSERT_EQ(whole.size(), 1u);
+  ASSERT_EQ(paper.size(), 1u);
+  EXPECT_EQ(whole[0].centroid_W, paper[0].centroid_W);
+}
+
+// Split keeps the output independent of how the space was filled, and allocation-free reuse
+// of the scratch gives the same contacts as a fresh one.
+TEST(CondenserTest, SplitIsDeterministicAndReusesItsScratch) {
+  SpaceBuilder forward, backward;
+  std::vector<std::pair<Eigen::Vector3d, double>> cells;
+  for (int i = 0; i < 12; ++i)
+    for (int j = 0; j < 4; ++j) cells.push_back({Cell(i, j, 0), (i < 3 || i > 8) ? 0.7 + 0.01 * j : 0.15});
+  for (const auto& [p, h] : cells) forward.Put(p, h);
+  for (auto it = cells.rbegin(); it != cells.rend(); ++it) backward.Put(it->first, it->second);
+  CondenserSpec spec;
+  spec.t_low = 0.1;
+  spec.peak_fraction = 0.5;
+  spec.split = true;
+  CondenseScratch scratch;
+  std::vector<Contact> first, again;
+  Condense(spec, forward.space, &scratch, &first);
+  Condense(spec, backward.space, &scratch, &again);
+  ASSERT_EQ(first.size(), 2u);
+  ASSERT_EQ(again.size(), first.size());
+  for (std::size_t k = 0; k < first.size(); ++k) {
+    EXPECT_EQ(first[k].centroid_W, again[k].centroid_W);
+    EXPECT_EQ(first[k].voxels, again[k].voxels);
+    EXPECT_EQ(first[k].total_likelihood, again[k].total_likelihood);
+  }
+}
+
 }  // namespace
 }  // namespace contactfusion::fusion

@@ -6,6 +6,7 @@
 
 #include <optional>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "contactfusion/common/config_problem.hpp"
@@ -34,6 +35,11 @@ struct CondenserSpec {
   /// evidence over the object surface near the hand — then no longer drags the contact
   /// away from where the sources agree.
   double peak_fraction{0.0};
+  /// cluster: split each cluster where its likelihood dips below peak_fraction × its peak:
+  /// the voxels above form connected parts, each its own contact (the weaker voxels join
+  /// the nearest part). Without it, two contacts whose evidence touches become one centroid
+  /// between them. With peak_fraction 0 it changes nothing.
+  bool split{false};
 
   template <class Archive>
   void Serialize(Archive* a) {
@@ -42,6 +48,7 @@ struct CondenserSpec {
     a->Visit("t_high", &t_high);
     a->Visit("connect_distance", &connect_distance);
     a->Visit("peak_fraction", &peak_fraction);
+    a->Visit("split", &split);
   }
 };
 
@@ -71,11 +78,16 @@ struct CondenseScratch {
   std::vector<std::uint32_t> grid;    // dense neighbour lookup (index + 1; kept zeroed)
   internal::FlatKeyMap index;         // sparse neighbour lookup
   std::vector<int> label;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;  // neighbour pairs (split only)
+  std::vector<double> peak, floor;                                // per cluster; per voxel
+  std::vector<int> cluster, cluster_part;                         // split: voxel → cluster → part
+  std::vector<std::uint32_t> adjacency_start, adjacency, cursor;  // split: neighbour lists
   std::vector<std::uint32_t> cluster_start, queue, ordered, members;
   struct Offset {
     int d[3];
   };
   std::vector<Offset> offsets;  // neighbour offsets for offsets_for
+  std::vector<Contact> spare;   // contacts beyond this cycle's count, kept with their storage
   double offsets_for{-1.0};
 };
 

@@ -51,6 +51,7 @@ class ContactAttributor {
   double match_radius_;
   scene::SphereModel spheres_;
   std::vector<AttributedContact> previous_;
+  std::vector<AttributedContact> spare_, spare_previous_;  // surplus contacts, kept with their storage
   std::uint64_t next_id_{1};
   scene::MirrorSnapshot snapshot_;
   std::vector<scene::PoseEstimate> previous_objects_;  // the estimates previous_ was attributed with

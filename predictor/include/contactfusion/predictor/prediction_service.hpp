@@ -176,11 +176,14 @@ class PredictionService {
   std::vector<fusion::SourceId> touch_sources_;  // ft, tactile, finger: the sources that feel a touch
   std::map<int, std::size_t> refined_with_;
   std::map<int, scene::PoseEstimate> touch_prior_;  // the estimate before any touch refined it
-  struct TouchEpisode {  // the touch going on: the sum of its strongest contact's centroids
-    int object{-1};  // −1: no touch with an attributed object going on
-    Eigen::Vector3d sum{Eigen::Vector3d::Zero()};
-    int cycles{0};
-  } episode_;
+  struct EpisodeContact {  // a felt contact of the touch going on: the sum of its centroids
+    std::uint64_t id;
+    int object;
+    Eigen::Vector3d sum;
+    int cycles;
+  };
+  std::vector<EpisodeContact> episode_;  // cleared (storage kept) when the touch is over
+  int episode_cycles_{0};                // cycles of the touch going on
   StageTimes times_;
   std::ostream* record_{nullptr};
 };
