@@ -24,6 +24,8 @@ range:                        # multi-contact, Eq. 5
   lambda: 0.01                # distance at which p = 0.5 (m), the paper's value
   drop: 0.01                  # hypotheses with p <= drop are left out
   stride: 1                   # use every stride-th pixel
+  scene_point_stride: 4       # every 4th pixel (each way) not the robot: what the camera sees of the
+                              # objects, for the simulator's pose posterior (0: the points near the robot)
   object_motion: false        # the paper's object-motion cue (point-to-point ICP between images)
   motion_radius: 0.15         # object points this close to the robot enter the ICP (m)
   motion_threshold: 0.002     # translation that counts as motion (m)

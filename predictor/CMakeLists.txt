@@ -17,6 +17,7 @@ contactfusion_library(contactfusion_predictor predictor
   src/simulation_predictor.cpp
   src/contact_attribution.cpp
   src/prediction_service.cpp
+  src/touch_episodes.cpp
   src/replay_command.cpp
   src/simulated_sensors.cpp
   src/validation_scenario.cpp

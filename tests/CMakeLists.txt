@@ -58,6 +58,7 @@ if(CONTACTFUSION_BUILD_TESTS)
     predictor/null_regions_test.cpp
     predictor/simulation_predictor_test.cpp
     predictor/contact_attribution_test.cpp
+    predictor/touch_episodes_test.cpp
     predictor/prediction_service_test.cpp
     predictor/replay_command_test.cpp
     predictor/validation_report_test.cpp

@@ -150,9 +150,11 @@ void PredictionService::Build(const std::string& config_path, Overrides override
     seen_through_ = std::make_shared<SeenThroughRegion>(*robot.depth_camera, grid.voxel_size());
     integrator_->SetNullRegion("seen_through", seen_through_);
   }
+  std::vector<fusion::SourceId> touch_sources;  // the sources that feel a touch
   for (const char* name : {"ft", "tactile", "finger"})
     if (Fused(name))
-      if (auto id = integrator_->FindSource(name)) touch_sources_.push_back(*id);
+      if (auto id = integrator_->FindSource(name)) touch_sources.push_back(*id);
+  touches_ = std::make_unique<TouchEpisodes>(std::move(touch_sources));
   attributor_ = std::make_unique<ContactAttributor>(mirror_.get());
   robot_spheres_->Update(mirror_->kinematics());
 }
@@ -205,52 +207,16 @@ void PredictionService::OnCycle(Timestamp stamp) {
   if (simulator_ && config_.refine) RefineFromTouches(&out);
 }
 
-// Scene refinement from earlier touches: an object touched at three or more distinct places
-// (1 cm apart) gets its pose re-estimated from them and its prior, and the mirror takes the
-// result. A touch is an episode of contacts a touch sensor (F/T, tactile, finger) felt — range
-// evidence near the hand is not one — and it counts once it is over: each felt contact (by its
-// id, so two fingers are two places) present in at least half of the episode's cycles gives
-// the mean of its centroids. Only contacts with at least half the strongest one's total
-// likelihood count, so a stray voxel of F/T evidence is not a touch. Refining from the touch
-// still going on would pull the object onto that very contact, and the Support would then
-// confirm it.
+// Scene refinement from earlier touches (TouchEpisodes): an object touched at three or more
+// distinct places (1 cm apart) gets its pose re-estimated from them and its prior, and the
+// mirror takes the result.
 void PredictionService::RefineFromTouches(CycleOutput* cycle) {
   CycleOutput& out = *cycle;
-  auto felt = [&](const AttributedContact& a) {
-    const auto& sources = a.contact.sources;
-    return std::any_of(touch_sources_.begin(), touch_sources_.end(),
-                       [&](fusion::SourceId id) { return std::binary_search(sources.begin(), sources.end(), id); });
-  };
-  double strongest = 0.0;
-  for (const AttributedContact& a : out.contacts)
-    if (felt(a)) strongest = std::max(strongest, a.contact.total_likelihood);
-  if (strongest > 0.0) {
-    ++episode_cycles_;
-    for (const AttributedContact& a : out.contacts) {
-      if (a.object < 0 || !felt(a) || a.contact.total_likelihood < 0.5 * strongest) continue;
-      auto it = std::find_if(episode_.begin(), episode_.end(), [&](const EpisodeContact& e) { return e.id == a.id; });
-      if (it == episode_.end()) {
-        episode_.push_back({a.id, a.object, Eigen::Vector3d::Zero(), 0});
-        it = episode_.end() - 1;
-      }
-      it->sum += a.contact.centroid_W;
-      ++it->cycles;
-    }
-  } else if (episode_cycles_ > 0) {  // the touch is over
-    for (const EpisodeContact& e : episode_) {
-      if (2 * e.cycles < episode_cycles_) continue;  // a passing contact, not a place touched
-      const Eigen::Vector3d point = e.sum / e.cycles;
-      auto& points = touches_[e.object];
-      if (std::all_of(points.begin(), points.end(), [&](const Eigen::Vector3d& p) { return (p - point).norm() > 0.01; }))
-        points.push_back(point);
-    }
-    episode_.clear();
-    episode_cycles_ = 0;
-  }
+  touches_->Observe(out.contacts);
   RefinerConfig refiner;
   refiner.contact_sigma = 0.01;  // a condensed contact is good to about a centimetre, not to a probe's 3 mm
   refiner.robust_scale = 0.01;
-  for (auto& [object, points] : touches_) {
+  for (const auto& [object, points] : touches_->places()) {
     const scene::ObjectSdf* sdf = simulator_->Sdf(object);
     if (sdf == nullptr || points.size() < 3 || refined_with_[object] == points.size()) continue;
     // From the estimate before the touches (refining the refined pose again would count
@@ -323,10 +289,14 @@ std::optional<std::string> PredictionService::OnDepth(const generators::DepthIma
     const Eigen::Isometry3d X_WC = cam.link < 0 ? cam.X_LC : Eigen::Isometry3d(mirror_->kinematics().X_WL[cam.link] * cam.X_LC);
     seen_through_->Update(image, X_WC);
   }
-  if (simulator_) {  // what the camera sees of the objects near the robot narrows the prediction
-    observed_.clear();
-    for (const fusion::Hypothesis& h : batch_.hypotheses) observed_.push_back(h.p_W);
-    simulator_->Observe(observed_);
+  if (simulator_) {  // what the camera sees of the objects narrows the prediction
+    if (!range_->scene_points().empty()) {
+      simulator_->Observe(range_->scene_points());
+    } else {  // scene points off: the object points near the robot
+      observed_.clear();
+      for (const fusion::Hypothesis& h : batch_.hypotheses) observed_.push_back(h.p_W);
+      simulator_->Observe(observed_);
+    }
   }
   Add("range", &batch_);
   return std::nullopt;

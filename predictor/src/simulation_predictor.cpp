@@ -76,10 +76,6 @@ void SimulationPredictor::Observe(const std::vector<Eigen::Vector3d>& points_W) 
   for (std::size_t e = 0; e < objects_.size(); ++e)  // 3σ of the position estimate + 1 cm
     association_radius_[e] = 3 * scene::PositionSigma(snapshot_.objects[objects_[e]]) + 0.01;
   for (const Eigen::Vector3d& p : points_W) {
-    bool environment = false;
-    for (int o = 0; o < static_cast<int>(mirror_->objects().size()) && !environment; ++o)
-      environment = mirror_->objects()[o].environment && mirror_->collision().DistanceToObject(p, o, 0.01) <= 0.01;
-    if (environment) continue;
     int best = -1;
     double best_d = std::numeric_limits<double>::infinity();
     for (std::size_t e = 0; e < objects_.size(); ++e) {
@@ -89,7 +85,12 @@ void SimulationPredictor::Observe(const std::vector<Eigen::Vector3d>& points_W) 
         best = static_cast<int>(e);
       }
     }
-    if (best >= 0) assigned_[static_cast<std::size_t>(best)].push_back(p);
+    if (best < 0) continue;
+    // Only then the exact (slower) test: a point on the table is not the object's.
+    bool environment = false;
+    for (int o = 0; o < static_cast<int>(mirror_->objects().size()) && !environment; ++o)
+      environment = mirror_->objects()[o].environment && mirror_->collision().DistanceToObject(p, o, 0.01) <= 0.01;
+    if (!environment) assigned_[static_cast<std::size_t>(best)].push_back(p);
   }
   RefinerConfig refiner;
   refiner.contact_sigma = config_.depth_sigma;

@@ -133,6 +133,46 @@ TEST_F(RangeGeneratorTest, RobotAloneGivesNothing) {
   EXPECT_GT(gen.stats().robot, 100);
 }
 
+// Scene points: every 2nd pixel (here) that is not the robot, near the hand or far from it — the
+// plate touching the fingertip and a second plate 20 cm away, which gives no hypothesis.
+TEST_F(RangeGeneratorTest, ScenePointsAreWhatTheCameraSeesThatIsNotTheRobot) {
+  const scene::Robot& robot = BuiltinRobot();
+  const int tip_link = *robot.model.FindLink("finger1_distal");
+  const Eigen::Isometry3d& X_WT = data_.X_WL[tip_link];
+  const Eigen::Vector3d tip = X_WT * Eigen::Vector3d(0, 0, 0.056);
+  scene::SceneObject near, far;
+  near.name = "near";
+  near.shapes.push_back({scene::Geometry::Box({0.06, 0.06, 0.01}), Eigen::Isometry3d::Identity()});
+  near.X_WO = X_WT;
+  near.X_WO.translation() = tip + X_WT.linear().col(2) * 0.005;
+  far = near;
+  far.name = "far";
+  far.X_WO.translation() = tip + X_WT.linear().col(2) * 0.2;
+  RangeConfig config;
+  config.scene_point_stride = 2;  // the near plate is small and half hidden by the hand
+  RangeGenerator gen(robot, &spheres_, config, grid_);
+  fusion::HypothesisBatch batch;
+  ASSERT_FALSE(gen.Generate(Depth(robot, data_, {near, far}), data_, &batch));
+  scene::CollisionWorld world(robot.model);
+  world.SetRobotPoses(data_);
+  int on_near = 0, on_far = 0;
+  for (const Eigen::Vector3d& p : gen.scene_points()) {
+    EXPECT_GT(world.DistanceToRobot(p), 0.002) << "a scene point on the robot";
+    const Eigen::Vector3d in_near = near.X_WO.inverse() * p, in_far = far.X_WO.inverse() * p;
+    on_near += (in_near.cwiseAbs().array() <= Eigen::Array3d(0.031, 0.031, 0.006)).all();
+    on_far += (in_far.cwiseAbs().array() <= Eigen::Array3d(0.031, 0.031, 0.006)).all();
+  }
+  EXPECT_GT(on_near, 3);
+  EXPECT_GT(on_far, 3) << "far from the robot, no hypothesis, but seen";
+  EXPECT_EQ(on_near + on_far, static_cast<int>(gen.scene_points().size())) << "nothing else is in view";
+  for (const auto& h : batch.hypotheses) EXPECT_LT((h.p_W - tip).norm(), 0.06) << "the far plate gives no hypothesis";
+  RangeConfig off;
+  off.scene_point_stride = 0;
+  RangeGenerator none(robot, &spheres_, off, grid_);
+  ASSERT_FALSE(none.Generate(Depth(robot, data_, {near, far}), data_, &batch));
+  EXPECT_TRUE(none.scene_points().empty());
+}
+
 TEST_F(RangeGeneratorTest, ImageSizeMismatchIsRejected) {
   RangeGenerator gen(BuiltinRobot(), &spheres_, {}, grid_);
   DepthImage image;

@@ -45,6 +45,8 @@ ConfigProblems Validate(const GeneratorsConfig& c) {
   Positive(&p, "range.lambda", c.range.lambda, "m");
   if (!(c.range.drop >= 0 && c.range.drop < 1)) p.push_back({"range.drop", Text(c.range.drop), "a likelihood in [0, 1)"});
   if (c.range.stride < 1) p.push_back({"range.stride", std::to_string(c.range.stride), "an integer >= 1"});
+  if (c.range.scene_point_stride < 0)
+    p.push_back({"range.scene_point_stride", std::to_string(c.range.scene_point_stride), "an integer >= 0 (0: none)"});
   Positive(&p, "range.motion_radius", c.range.motion_radius, "m");
   Positive(&p, "range.motion_threshold", c.range.motion_threshold, "m");
   if (!(c.range.motion_boost >= 0 && c.range.motion_boost <= 1))

@@ -113,6 +113,8 @@ std::optional<std::string> RangeGenerator::Generate(const DepthImage& image, con
   MarkNearRobot(data);
   builder_.Clear();
   cloud_.clear();
+  scene_points_.clear();
+  const int scene_stride = config_.scene_point_stride;
   const double query_reach = config_.object_motion ? std::max(config_.near_distance, config_.motion_radius) : config_.near_distance;
   const Eigen::AlignedBox3d workspace(config_.workspace_min, config_.workspace_max);
   for (int v = 0; v < image.height; v += config_.stride)
@@ -124,13 +126,18 @@ std::optional<std::string> RangeGenerator::Generate(const DepthImage& image, con
       const Eigen::Vector3d p_W = X_WC * p_C;
       if (!workspace.contains(p_W)) continue;
       ++stats_.in_workspace;
+      const bool scene_point = scene_stride > 0 && u % scene_stride == 0 && v % scene_stride == 0;
       const Eigen::Vector3i c = ((p_W - config_.workspace_min) / cell_).array().floor().cast<int>().min(dims_.array() - 1);
-      if (!near_[static_cast<std::size_t>((c.x() * dims_.y() + c.y()) * dims_.z() + c.z())]) continue;
+      if (!near_[static_cast<std::size_t>((c.x() * dims_.y() + c.y()) * dims_.z() + c.z())]) {
+        if (scene_point) scene_points_.push_back(p_W);  // far from the robot: not the robot
+        continue;
+      }
       const double d = spheres_->SignedDistance(p_W, query_reach);
       if (d <= config_.robot_margin) {
         ++stats_.robot;  // explained by the robot
         continue;
       }
+      if (scene_point) scene_points_.push_back(p_W);
       if (config_.object_motion && d < config_.motion_radius) cloud_.push_back(p_W);
       if (d >= config_.near_distance) continue;
       ++stats_.near_object;

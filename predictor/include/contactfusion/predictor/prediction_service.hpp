@@ -27,6 +27,7 @@
 #include "contactfusion/predictor/null_regions.hpp"
 #include "contactfusion/predictor/scene_refiner.hpp"
 #include "contactfusion/predictor/simulation_predictor.hpp"
+#include "contactfusion/predictor/touch_episodes.hpp"
 #include "contactfusion/scene/scene_mirror.hpp"
 
 namespace contactfusion::predictor {
@@ -171,19 +172,11 @@ class PredictionService {
   std::optional<Timestamp> next_prediction_;  // the simulator's next due stamp
   std::optional<Timestamp> next_motion_;      // motion support's next due stamp
   std::optional<Timestamp> next_null_refresh_;  // the robot interior's next re-check of stored entries
-  // Distinct contact points per object (refinement input), and how many were used last.
-  std::map<int, std::vector<Eigen::Vector3d>> touches_;
-  std::vector<fusion::SourceId> touch_sources_;  // ft, tactile, finger: the sources that feel a touch
+  // Places touched per object (refinement input), and how many were used last.
+  std::unique_ptr<TouchEpisodes> touches_;
   std::map<int, std::size_t> refined_with_;
   std::map<int, scene::PoseEstimate> touch_prior_;  // the estimate before any touch refined it
-  struct EpisodeContact {  // a felt contact of the touch going on: the sum of its centroids
-    std::uint64_t id;
-    int object;
-    Eigen::Vector3d sum;
-    int cycles;
-  };
-  std::vector<EpisodeContact> episode_;  // cleared (storage kept) when the touch is over
-  int episode_cycles_{0};                // cycles of the touch going on
+
   StageTimes times_;
   std::ostream* record_{nullptr};
 };

@@ -55,8 +55,8 @@ class SimulationPredictor {
   void Predict(Timestamp stamp, const scene::KinematicsData& current, const Eigen::VectorXd& velocity,
                fusion::HypothesisBatch* batch);
 
-  /// Object surface points seen by the depth camera near the robot (world frame), e.g. the
-  /// range generator's hypotheses. Each is given to the object whose surface at its estimate
+  /// Points the depth camera sees (world frame): the range generator's scene points (every
+  /// few pixels, not the robot) or its hypotheses near the robot. Each is given to the object whose surface at its estimate
   /// lies nearest (within 3σ of its position + 1 cm; points on environment objects such as the
   /// table are left out), and each object with enough points gets the posterior pose: MAP by
   /// RefinePose with a Cauchy loss, covariance H⁻¹. Kept until the next call; an object whose

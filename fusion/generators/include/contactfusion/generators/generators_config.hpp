@@ -77,6 +77,7 @@ struct GeneratorsConfig {
       a->Visit("lambda", &c->lambda);
       a->Visit("drop", &c->drop);
       a->Visit("stride", &c->stride);
+      a->Visit("scene_point_stride", &c->scene_point_stride);
       a->Visit("object_motion", &c->object_motion);
       a->Visit("motion_radius", &c->motion_radius);
       a->Visit("motion_threshold", &c->motion_threshold);

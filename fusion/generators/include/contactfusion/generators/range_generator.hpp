@@ -36,6 +36,10 @@ struct RangeConfig {
   double lambda{0.01};         ///< Eq. (5): distance at which p = 0.5 (m), the paper's value
   double drop{0.01};           ///< hypotheses with p ≤ drop are left out (the paper's value)
   int stride{1};               ///< use every stride-th pixel in each direction
+  /// Also keep every scene_point_stride-th pixel (each direction) that is in the workspace and
+  /// not the robot, near the robot or not: what the camera sees of the scene, for the
+  /// predictor's object-pose posterior (scene_points()). 0: none.
+  int scene_point_stride{4};
   /// The paper's object-motion cue: point-to-point ICP between consecutive clouds of the
   /// object points near the hand; motion along the hand's direction raises the likelihoods.
   bool object_motion{false};
@@ -65,6 +69,8 @@ class RangeGenerator {
     bool motion_boosted{false};
   };
   const Stats& stats() const { return stats_; }
+  /// The last image's scene points (RangeConfig::scene_point_stride), world frame.
+  const std::vector<Eigen::Vector3d>& scene_points() const { return scene_points_; }
 
  private:
   void MarkNearRobot(const scene::KinematicsData& data);
@@ -79,6 +85,7 @@ class RangeGenerator {
   Eigen::Vector3i dims_{0, 0, 0};
   std::vector<std::uint8_t> near_;
   std::vector<Eigen::Vector3d> previous_cloud_, cloud_;  // object points near the robot
+  std::vector<Eigen::Vector3d> scene_points_;
 };
 
 /// Point-to-point ICP: the rigid transform taking `source` onto `target` (nearest neighbours
