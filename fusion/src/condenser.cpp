@@ -157,9 +157,10 @@ int LabelRoots(CondenseScratch* scratch) {
 
 // Splits each cluster at its valleys: the cluster's core (voxels with H ≥ its floor) falls
 // into connected parts, one contact each; every other voxel joins the part that reaches it
-// first, walking outwards breadth-first over the neighbourhood (ties: key order). Two fingers on one object,
-// whose evidence the object's surface between them joins into one cluster, stay two contacts
-// instead of one centroid between them. Returns the number of parts; label[i] is i's part.
+// first, walking outwards breadth-first over the neighbourhood (ties: key order). Two fingers
+// on one object, whose evidence the object's surface between them joins into one cluster,
+// stay two contacts instead of one centroid between them. Returns the number of parts;
+// label[i] is i's part.
 int SplitAtValleys(CondenseScratch* scratch) {
   CondenseScratch& s = *scratch;
   const auto n = static_cast<std::uint32_t>(s.selected.size());

@@ -32,8 +32,9 @@ void ContactAttributor::Attribute(Timestamp stamp, const std::vector<fusion::Con
     a.link = -1;
     a.p_L.setZero();
     a.n_W = Eigen::Vector3d::UnitZ();
+    a.surface_W = c.centroid_W;
     a.object = -1;
-    spheres_.SignedDistance(c.centroid_W, 0.1, &a.link);
+    const double distance = spheres_.SignedDistance(c.centroid_W, 0.1, &a.link);
     if (a.link >= 0) {
       a.p_L = data.X_WL[a.link].inverse() * c.centroid_W;
       // The outward normal: the gradient of the robot's distance field at the contact.
@@ -44,7 +45,10 @@ void ContactAttributor::Attribute(Timestamp stamp, const std::vector<fusion::Con
         d[i] = h;
         g[i] = spheres_.SignedDistance(c.centroid_W + d, 0.1) - spheres_.SignedDistance(c.centroid_W - d, 0.1);
       }
-      if (g.norm() > 0) a.n_W = g.normalized();
+      if (g.norm() > 0) {
+        a.n_W = g.normalized();
+        a.surface_W = c.centroid_W - distance * a.n_W;
+      }
     }
     // The object: nearest mirror object whose surface is within 3σ of its position estimate.
     // A contact that has not moved (0.5 mm) since last cycle, with the same estimates, keeps

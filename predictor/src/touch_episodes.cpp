@@ -23,7 +23,7 @@ bool TouchEpisodes::Observe(const std::vector<AttributedContact>& contacts, doub
         episode_.push_back({a.id, a.object, Eigen::Vector3d::Zero(), 0});
         it = episode_.end() - 1;
       }
-      it->sum += a.contact.centroid_W;
+      it->sum += a.surface_W;
       ++it->cycles;
     }
     return false;

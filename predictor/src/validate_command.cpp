@@ -54,6 +54,22 @@ std::string PairedComparison(const ValidationResults& r) {
   return os.str();
 }
 
+// With several seeds: each seed's ε per row, so the medians of the table can be checked and
+// their spread seen (results.json has every figure under seed_rows).
+std::string PerSeedErrors(const ValidationResults& r) {
+  if (r.seed_rows.size() < 2) return "";
+  std::ostringstream os;
+  os << std::fixed << std::setprecision(2) << "\nε [cm] per seed (" ;
+  for (std::size_t k = 0; k < r.seeds.size(); ++k) os << (k ? " " : "") << r.seeds[k];
+  os << "):\n";
+  for (std::size_t i = 0; i < r.rows.size(); ++i) {
+    os << "  " << std::left << std::setw(30) << r.rows[i].name << std::right;
+    for (const auto& seed : r.seed_rows) os << " " << std::setw(5) << (i < seed.size() ? 100 * seed[i].error_mean_m : 0.0);
+    os << "\n";
+  }
+  return os.str();
+}
+
 }  // namespace
 
 int RunValidate(const ValidateOptions& options, std::ostream& out, std::ostream& err) {
@@ -79,7 +95,7 @@ int RunValidate(const ValidateOptions& options, std::ostream& out, std::ostream&
     WriteResultsJson(results, dir + "/results.json");
     WriteTimingJson(timing, dir + "/timing.json");
     WriteReportHtml(results, dir + "/report.html");
-    out << TableText(results) << PairedComparison(results);
+    out << TableText(results) << PerSeedErrors(results) << PairedComparison(results);
     out << "touches: " << results.touches.size() << " (" << results.dropped << " dropped, "
         << results.two_region_touches << " with two contact regions); " << timing.total_s << " s with " << timing.jobs
         << " jobs\nwritten: " << dir << "/results.json, " << dir << "/timing.json, " << dir << "/report.html\n";

@@ -560,8 +560,7 @@ Json ResultsJson(const ValidationResults& results) {
   Json json;
   json["scenario"] = results.scenario;
   json["seeds"] = results.seeds;
-  Json rows = Json::array();
-  for (const RowResult& row : results.rows) {
+  auto row_json = [](const RowResult& row, bool with_paper) {
     Json out;
     out["name"] = row.name;
     out["detected"] = row.detected;
@@ -570,15 +569,26 @@ Json ResultsJson(const ValidationResults& results) {
     out["error_sd_m"] = Round(row.error_sd_m, kPerMetre);
     out["sigma_mean_m"] = Round(row.sigma_mean_m, kPerMetre);
     out["false_per_s"] = Round(row.false_per_s, kPerRate);
-    if (row.paper) {
+    if (with_paper && row.paper) {
       out["paper"] = Json::object({{"detected", row.paper->detected},
                       {"total", row.paper->total},
                       {"error_m", Round(row.paper->error_m, kPerMetre)},
                       {"sigma_m", Round(row.paper->sigma_m, kPerMetre)}});
     }
-    rows.push_back(std::move(out));
-  }
+    return out;
+  };
+  Json rows = Json::array();
+  for (const RowResult& row : results.rows) rows.push_back(row_json(row, true));
   json["rows"] = std::move(rows);
+  // Each seed's own rows, so the medians above can be checked (and the spread seen).
+  Json per_seed = Json::array();
+  for (std::size_t k = 0; k < results.seed_rows.size(); ++k) {
+    Json seed_rows = Json::array();
+    for (const RowResult& row : results.seed_rows[k]) seed_rows.push_back(row_json(row, false));
+    per_seed.push_back(Json::object({{"seed", k < results.seeds.size() ? Json(results.seeds[k]) : Json()},
+                                     {"rows", std::move(seed_rows)}}));
+  }
+  json["seed_rows"] = std::move(per_seed);
   Json touches = Json::array();
   for (std::size_t i = 0; i < results.touches.size(); ++i) {
     const TouchResult& touch = results.touches[i];

@@ -623,6 +623,7 @@ ValidationResults RunValidation(const ScenarioConfig& sc, const ValidationOption
     m.false_per_s = median([](const RowResult& x) { return x.false_per_s; });
     results.rows.push_back(m);
   }
+  results.seed_rows = std::move(per_seed);
   if (timing) {
     timing->total_s = Seconds(start);
     timing->simulation_s = sim_s;

@@ -72,6 +72,29 @@ TEST_F(ContactAttributionTest, LinkPointNormalObjectAndStableIds) {
   EXPECT_EQ(out[0].object, -1);  // nothing near the palm's side
 }
 
+// A contact condensed 6 mm off the fingertip: its surface point is on the robot's surface,
+// reached from the centroid along the normal; a contact far from every link keeps its centroid.
+TEST_F(ContactAttributionTest, SurfacePointIsTheCentroidMovedOntoTheRobot) {
+  const Eigen::Vector3d tip_axis = mirror_.kinematics().X_WL[tip_link_].linear().col(2);
+  const Eigen::Vector3d off = tip_ + 0.006 * tip_axis;
+  ContactAttributor attributor(&mirror_);
+  std::vector<AttributedContact> out;
+  std::vector<ContactEvent> events;
+  attributor.Attribute(Timestamp(10), {At(off), At(tip_ + Eigen::Vector3d(0, 0, 0.5))}, mirror_.kinematics(), &out, &events);
+  ASSERT_EQ(out.size(), 2u);
+  scene::SphereModel spheres(mirror_.model());
+  spheres.Update(mirror_.kinematics());
+  const AttributedContact& near = out[0].link >= 0 ? out[0] : out[1];
+  const AttributedContact& far = out[0].link >= 0 ? out[1] : out[0];
+  EXPECT_EQ(near.link, tip_link_);
+  EXPECT_NEAR(spheres.SignedDistance(near.surface_W), 0.0, 5e-4) << "on the robot's surface";
+  const Eigen::Vector3d moved = off - near.surface_W;
+  EXPECT_NEAR(moved.norm(), spheres.SignedDistance(off), 1e-9);
+  EXPECT_GT(moved.normalized().dot(near.n_W), 0.999) << "along the normal";
+  EXPECT_EQ(far.link, -1);
+  EXPECT_EQ(far.surface_W, far.contact.centroid_W);
+}
+
 TEST_F(ContactAttributionTest, SurpriseUnexpectedMissingAndNormal) {
   SimulationPredictorConfig config;
   config.mode = SimulationPredictorConfig::Mode::kMeanPose;

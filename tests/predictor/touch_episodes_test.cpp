@@ -12,14 +12,15 @@ AttributedContact Contact(std::uint64_t id, int object, const Eigen::Vector3d& p
   AttributedContact a;
   a.id = id;
   a.object = object;
-  a.contact.centroid_W = p;
+  a.contact.centroid_W = p + Eigen::Vector3d(0, 0, 0.004);  // 4 mm off the robot's surface
+  a.surface_W = p;
   a.contact.total_likelihood = total;
   a.contact.sources = std::move(sources);
   return a;
 }
 
 // Two fingers on one object for the whole touch: two places, each the mean of its own
-// contact's centroids — not the midpoint, even when which one is strongest alternates.
+// contact's surface points — not the midpoint, even when which one is strongest alternates.
 TEST(TouchEpisodesTest, TwoFeltContactsAreTwoPlacesEachItsOwnMean) {
   TouchEpisodes episodes({kFt});
   for (int i = 0; i < 10; ++i) {

@@ -66,6 +66,8 @@ ValidationResults MakeResults() {
   tactile.sigma_mean_m = 0.0031;
   tactile.false_per_s = 1.5;
   results.rows = {ft, fused, tactile};
+  results.seed_rows = {results.rows, results.rows};  // each seed's rows; the table is their median
+  results.seed_rows[1][1].error_mean_m = 0.0071;
 
   const std::array<std::array<bool, 3>, 3> detected = {{{true, true, false}, {true, true, true}, {false, true, false}}};
   for (int t = 0; t < 3; ++t) {
@@ -392,8 +394,13 @@ TEST(ValidationReportTest, ResultsJsonIsByteIdenticalAndHasTheContractsKeys) {
   EXPECT_EQ(a, ReadFile(dir / "noisy.json"));
 
   const Json json = Json::parse(a);
-  EXPECT_EQ(Keys(json), (std::vector<std::string>{"scenario", "seeds", "rows", "touches", "dropped",
+  EXPECT_EQ(Keys(json), (std::vector<std::string>{"scenario", "seeds", "rows", "seed_rows", "touches", "dropped",
                                                   "two_region_touches"}));
+  ASSERT_EQ(json["seed_rows"].size(), 2u);
+  EXPECT_EQ(json["seed_rows"][1]["seed"], 8);
+  ASSERT_EQ(json["seed_rows"][1]["rows"].size(), 3u);
+  EXPECT_EQ(json["seed_rows"][1]["rows"][1]["error_mean_m"].get<double>(), 0.0071);
+  EXPECT_EQ(json["seed_rows"][0]["rows"][0].count("paper"), 0u) << "the paper's figures once, in rows";
   EXPECT_EQ(json["scenario"], "synthetic");
   EXPECT_EQ(json["seeds"], Json::array({7, 8}));
   EXPECT_EQ(json["dropped"], 1);

@@ -24,6 +24,9 @@ struct AttributedContact {
   int link{-1};
   Eigen::Vector3d p_L{Eigen::Vector3d::Zero()};  ///< centroid in the link frame (m)
   Eigen::Vector3d n_W{Eigen::Vector3d::UnitZ()};  ///< outward robot surface normal
+  /// The robot surface point nearest the centroid (the centroid moved along n_W onto the
+  /// mirror's surface): where on the robot the contact is; the centroid when no link is near.
+  Eigen::Vector3d surface_W{Eigen::Vector3d::Zero()};
   int object{-1};                                 ///< −1: no mirror object within 3σ
   std::uint64_t id{0};                            ///< stable across cycles
 };

@@ -23,10 +23,12 @@ class TouchEpisodes {
 
   /// One cycle's contacts. While any is felt the episode goes on: each felt contact on an
   /// object with at least half the strongest felt one's total likelihood (a stray voxel of
-  /// F/T evidence is not a touch) adds its centroid under its id, so two fingers are two
-  /// places. The first cycle without a felt contact ends it: each id present in at least half
-  /// of its cycles becomes a place, the mean of its centroids, unless a place of that object
-  /// lies within `distinct` already. Returns whether places were added.
+  /// F/T evidence is not a touch) adds its robot surface point (AttributedContact::surface_W:
+  /// the object touched the robot there, so its surface passes through it) under its id, so
+  /// two fingers are two places. The first cycle without a felt contact ends it: each id
+  /// present in at least half of its cycles becomes a place, the mean of its surface points,
+  /// unless a place of that object lies within `distinct` already. Returns whether places
+  /// were added.
   bool Observe(const std::vector<AttributedContact>& contacts, double distinct = 0.01);
 
   /// Distinct places per object index.

@@ -72,7 +72,8 @@ struct TouchView {
 struct ValidationResults {
   std::string scenario;  ///< scenario name
   std::vector<int> seeds;
-  std::vector<RowResult> rows;
+  std::vector<RowResult> rows;                   ///< per row, the median over seeds of each figure
+  std::vector<std::vector<RowResult>> seed_rows;  ///< each seed's rows (same order as seeds)
   std::vector<TouchResult> touches;  ///< the first seed's touches
   std::vector<TouchView> views;      ///< selected touches for the 3D view
   int dropped{0};                    ///< touches that never touched
