@@ -64,7 +64,11 @@ std::string PerSeedErrors(const ValidationResults& r) {
   os << "):\n";
   for (std::size_t i = 0; i < r.rows.size(); ++i) {
     os << "  " << std::left << std::setw(30) << r.rows[i].name << std::right;
-    for (const auto& seed : r.seed_rows) os << " " << std::setw(5) << (i < seed.size() ? 100 * seed[i].error_mean_m : 0.0);
+    for (const auto& seed : r.seed_rows) {
+      os << " " << std::setw(5);
+      if (i < seed.size() && seed[i].detected > 0) os << 100 * seed[i].error_mean_m;
+      else os << "-";  // nothing detected: no ε
+    }
     os << "\n";
   }
   return os.str();

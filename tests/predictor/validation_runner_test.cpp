@@ -65,6 +65,30 @@ TEST(ValidationRunner, ScenarioErrorsNameTheFileAndKey) {
   EXPECT_THROWS_MESSAGE(RunValidation(unknown, {}), LoadError, "no object 'teapot'");
 }
 
+// The table's row is each figure's median over seeds; ε and σ only over the seeds that
+// detected something (a seed without a detection has no ε, not ε = 0).
+TEST(ValidationRunner, MedianOverSeedsSkipsSeedsWithoutDetectionsForTheError) {
+  auto row = [](int detected, double error, double sigma, double false_per_s) {
+    RowResult r;
+    r.name = "Tactile";
+    r.detected = detected;
+    r.total = 40;
+    r.error_mean_m = error;
+    r.sigma_mean_m = sigma;
+    r.false_per_s = false_per_s;
+    return r;
+  };
+  const std::vector<std::vector<RowResult>> seeds{{row(4, 0.010, 0.001, 0.1)}, {row(1, 0.020, 0.002, 0.3)},
+                                                  {row(2, 0.011, 0.003, 0.0)}, {row(0, 0.0, 0.0, 0.2)}};
+  const RowResult m = MedianOverSeeds(seeds, 0);
+  EXPECT_EQ(m.name, "Tactile");
+  EXPECT_EQ(m.detected, 2) << "median of 4, 1, 2, 0 is 1.5, rounded";
+  EXPECT_DOUBLE_EQ(m.error_mean_m, 0.011) << "median of 10, 20, 11 mm; the seed without detections left out";
+  EXPECT_DOUBLE_EQ(m.sigma_mean_m, 0.002);
+  EXPECT_DOUBLE_EQ(m.false_per_s, 0.15) << "false contacts count in every seed";
+  EXPECT_EQ(MedianOverSeeds({{row(0, 0, 0, 0)}}, 0).error_mean_m, 0.0);
+}
+
 TEST(ValidationRunner, GeneratedApproachesAreUnitAndPointAwayFromTheRobot) {
   const auto d = GenerateApproaches(15);
   ASSERT_EQ(d.size(), 15u);

@@ -26,6 +26,10 @@ struct ValidationOptions {
 
 /// Runs the scenario for every seed. The rows' figures are medians over the seeds; the
 /// touches and views are the first seed's. @throws LoadError for a bad scenario.
+/// Row `r` of the table from each seed's rows: the median of each figure; ε and σ over the
+/// seeds in which the row detected a touch (0 when it never did).
+RowResult MedianOverSeeds(const std::vector<std::vector<RowResult>>& per_seed, std::size_t r);
+
 ValidationResults RunValidation(const ScenarioConfig& scenario, const ValidationOptions& options,
                                 ValidationTiming* timing = nullptr);
 
