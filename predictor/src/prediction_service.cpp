@@ -212,7 +212,15 @@ void PredictionService::OnCycle(Timestamp stamp) {
 // mirror takes the result.
 void PredictionService::RefineFromTouches(CycleOutput* cycle) {
   CycleOutput& out = *cycle;
-  touches_->Observe(out.contacts);
+  // A place the object's current estimate (the depth posterior when there is one) puts more
+  // than 2σ + 1 cm from its surface is not where this object was touched (a felt contact on a
+  // neighbouring finger, most often): left out rather than bending the pose towards it.
+  touches_->Observe(out.contacts, 0.01, [&](int object, const Eigen::Vector3d& place) {
+    const scene::ObjectSdf* sdf = simulator_->Sdf(object);
+    if (sdf == nullptr) return true;
+    const scene::PoseEstimate& now = simulator_->SamplingEstimate(object);
+    return std::abs(sdf->Distance(now.X_WO.inverse() * place)) <= 2 * scene::PositionSigma(now) + 0.01;
+  });
   RefinerConfig refiner;
   refiner.contact_sigma = 0.01;  // a condensed contact is good to about a centimetre, not to a probe's 3 mm
   refiner.robust_scale = 0.01;

@@ -10,7 +10,8 @@ bool TouchEpisodes::Felt(const AttributedContact& a) const {
                      [&](fusion::SourceId id) { return std::binary_search(sources.begin(), sources.end(), id); });
 }
 
-bool TouchEpisodes::Observe(const std::vector<AttributedContact>& contacts, double distinct) {
+bool TouchEpisodes::Observe(const std::vector<AttributedContact>& contacts, double distinct,
+                            const std::function<bool(int, const Eigen::Vector3d&)>& accept) {
   double strongest = 0.0;
   for (const AttributedContact& a : contacts)
     if (Felt(a)) strongest = std::max(strongest, a.contact.total_likelihood);
@@ -33,6 +34,7 @@ bool TouchEpisodes::Observe(const std::vector<AttributedContact>& contacts, doub
   for (const EpisodeContact& e : episode_) {
     if (2 * e.cycles < episode_cycles_) continue;  // a passing contact, not a place touched
     const Eigen::Vector3d point = e.sum / e.cycles;
+    if (accept && !accept(e.object, point)) continue;
     auto& points = places_[e.object];
     if (std::all_of(points.begin(), points.end(), [&](const Eigen::Vector3d& p) { return (p - point).norm() > distinct; })) {
       points.push_back(point);

@@ -64,5 +64,24 @@ TEST(TouchEpisodesTest, OnlyFeltStrongLastingContactsOnAnObjectArePlaces) {
   EXPECT_FALSE(episodes.Observe({})) << "no episode going on";
 }
 
+// A vetting callback drops the places it rejects (the service rejects those its depth-informed
+// estimate puts far from the object's surface); the others are kept as usual.
+TEST(TouchEpisodesTest, RejectedPlacesAreDropped) {
+  TouchEpisodes episodes({kFt});
+  std::vector<std::pair<int, Eigen::Vector3d>> asked;
+  auto accept = [&](int object, const Eigen::Vector3d& place) {
+    asked.emplace_back(object, place);
+    return place.y() < 0.05;  // "the object's surface is near y = 0"
+  };
+  for (int i = 0; i < 4; ++i)
+    episodes.Observe({Contact(1, 0, Eigen::Vector3d(0.5, 0, 1), 1.0, {kFt}), Contact(2, 0, Eigen::Vector3d(0.5, 0.08, 1), 1.0, {kFt})},
+                     0.01, accept);
+  EXPECT_TRUE(episodes.Observe({}, 0.01, accept));
+  ASSERT_EQ(asked.size(), 2u) << "each new place is asked about once, when the touch is over";
+  EXPECT_EQ(asked[0].first, 0);
+  ASSERT_EQ(episodes.places().at(0).size(), 1u);
+  EXPECT_TRUE(episodes.places().at(0)[0].isApprox(Eigen::Vector3d(0.5, 0, 1), 1e-12));
+}
+
 }  // namespace
 }  // namespace contactfusion::predictor

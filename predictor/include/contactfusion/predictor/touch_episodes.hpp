@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <vector>
 
@@ -29,7 +30,10 @@ class TouchEpisodes {
   /// present in at least half of its cycles becomes a place, the mean of its surface points,
   /// unless a place of that object lies within `distinct` already. Returns whether places
   /// were added.
-  bool Observe(const std::vector<AttributedContact>& contacts, double distinct = 0.01);
+  /// `accept(object, place)`, when given, vets each new place (e.g. against what the camera
+  /// says of the object's pose); a rejected place is dropped.
+  bool Observe(const std::vector<AttributedContact>& contacts, double distinct = 0.01,
+               const std::function<bool(int, const Eigen::Vector3d&)>& accept = {});
 
   /// Distinct places per object index.
   const std::map<int, std::vector<Eigen::Vector3d>>& places() const { return places_; }
