@@ -73,13 +73,16 @@ void SimulationPredictor::Observe(const std::vector<Eigen::Vector3d>& points_W) 
   mirror_->Snapshot(&snapshot_);
   for (auto& a : assigned_) a.clear();
   association_radius_.resize(objects_.size());
-  for (std::size_t e = 0; e < objects_.size(); ++e)  // 3σ of the position estimate + 1 cm
-    association_radius_[e] = 3 * scene::PositionSigma(snapshot_.objects[objects_[e]]) + 0.01;
+  X_OW_.resize(objects_.size());
+  for (std::size_t e = 0; e < objects_.size(); ++e) {  // once per call, not per point
+    association_radius_[e] = 3 * scene::PositionSigma(snapshot_.objects[objects_[e]]) + 0.01;  // 3σ + 1 cm
+    X_OW_[e] = snapshot_.objects[objects_[e]].X_WO.inverse();
+  }
   for (const Eigen::Vector3d& p : points_W) {
     int best = -1;
     double best_d = std::numeric_limits<double>::infinity();
     for (std::size_t e = 0; e < objects_.size(); ++e) {
-      const double d = std::abs(sdf_[e]->Distance(snapshot_.objects[objects_[e]].X_WO.inverse() * p));
+      const double d = std::abs(sdf_[e]->Distance(X_OW_[e] * p));
       if (d <= association_radius_[e] && d < best_d) {
         best_d = d;
         best = static_cast<int>(e);

@@ -508,24 +508,19 @@ double Median(std::vector<double> v) {
 RowResult MedianOverSeeds(const std::vector<std::vector<RowResult>>& per_seed, std::size_t r) {
   CF_THROW_UNLESS(!per_seed.empty() && r < per_seed.front().size(), "MedianOverSeeds: no row ", r);
   RowResult m = per_seed.front()[r];
-  auto median = [&](auto field) {
+  // ε and σ only over the seeds in which the row detected something: a seed without a
+  // detection has no ε (its 0 would pull the median down).
+  auto median = [&](auto field, bool detecting_seeds_only = false) {
     std::vector<double> v;
-    for (const auto& seed_rows : per_seed) v.push_back(static_cast<double>(field(seed_rows[r])));
-    return Median(v);
+    for (const auto& seed_rows : per_seed)
+      if (!detecting_seeds_only || seed_rows[r].detected > 0) v.push_back(static_cast<double>(field(seed_rows[r])));
+    return Median(v);  // 0 when empty
   };
   m.detected = static_cast<int>(std::lround(median([](const RowResult& x) { return x.detected; })));
   m.total = static_cast<int>(std::lround(median([](const RowResult& x) { return x.total; })));
-  // ε and σ over the seeds in which the row detected something: a seed without a detection
-  // has no ε (its 0 would pull the median down).
-  auto median_detected = [&](auto field) {
-    std::vector<double> v;
-    for (const auto& seed_rows : per_seed)
-      if (seed_rows[r].detected > 0) v.push_back(field(seed_rows[r]));
-    return v.empty() ? 0.0 : Median(v);
-  };
-  m.error_mean_m = median_detected([](const RowResult& x) { return x.error_mean_m; });
-  m.error_sd_m = median_detected([](const RowResult& x) { return x.error_sd_m; });
-  m.sigma_mean_m = median_detected([](const RowResult& x) { return x.sigma_mean_m; });
+  m.error_mean_m = median([](const RowResult& x) { return x.error_mean_m; }, true);
+  m.error_sd_m = median([](const RowResult& x) { return x.error_sd_m; }, true);
+  m.sigma_mean_m = median([](const RowResult& x) { return x.sigma_mean_m; }, true);
   m.false_per_s = median([](const RowResult& x) { return x.false_per_s; });
   return m;
 }

@@ -5,8 +5,8 @@
 /// `horizon` seconds ahead, emitted as Support on the robot's surface. `mean_pose` is the
 /// paper's (binary 0.5 at the mean object pose); `sampled` spreads over K poses drawn from each
 /// object's pose distribution: p = weight × fraction / max fraction. That distribution is the
-/// mirror's estimate (the prior) or, once depth points of the object near the robot have been
-/// observed, the posterior given them (Observe): sensing narrows what the simulator predicts.
+/// mirror's estimate (the prior) or, once the depth camera has seen the object, the posterior
+/// given those points (Observe): sensing narrows what the simulator predicts.
 /// Fast path: a signed distance field per object (built once) queried at the robot's surface
 /// samples.
 
@@ -56,9 +56,10 @@ class SimulationPredictor {
                fusion::HypothesisBatch* batch);
 
   /// Points the depth camera sees (world frame): the range generator's scene points (every
-  /// few pixels, not the robot) or its hypotheses near the robot. Each is given to the object whose surface at its estimate
-  /// lies nearest (within 3σ of its position + 1 cm; points on environment objects such as the
-  /// table are left out), and each object with enough points gets the posterior pose: MAP by
+  /// few pixels, not the robot) or its hypotheses near the robot. Each is given to the object
+  /// whose surface at its estimate lies nearest (within 3σ of its position + 1 cm; points on
+  /// environment objects such as the table are left out), and each object with enough points
+  /// gets the posterior pose: MAP by
   /// RefinePose with a Cauchy loss, covariance H⁻¹. Kept until the next call; an object whose
   /// estimate changes meanwhile falls back to its prior. Sampled mode with condition_on_depth.
   void Observe(const std::vector<Eigen::Vector3d>& points_W);
@@ -109,6 +110,7 @@ class SimulationPredictor {
   std::vector<Posterior> posterior_;                     // per entry of objects_
   std::vector<std::vector<Eigen::Vector3d>> assigned_;    // per entry: its observed points
   std::vector<double> association_radius_;                // per entry, of the latest Observe (m)
+  std::vector<Eigen::Isometry3d> X_OW_;                   // per entry, of the latest Observe
 };
 
 }  // namespace contactfusion::predictor
