@@ -27,8 +27,15 @@ include(cmake/ContactfusionLibrary.cmake)
 
 add_subdirectory(fusion)
 add_subdirectory(scene)
-add_subdirectory(fusion/generators)
 add_subdirectory(predictor)
+
+# The built-in data (config/, meshes/) sits beside the binary as it will once installed:
+# bin/contactfusion finds ../share/contactfusion, in the build tree and under any prefix.
+file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/share/contactfusion)
+foreach(data config meshes)
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${data} ${PROJECT_BINARY_DIR}/share/contactfusion/${data} SYMBOLIC)
+endforeach()
+install(DIRECTORY config meshes DESTINATION share/contactfusion PATTERN "*.py" EXCLUDE)
 
 if(CONTACTFUSION_BUILD_TESTS)
   enable_testing()

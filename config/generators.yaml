@@ -1,6 +1,6 @@
 # contactfusion sensor hypothesis generators (paper §IV–V). Every key is optional; the values
 # below are the defaults. Units: m, N, N·m, s, rad (angles in degrees where the key says so).
-# Input conventions (DESIGN.md): a wrench is what the environment exerts on the hand, in the
+# Input conventions (README "Output contract" and predictor/generators/README.md): a wrench is what the environment exerts on the hand, in the
 # F/T sensor frame about its origin; depth images are float metres along the optical axis
 # (0 or NaN = invalid), pinhole intrinsics from the robot config; joint states by name.
 

@@ -1,8 +1,8 @@
 add_subdirectory(common)
 
-# The fusion core (paper §III): no scene dependency.
+# The fusion core (paper §III): hypotheses, the space, the integrator, the condenser, Null
+# regions, export. Knows nothing of the scene.
 contactfusion_library(contactfusion_fusion fusion
-  src/types.cpp
   src/rejection.cpp
   src/hypothesis_space.cpp
   src/integrator.cpp

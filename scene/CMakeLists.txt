@@ -3,7 +3,8 @@ find_package(assimp REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(fcl 0.7 REQUIRED)
 find_package(PkgConfig REQUIRED)
-# Bullet in double precision only (PITFALLS.md: find_package(Bullet) picks the float build).
+# Bullet in double precision only: find_package(Bullet) finds the float build, and mixing the
+# two corrupts memory silently.
 pkg_check_modules(BULLET64 REQUIRED IMPORTED_TARGET bullet-float64)
 
 # Robot models, kinematics, geometry, collision and ray casts: no dependency on fusion/.
@@ -23,9 +24,12 @@ contactfusion_library(contactfusion_scene scene
   src/sphere_model.cpp
   src/surface_samples.cpp
   src/object_sdf.cpp
-  src/simulated_world.cpp
-  src/inverse_kinematics.cpp)
+  src/pose_refiner.cpp)
 target_include_directories(contactfusion_scene SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(contactfusion_scene
   PUBLIC contactfusion_common Eigen3::Eigen fcl PkgConfig::BULLET64
   PRIVATE ${urdfdom_LIBRARIES} assimp::assimp ZLIB::ZLIB)
+
+# The physical stand-in for a real robot (ground truth, IK): only the validation and the
+# simulated robot link it.
+add_subdirectory(sim)

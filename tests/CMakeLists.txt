@@ -3,7 +3,9 @@ if(CONTACTFUSION_BUILD_TESTS)
   include(GoogleTest)
   enable_testing()
 
-  # One test binary per module; each file tests one header.
+  # One test binary per target, its files mirroring the target's folder; each file tests one
+  # header. Tests find the built-in data through the binary's own ../share/contactfusion
+  # (build/tests → build/share/contactfusion), exactly as the installed command does.
   function(contactfusion_add_test_binary name)
     add_executable(${name} ${ARGN})
     target_link_libraries(${name} PRIVATE GTest::gtest_main)
@@ -14,6 +16,11 @@ if(CONTACTFUSION_BUILD_TESTS)
       CONTACTFUSION_ROBOTS_DIR="${CONTACTFUSION_ROBOTS_DIR}")
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
   endfunction()
+
+  contactfusion_add_test_binary(common_tests
+    fusion/common/enum_names_test.cpp
+    fusion/common/yaml_archive_test.cpp)
+  target_link_libraries(common_tests PRIVATE contactfusion_common)
 
   contactfusion_add_test_binary(fusion_tests
     fusion/voxel_key_test.cpp
@@ -27,6 +34,7 @@ if(CONTACTFUSION_BUILD_TESTS)
     fusion/models_path_test.cpp)
   target_link_libraries(fusion_tests PRIVATE contactfusion_fusion)
 
+  # Scene tests load robots through io's robot config reader (tests may use any layer).
   contactfusion_add_test_binary(scene_tests
     scene/mesh_loader_test.cpp
     scene/urdf_loader_test.cpp
@@ -36,52 +44,81 @@ if(CONTACTFUSION_BUILD_TESTS)
     scene/scene_mirror_test.cpp
     scene/sphere_model_test.cpp
     scene/object_sdf_test.cpp
-    scene/simulated_world_test.cpp)
-  target_link_libraries(scene_tests PRIVATE contactfusion_scene contactfusion_predictor nlohmann_json::nlohmann_json)
+    scene/pose_refiner_test.cpp)
+  target_link_libraries(scene_tests PRIVATE contactfusion_scene contactfusion_io nlohmann_json::nlohmann_json)
+
+  contactfusion_add_test_binary(scene_sim_tests
+    scene/sim/simulated_world_test.cpp)
+  target_link_libraries(scene_sim_tests PRIVATE contactfusion_scene_sim contactfusion_io nlohmann_json::nlohmann_json)
 
   contactfusion_add_test_binary(generators_tests
-    generators/force_torque_generator_test.cpp
-    generators/tactile_generator_test.cpp
-    generators/finger_pose_generator_test.cpp
-    generators/motion_support_generator_test.cpp
-    generators/range_generator_test.cpp)
-  target_link_libraries(generators_tests PRIVATE contactfusion_generators contactfusion_predictor)
+    predictor/generators/force_torque_generator_test.cpp
+    predictor/generators/tactile_generator_test.cpp
+    predictor/generators/finger_pose_generator_test.cpp
+    predictor/generators/motion_support_generator_test.cpp
+    predictor/generators/range_generator_test.cpp
+    predictor/generators/simulator_support_generator_test.cpp)
+  target_link_libraries(generators_tests PRIVATE contactfusion_generators contactfusion_io)
 
-  contactfusion_add_test_binary(predictor_tests
-    predictor/fuse_config_test.cpp
-    predictor/fuse_records_test.cpp
-    predictor/fuse_command_test.cpp
-    predictor/robot_config_yaml_test.cpp
-    predictor/render_command_test.cpp
-    predictor/generators_config_yaml_test.cpp
-    predictor/scene_refiner_test.cpp
-    predictor/null_regions_test.cpp
-    predictor/simulation_predictor_test.cpp
-    predictor/contact_attribution_test.cpp
-    predictor/touch_episodes_test.cpp
-    predictor/prediction_service_test.cpp
-    predictor/replay_command_test.cpp
-    predictor/validation_report_test.cpp
-    predictor/validation_runner_test.cpp
-    predictor/simulated_sensors_test.cpp)
-  # zlib: validation_report_test decodes Chromium's PNG screenshots.
+  contactfusion_add_test_binary(prediction_tests
+    predictor/prediction/null_regions_test.cpp
+    predictor/prediction/contact_attribution_test.cpp
+    predictor/prediction/surprise_detector_test.cpp
+    predictor/prediction/touch_episodes_test.cpp
+    predictor/prediction/prediction_service_test.cpp)
+  target_link_libraries(prediction_tests PRIVATE contactfusion_prediction contactfusion_io contactfusion_cli)
+
+  contactfusion_add_test_binary(io_tests
+    predictor/io/fuse_config_test.cpp
+    predictor/io/fuse_records_test.cpp
+    predictor/io/readings_test.cpp
+    predictor/io/robot_config_yaml_test.cpp
+    predictor/io/generators_config_yaml_test.cpp
+    predictor/io/config_round_trip_test.cpp)
+  target_link_libraries(io_tests PRIVATE contactfusion_io contactfusion_validation)
+
+  # zlib: report_test decodes Chromium's PNG screenshots.
   find_package(ZLIB REQUIRED)
-  target_link_libraries(predictor_tests PRIVATE contactfusion_predictor ZLIB::ZLIB)
+  contactfusion_add_test_binary(validation_tests
+    predictor/validation/report_test.cpp
+    predictor/validation/runner_test.cpp
+    predictor/validation/sensor_models_test.cpp)
+  target_link_libraries(validation_tests PRIVATE contactfusion_validation ZLIB::ZLIB)
+
+  contactfusion_add_test_binary(cli_tests
+    predictor/cli/fuse_command_test.cpp
+    predictor/cli/render_command_test.cpp
+    predictor/cli/replay_command_test.cpp)
+  target_link_libraries(cli_tests PRIVATE contactfusion_cli)
 
   # Own binary: it replaces malloc to count allocations.
   contactfusion_add_test_binary(allocation_tests
-    predictor/service_allocation_test.cpp
+    predictor/prediction/service_allocation_test.cpp
     bench/allocation_counter.cpp)
-  target_link_libraries(allocation_tests PRIVATE contactfusion_predictor)
+  target_link_libraries(allocation_tests PRIVATE contactfusion_prediction contactfusion_io)
+
+  # The layers: no #include of a higher layer, and each folder includes only what its
+  # target links (the table in scripts/check_layers.py, the same as the CMake link lines).
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  add_test(NAME layout.include_layers
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_layers.py ${PROJECT_SOURCE_DIR})
+  set_tests_properties(layout.include_layers PROPERTIES PASS_REGULAR_EXPRESSION "layers: ok")
+  # No header, comment or doc of the project points outside the repository.
+  add_test(NAME layout.stands_alone
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_layers.py ${PROJECT_SOURCE_DIR} --outside-references)
+  set_tests_properties(layout.stands_alone PROPERTIES PASS_REGULAR_EXPRESSION "references: ok")
 
   # The command line as a user runs it, on the shipped example.
+  set(cf $<TARGET_FILE:contactfusion>)
   add_test(NAME cli.fuse_example
     COMMAND contactfusion fuse ${PROJECT_SOURCE_DIR}/config/examples/two_contacts.jsonl
             --config ${PROJECT_SOURCE_DIR}/config/integrator.yaml --strict)
   set_tests_properties(cli.fuse_example PROPERTIES PASS_REGULAR_EXPRESSION "\"centroid\"")
   add_test(NAME cli.fuse_malformed_exits_2
-    COMMAND sh -c "\"$1\" fuse \"$2\"; test $? -eq 2" sh $<TARGET_FILE:contactfusion>
-            ${PROJECT_SOURCE_DIR}/tests/predictor/data/malformed.jsonl)
+    COMMAND sh -c "\"$1\" fuse \"$2\"; test $? -eq 2" sh ${cf}
+            ${PROJECT_SOURCE_DIR}/tests/predictor/cli/data/malformed.jsonl)
+  set_tests_properties(cli.fuse_malformed_exits_2 PROPERTIES
+    PASS_REGULAR_EXPRESSION "malformed.jsonl:3: hypotheses\\[0\\]\\.p: got")
   add_test(NAME cli.replay_example
     COMMAND contactfusion replay ${PROJECT_SOURCE_DIR}/config/examples/readings.jsonl)
   set_tests_properties(cli.replay_example PROPERTIES PASS_REGULAR_EXPRESSION "\"link\":\"finger1_distal\"")
@@ -89,11 +126,23 @@ if(CONTACTFUSION_BUILD_TESTS)
     COMMAND contactfusion inspect ${PROJECT_SOURCE_DIR}/config/robots/builtin.yaml --joints joint2=0.5,joint4=1.2)
   set_tests_properties(cli.inspect_builtin PROPERTIES PASS_REGULAR_EXPRESSION "\"name\": \"finger3_distal\"")
   add_test(NAME cli.inspect_unknown_joint_exits_2
-    COMMAND sh -c "\"$1\" inspect \"$2\" --joints elbow=1; test $? -eq 2" sh $<TARGET_FILE:contactfusion>
+    COMMAND sh -c "\"$1\" inspect \"$2\" --joints elbow=1; test $? -eq 2" sh ${cf}
             ${PROJECT_SOURCE_DIR}/config/robots/builtin.yaml)
   set_tests_properties(cli.inspect_unknown_joint_exits_2 PROPERTIES PASS_REGULAR_EXPRESSION "unknown joint 'elbow'")
-  set_tests_properties(cli.fuse_malformed_exits_2 PROPERTIES
-    PASS_REGULAR_EXPRESSION "malformed.jsonl:3: hypotheses\\[0\\]\\.p: got")
+  # A progress bar only on a terminal: a redirected standard error gets no carriage returns.
+  add_test(NAME cli.validate_no_progress_when_redirected
+    COMMAND sh -c "\"$1\" validate --scenario \"$2\" --report \"$3\" 2>&1 >/dev/null | od -c | grep -c '\\\\r' | grep -qx 0 && echo no-progress-bar"
+            sh ${cf} ${PROJECT_SOURCE_DIR}/tests/predictor/validation/data/validation_reduced.yaml
+            ${CMAKE_CURRENT_BINARY_DIR}/validate_redirected)
+  set_tests_properties(cli.validate_no_progress_when_redirected PROPERTIES PASS_REGULAR_EXPRESSION "no-progress-bar")
+
+  # Installed: the binary, libraries, headers, CMake package and data under a fresh prefix;
+  # a downstream project fuses through the installed package; the installed command runs
+  # from outside the clone.
+  add_test(NAME install.downstream
+    COMMAND sh ${PROJECT_SOURCE_DIR}/tests/downstream/run_install_test.sh ${PROJECT_BINARY_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/install_test ${CMAKE_COMMAND})
+  set_tests_properties(install.downstream PROPERTIES PASS_REGULAR_EXPRESSION "install test: ok" TIMEOUT 600)
 endif()
 
 if(CONTACTFUSION_BUILD_BENCHMARKS)

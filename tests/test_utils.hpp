@@ -37,7 +37,7 @@ inline std::string WriteTempFile(const std::string& name, const std::string& tex
 }
 
 /// The path of a third-party robot model file under CONTACTFUSION_ROBOTS_DIR (CMake option,
-/// default ../shared/robots), or empty when it is absent.
+/// the CMake default is a folder beside the clone), or empty when it is absent.
 inline std::string FindRobotModel(const std::string& relative) {
   const std::filesystem::path path = std::filesystem::path(CONTACTFUSION_ROBOTS_DIR) / relative;
   return std::filesystem::exists(path) ? path.string() : std::string();

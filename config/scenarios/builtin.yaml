@@ -1,5 +1,5 @@
 # The validation experiment on the built-in robot and scene (../../README.md "Validation";
-# the contract is VALIDATION.md). Paths are relative to this file. Every key but the four
+# the experiment is described in predictor/validation/README.md). Paths are relative to this file. Every key but the four
 # files and the targets is optional; the values below are the contract's defaults.
 name: builtin
 robot: ../robots/builtin.yaml          # the true robot (the mirror's gets link-offset errors)
@@ -11,7 +11,7 @@ targets:            # objects touched; `directions: N` generates N approach dire
   - {object: box, directions: 15}
   - {object: cylinder, directions: 15, azimuth_span_deg: 60, aim_height: 0.7}   # between the others, short
   - {object: sprayer, directions: 15}
-noise:                                 # sensor noise (VALIDATION.md "Sensor noise and errors")
+noise:                                 # sensor noise (predictor/validation/README.md "Sensors")
   force_sigma: 0.2                     # N
   torque_sigma: 0.01                   # N·m
   force_bias_drift: 0.05               # N/√s random walk

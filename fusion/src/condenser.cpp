@@ -97,14 +97,6 @@ bool ContactOrder(const Contact& a, const Contact& b) {
 
 }  // namespace
 
-std::string_view MethodName(CondenseMethod m) { return m == CondenseMethod::kThreshold ? "threshold" : "cluster"; }
-
-std::optional<CondenseMethod> ParseMethod(std::string_view name) {
-  if (name == "threshold") return CondenseMethod::kThreshold;
-  if (name == "cluster") return CondenseMethod::kCluster;
-  return std::nullopt;
-}
-
 ConfigProblems Validate(const CondenserSpec& spec) {
   ConfigProblems problems;
   auto text = [](double v) {

@@ -5,13 +5,6 @@
 
 namespace contactfusion::fusion {
 
-double FuseIndependent(const std::vector<double>& likelihoods) {
-  if (likelihoods.empty()) return 0.0;
-  double none = 1.0;
-  for (double p : likelihoods) none *= 1.0 - p;
-  return 1.0 - none;
-}
-
 bool NormaliseSingleContact(std::vector<double>* p) {
   double sum = 0.0;
   for (double v : *p) sum += v;

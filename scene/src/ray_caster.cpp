@@ -17,7 +17,7 @@ static_assert(sizeof(btScalar) == 8, "Bullet must be the double-precision build 
 namespace contactfusion::scene {
 namespace {
 
-constexpr btScalar kMargin = 1e-4;  // Bullet's 4 cm default would shift every hit (PITFALLS.md)
+constexpr btScalar kMargin = 1e-4;  // Bullet's 4 cm default would shift every hit (scene/README.md "Pitfalls")
 
 btVector3 Bt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
 Eigen::Vector3d Eig(const btVector3& v) { return Eigen::Vector3d(v.x(), v.y(), v.z()); }

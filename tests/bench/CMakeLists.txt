@@ -1,21 +1,21 @@
 find_package(benchmark REQUIRED)
-# Built by default, not run by CTest: ./build/tests/bench/contactfusion_bench
+# Built by default, not run by CTest: ./build/tests/bench/contactfusion_*bench
 add_executable(contactfusion_bench fusion_bench.cpp allocation_counter.cpp)
 target_link_libraries(contactfusion_bench PRIVATE contactfusion_fusion benchmark::benchmark)
 target_compile_options(contactfusion_bench PRIVATE ${CONTACTFUSION_WARNINGS})
 
 add_executable(contactfusion_scene_bench scene_bench.cpp)
-target_link_libraries(contactfusion_scene_bench PRIVATE contactfusion_scene contactfusion_predictor benchmark::benchmark)
+target_link_libraries(contactfusion_scene_bench PRIVATE contactfusion_scene contactfusion_io benchmark::benchmark)
 target_compile_options(contactfusion_scene_bench PRIVATE ${CONTACTFUSION_WARNINGS})
 target_compile_definitions(contactfusion_scene_bench PRIVATE CONTACTFUSION_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(contactfusion_generators_bench generators_bench.cpp)
-target_link_libraries(contactfusion_generators_bench PRIVATE contactfusion_generators contactfusion_predictor benchmark::benchmark)
+target_link_libraries(contactfusion_generators_bench PRIVATE contactfusion_generators contactfusion_io benchmark::benchmark)
 target_compile_options(contactfusion_generators_bench PRIVATE ${CONTACTFUSION_WARNINGS})
 target_compile_definitions(contactfusion_generators_bench PRIVATE CONTACTFUSION_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(contactfusion_service_bench service_bench.cpp allocation_counter.cpp)
-target_link_libraries(contactfusion_service_bench PRIVATE contactfusion_predictor)
+target_link_libraries(contactfusion_service_bench PRIVATE contactfusion_prediction contactfusion_io)
 target_include_directories(contactfusion_service_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_options(contactfusion_service_bench PRIVATE ${CONTACTFUSION_WARNINGS})
 target_compile_definitions(contactfusion_service_bench PRIVATE CONTACTFUSION_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

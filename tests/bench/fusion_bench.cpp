@@ -130,7 +130,7 @@ void FuseWorkload(benchmark::State& state, const Workload& w, Retention retentio
 }
 
 // `saturating`: OctoMap's default clamping, under which a voxel hit ~5 times stops changing
-// and updateNode returns after a search (PITFALLS.md). Otherwise the clamping thresholds
+// and updateNode returns after a search (fusion/README.md "Pitfalls"). Otherwise the clamping thresholds
 // and hit probability are set so no voxel saturates and every call is a real update.
 void OcTreeWorkload(benchmark::State& state, const Workload& w, bool saturating) {
   octomap::OcTree tree(0.005);

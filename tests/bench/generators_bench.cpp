@@ -16,9 +16,9 @@
 #include "contactfusion/generators/motion_support_generator.hpp"
 #include "contactfusion/generators/range_generator.hpp"
 #include "contactfusion/generators/tactile_generator.hpp"
-#include "contactfusion/predictor/robot_config_yaml.hpp"
-#include "contactfusion/predictor/scene_config_yaml.hpp"
-#include "contactfusion/predictor/simulation_predictor.hpp"
+#include "contactfusion/io/robot_config_yaml.hpp"
+#include "contactfusion/io/scene_config_yaml.hpp"
+#include "contactfusion/generators/simulator_support_generator.hpp"
 #include "contactfusion/scene/scene_mirror.hpp"
 #include "contactfusion/scene/scene_renderer.hpp"
 
@@ -142,7 +142,7 @@ void BM_Range320x240(benchmark::State& s) { Range(s, 1); }
 
 // The simulator's Support with the fingertip 5 mm into the cylinder, whose pose is uncertain
 // by 2 cm and 2° (σ): mean_pose (one pose) against sampled (K = 16 poses).
-void Simulator(benchmark::State& state, predictor::SimulationPredictorConfig::Mode mode) {
+void Simulator(benchmark::State& state, generators::SimulatorSupportConfig::Mode mode) {
   Fixture& f = F();
   scene::SceneMirror mirror(f.robot, f.objects);
   mirror.SetConfiguration(f.data.q, Timestamp(1));
@@ -153,17 +153,17 @@ void Simulator(benchmark::State& state, predictor::SimulationPredictorConfig::Mo
   e.covariance.diagonal().head<3>().setConstant(0.02 * 0.02);
   e.covariance.diagonal().tail<3>().setConstant(std::pow(2 * M_PI / 180, 2));
   if (mirror.SetObjectEstimate(*mirror.FindObject("cylinder"), e)) state.SkipWithError("cylinder pose refused");
-  predictor::SimulationPredictorConfig c;
+  generators::SimulatorSupportConfig c;
   c.mode = mode;
-  predictor::SimulationPredictor predictor(&mirror, c, f.grid);
+  generators::SimulatorSupportGenerator predictor(&mirror, c, f.grid);
   const Eigen::VectorXd still = Eigen::VectorXd::Zero(mirror.model().num_positions());
   fusion::HypothesisBatch batch;
   std::int64_t stamp = 2;
   Measure(state, [&] { predictor.Predict(Timestamp(stamp++), mirror.kinematics(), still, &batch); });
   state.counters["hypotheses"] = static_cast<double>(batch.hypotheses.size());
 }
-void BM_SimulatorMeanPose(benchmark::State& s) { Simulator(s, predictor::SimulationPredictorConfig::Mode::kMeanPose); }
-void BM_SimulatorSampled(benchmark::State& s) { Simulator(s, predictor::SimulationPredictorConfig::Mode::kSampled); }
+void BM_SimulatorMeanPose(benchmark::State& s) { Simulator(s, generators::SimulatorSupportConfig::Mode::kMeanPose); }
+void BM_SimulatorSampled(benchmark::State& s) { Simulator(s, generators::SimulatorSupportConfig::Mode::kSampled); }
 
 BENCHMARK(BM_ForceTorqueLineOfAction)->Unit(benchmark::kMicrosecond)->MinTime(0.5);
 BENCHMARK(BM_ForceTorquePaperLines)->Unit(benchmark::kMicrosecond)->MinTime(0.5);

@@ -10,8 +10,8 @@
 #include <string>
 
 #include "bench_summary.hpp"
-#include "contactfusion/predictor/robot_config_yaml.hpp"
-#include "contactfusion/predictor/scene_config_yaml.hpp"
+#include "contactfusion/io/robot_config_yaml.hpp"
+#include "contactfusion/io/scene_config_yaml.hpp"
 #include "contactfusion/scene/collision_world.hpp"
 #include "contactfusion/scene/kinematics.hpp"
 #include "contactfusion/scene/ray_caster.hpp"

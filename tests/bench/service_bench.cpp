@@ -9,14 +9,15 @@
 #include <vector>
 
 #include "allocation_counter.hpp"
-#include "contactfusion/predictor/prediction_service.hpp"
-#include "service_in_contact.hpp"
+#include "contactfusion/io/service_config_yaml.hpp"
+#include "contactfusion/prediction/prediction_service.hpp"
+#include "predictor/prediction/service_in_contact.hpp"
 
 using namespace contactfusion;
 
 int main() {
   const std::string src = CONTACTFUSION_SOURCE_DIR;
-  predictor::PredictionService service(src + "/config/service.yaml");
+  predictor::PredictionService service(predictor::LoadServiceSetup(src + "/config/service.yaml"));
   testing::ServiceInContact scenario(&service);
   std::vector<double> total, stage[8];
   std::vector<std::uint64_t> allocations, joint_allocations;

@@ -55,6 +55,15 @@ TEST(IntegratorTest, FusesOneTwoThreeSourcesByEquationOne) {
   }
 }
 
+// Eq. (1) saturates: one certain source makes the voxel certain whatever the others say (§III-B).
+TEST(IntegratorTest, EquationOneSaturatesAtACertainSource) {
+  Integrator in{IntegratorSpec{}};
+  const auto ids = PlugAll(in, {{"a", Settings(kRegular)}, {"b", Settings(kRegular)}});
+  in.Add(Batch(ids[0], 1, kRegular, {{Cell(1, 1, 1), 1.0}}));
+  ASSERT_TRUE(in.Add(Batch(ids[1], 1, kRegular, {{Cell(1, 1, 1), 0.1}})).cycle);
+  EXPECT_DOUBLE_EQ(LikelihoodAt(in, Cell(1, 1, 1)), 1.0);
+}
+
 // The same source twice keeps only its newest value, in both retention modes.
 TEST(IntegratorTest, SameSourceKeepsNewestValueInBothRetentionModes) {
   for (Retention r : {Retention::kReplace, Retention::kAccumulate}) {

@@ -5,15 +5,6 @@
 namespace contactfusion::fusion {
 namespace {
 
-// Eq. (1): 1 − Π(1 − pᵢ).
-TEST(LikelihoodTest, FuseIndependentIsDeMorgan) {
-  EXPECT_DOUBLE_EQ(FuseIndependent({}), 0.0);
-  EXPECT_DOUBLE_EQ(FuseIndependent({0.5}), 0.5);
-  EXPECT_DOUBLE_EQ(FuseIndependent({0.5, 0.3}), 0.65);
-  EXPECT_DOUBLE_EQ(FuseIndependent({0.5, 0.3, 0.2}), 0.72);
-  EXPECT_DOUBLE_EQ(FuseIndependent({1.0, 0.1}), 1.0);  // saturation (§III-B)
-}
-
 // Eq. (2): single-contact likelihoods sum to one.
 TEST(LikelihoodTest, NormaliseSingleContactSumsToOne) {
   std::vector<double> p{1, 1, 2};
@@ -31,7 +22,7 @@ TEST(LikelihoodTest, BinaryIsConstant) {
   EXPECT_DOUBLE_EQ(BinaryLikelihood(1.7), 1.0);
 }
 
-// Eq. (4) with the floor of DESIGN.md: v / max(max(v), full_scale_reference).
+// Eq. (4) with the floor of predictor/generators/README.md (tactile): v / max(max(v), full_scale_reference).
 TEST(LikelihoodTest, ValueWithFloor) {
   EXPECT_DOUBLE_EQ(ValueLikelihood(2.0, 4.0, 0.0), 0.5);   // the paper's literal form
   EXPECT_DOUBLE_EQ(ValueLikelihood(4.0, 4.0, 0.0), 1.0);

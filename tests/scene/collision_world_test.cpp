@@ -4,8 +4,8 @@
 #include <gtest/gtest.h>
 
 #include "contactfusion/common/error.hpp"
-#include "contactfusion/predictor/robot_config_yaml.hpp"
-#include "contactfusion/predictor/scene_config_yaml.hpp"
+#include "contactfusion/io/robot_config_yaml.hpp"
+#include "contactfusion/io/scene_config_yaml.hpp"
 #include "contactfusion/scene/urdf_loader.hpp"
 #include "test_utils.hpp"
 

@@ -6,8 +6,8 @@
 
 #include <random>
 
-#include "contactfusion/predictor/robot_config_yaml.hpp"
-#include "contactfusion/predictor/scene_config_yaml.hpp"
+#include "contactfusion/io/robot_config_yaml.hpp"
+#include "contactfusion/io/scene_config_yaml.hpp"
 #include "contactfusion/scene/collision_world.hpp"
 #include "test_utils.hpp"
 
@@ -66,7 +66,7 @@ Eigen::Isometry3d RandomPose(std::mt19937& rng, const Eigen::Vector3d& centre) {
   return X;
 }
 
-// FCL and Bullet answer the same questions the same way (DESIGN.md "Scene"): 1,000 seeded
+// FCL and Bullet answer the same questions the same way (scene/README.md): 1,000 seeded
 // cases on the built-in objects.
 TEST(RayCasterTest, FclAndBulletAgreeOnBuiltinObjects) {
   const auto objects = predictor::LoadObjects(kSource + "/config/scenes/builtin_objects.yaml");

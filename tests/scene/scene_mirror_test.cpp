@@ -4,8 +4,8 @@
 
 #include <limits>
 
-#include "contactfusion/predictor/robot_config_yaml.hpp"
-#include "contactfusion/predictor/scene_config_yaml.hpp"
+#include "contactfusion/io/robot_config_yaml.hpp"
+#include "contactfusion/io/scene_config_yaml.hpp"
 
 namespace contactfusion::scene {
 namespace {

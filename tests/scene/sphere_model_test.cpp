@@ -5,7 +5,7 @@
 #include <random>
 
 #include "contactfusion/common/error.hpp"
-#include "contactfusion/predictor/robot_config_yaml.hpp"
+#include "contactfusion/io/robot_config_yaml.hpp"
 #include "contactfusion/scene/urdf_loader.hpp"
 #include "test_utils.hpp"
 

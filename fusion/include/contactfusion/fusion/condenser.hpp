@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "contactfusion/common/config_problem.hpp"
+#include "contactfusion/common/enum_names.hpp"
 #include "contactfusion/fusion/hypothesis_space.hpp"
 #include "contactfusion/fusion/internal/flat_key_map.hpp"
 
@@ -20,8 +21,11 @@ enum class CondenseMethod : std::uint8_t {
   kCluster = 1,    ///< threshold at t_low, Euclidean clusters, likelihood-weighted centroid
 };
 
-std::string_view MethodName(CondenseMethod m);
-std::optional<CondenseMethod> ParseMethod(std::string_view name);
+constexpr std::array<EnumName<CondenseMethod>, 2> EnumNames(CondenseMethod*) {
+  return {{{CondenseMethod::kThreshold, "threshold"}, {CondenseMethod::kCluster, "cluster"}}};
+}
+inline std::string_view MethodName(CondenseMethod m) { return NameOfEnum(m); }
+inline std::optional<CondenseMethod> ParseMethod(std::string_view name) { return ParseEnumName<CondenseMethod>(name); }
 
 struct CondenserSpec {
   CondenseMethod method{CondenseMethod::kCluster};

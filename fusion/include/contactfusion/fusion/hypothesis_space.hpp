@@ -2,7 +2,7 @@
 /// @file
 /// The hypothesis space HS of paper §III-A: voxels of a fixed size, each holding one entry
 /// per source that contributed to it. The live store is a flat hash map keyed by the
-/// OctoMap key (DESIGN.md); export to OctoMap lives in octomap_export.hpp.
+/// OctoMap key (fusion/README.md); export to OctoMap lives in space_export.hpp.
 
 #include <Eigen/Core>
 
@@ -54,7 +54,7 @@ struct Voxel {
   VoxelKey key;
   internal::SmallVector<Entry, 6> entries;
 
-  /// Evidenced iff it holds a (live) Regular entry (DESIGN.md, Eq. 1).
+  /// Evidenced iff it holds a (live) Regular entry (fusion/README.md, Eq. 1).
   bool IsEvidenced() const {
     for (const Entry& e : entries)
       if (e.type == HypothesisType::kRegular) return true;

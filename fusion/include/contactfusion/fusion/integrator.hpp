@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// The contact hypothesis integrator of paper §III-B (Algorithm 1, Eq. 1) with the rules of
-/// DESIGN.md "Core model": clock from input stamps, per-source buffering and gating,
+/// fusion/README.md "The rules": clock from input stamps, per-source buffering and gating,
 /// silence and reactivation, plug/unplug at run time, retention, expiry, in-batch merging,
 /// Support and Null semantics. The update calls never throw and never corrupt the space:
 /// bad input is counted under a RejectReason.

@@ -1,14 +1,13 @@
 #pragma once
 /// @file
-/// Likelihood models of paper §III-B and §IV, Eq. (1)–(5), as reusable functions.
+/// Likelihood models of paper §IV, Eq. (2)–(5), as reusable functions for the generators.
+/// Eq. (1), the fusion of independent sources, lives in one place only: the integrator
+/// (HypothesisSpace::Likelihood over a voxel's live entries).
 
 #include <cstddef>
 #include <vector>
 
 namespace contactfusion::fusion {
-
-/// Eq. (1): H = 1 − Π(1 − pᵢ) for independent sources. Empty input gives 0.
-double FuseIndependent(const std::vector<double>& likelihoods);
 
 /// Eq. (2): scales `p` in place so that Σ p = 1 (single-contact generators). Returns false
 /// and leaves `p` unchanged when Σ p is not positive and finite.

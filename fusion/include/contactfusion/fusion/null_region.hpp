@@ -2,7 +2,7 @@
 /// @file
 /// Null regions: predicates over space ("inside the robot", "seen through by the depth
 /// camera", a configured box) equivalent to Null entries in every voxel they contain, applied
-/// to incoming and stored entries without materialising those voxels (DESIGN.md, Null).
+/// to incoming and stored entries without materialising those voxels (fusion/README.md, Null).
 
 #include <Eigen/Core>
 

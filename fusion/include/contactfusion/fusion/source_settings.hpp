@@ -1,7 +1,8 @@
 #pragma once
 /// @file
-/// Per-source settings (DESIGN.md "Sources").
+/// Per-source settings (fusion/README.md "Sources").
 
+#include <array>
 #include <optional>
 #include <string_view>
 
@@ -16,8 +17,11 @@ enum class Retention : std::uint8_t {
   kAccumulate = 1,  ///< the paper's literal variant: entries stay until their ttl
 };
 
-std::string_view RetentionName(Retention r);
-std::optional<Retention> ParseRetention(std::string_view name);
+constexpr std::array<EnumName<Retention>, 2> EnumNames(Retention*) {
+  return {{{Retention::kReplace, "replace"}, {Retention::kAccumulate, "accumulate"}}};
+}
+inline std::string_view RetentionName(Retention r) { return NameOfEnum(r); }
+inline std::optional<Retention> ParseRetention(std::string_view name) { return ParseEnumName<Retention>(name); }
 
 /// Settings of one source. Durations are stored in ns; Duration::max() is infinite.
 struct SourceSettings {
@@ -39,7 +43,7 @@ struct SourceSettings {
     return !known_type || *known_type == HypothesisType::kRegular;
   }
 
-  /// Visits the fields in declaration order (see STYLE.md §5).
+  /// Visits the fields in declaration order (the YAML archive reads them in this order).
   template <class Archive>
   void Serialize(Archive* a) {
     a->Visit("type", &type);

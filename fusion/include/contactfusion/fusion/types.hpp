@@ -6,10 +6,12 @@
 
 #include <Eigen/Core>
 
+#include <array>
 #include <optional>
 #include <string_view>
 #include <vector>
 
+#include "contactfusion/common/enum_names.hpp"
 #include "contactfusion/common/identifier.hpp"
 #include "contactfusion/common/timestamp.hpp"
 
@@ -27,10 +29,13 @@ enum class HypothesisType : std::uint8_t {
   kNull = 2,     ///< contact impossible or benign here: discards everything it meets
 };
 
+constexpr std::array<EnumName<HypothesisType>, 3> EnumNames(HypothesisType*) {
+  return {{{HypothesisType::kRegular, "regular"}, {HypothesisType::kSupport, "support"}, {HypothesisType::kNull, "null"}}};
+}
 /// "regular", "support" or "null".
-std::string_view TypeName(HypothesisType type);
+inline std::string_view TypeName(HypothesisType type) { return NameOfEnum(type); }
 /// Parses TypeName()'s output; std::nullopt for anything else.
-std::optional<HypothesisType> ParseType(std::string_view name);
+inline std::optional<HypothesisType> ParseType(std::string_view name) { return ParseEnumName<HypothesisType>(name); }
 
 /// One hypothesis as a generator emits it. The batch carries source, stamp and type once.
 struct Hypothesis {

@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// Ray casts with Bullet (double precision, margins ≤ 0.1 mm) against the robot's links and
-/// the objects: first hit, normal and body, one ray or a batch. Not thread-safe (PITFALLS.md:
+/// the objects: first hit, normal and body, one ray or a batch. Not thread-safe (scene/README.md "Pitfalls":
 /// one Bullet world per thread).
 
 #include <Eigen/Core>

@@ -49,7 +49,7 @@ struct UrdfPartConfig {
 };
 
 /// A wrist force-torque sensor: its frame S on `link` (X_LS). The wrench convention is
-/// DESIGN.md's: what the environment exerts on the hand, in S, at S's origin.
+/// the project's (README "Output contract"): what the environment exerts on the hand, in S, at S's origin.
 struct ForceTorqueConfig {
   std::string link;
   PoseConfig pose;

@@ -1,0 +1,24 @@
+#pragma once
+/// @file
+/// `contactfusion validate`: the validation experiment (paper §VI-A, Table I) on a scenario;
+/// prints the table with the paper's figures and writes results.json, timing.json and
+/// report.html.
+
+#include <iosfwd>
+#include <string>
+
+namespace contactfusion::predictor {
+
+struct ValidateOptions {
+  std::string scenario;  ///< default: config/scenarios/builtin.yaml
+  int seed{1};
+  std::string seeds;     ///< "A-B": every seed from A to B (the table is their median)
+  int jobs{2};
+  std::string report;    ///< output folder (default: validation-report)
+  bool progress{true};  ///< a progress bar on standard error (the command line: only on a terminal)
+};
+
+/// @return 0; 2 for a bad scenario or option (the message names the file and key).
+int RunValidate(const ValidateOptions& options, std::ostream& out, std::ostream& err);
+
+}  // namespace contactfusion::predictor

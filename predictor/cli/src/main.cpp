@@ -1,0 +1,85 @@
+// The `contactfusion` command line: one subcommand per job.
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+#include "contactfusion/cli/fuse_command.hpp"
+#include "contactfusion/cli/progress_bar.hpp"
+#include "contactfusion/cli/inspect_command.hpp"
+#include "contactfusion/cli/render_command.hpp"
+#include "contactfusion/cli/replay_command.hpp"
+#include "contactfusion/cli/validate_command.hpp"
+#include "contactfusion/common/log.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"contactfusion: contact detection and localization by fusing contact hypotheses"};
+  app.require_subcommand(1);
+  std::string log_level = "warn";
+  app.add_option("--log-level", log_level, "trace, debug, info, warn, error or off")
+      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
+
+  contactfusion::predictor::FuseOptions fuse;
+  CLI::App* fuse_cmd = app.add_subcommand("fuse", "Fuse recorded hypothesis batches (JSON Lines) into contacts");
+  fuse_cmd->add_option("input", fuse.input, "JSON Lines input, or - for standard input")->required();
+  fuse_cmd->add_option("--config", fuse.config, "YAML configuration (see config/integrator.yaml)");
+  fuse_cmd->add_option("--output", fuse.output, "write the JSON document here instead of standard output");
+  fuse_cmd->add_flag("--voxels", fuse.voxels, "also list each cycle's voxels");
+  fuse_cmd->add_option("--octomap", fuse.octomap, "write the final space as OctoMap .bt (occupancy) or .ot (likelihood)");
+  fuse_cmd->add_option("--ply", fuse.ply, "write the final space's evidenced voxels as PLY with likelihood");
+  fuse_cmd->add_option("--set", fuse.overrides, "override a configuration key: dotted.key=value (repeatable)")
+      ->allow_extra_args(false);
+  fuse_cmd->add_flag("--flush", fuse.flush, "emit a partial cycle at end of input");
+  fuse_cmd->add_flag("--strict", fuse.strict, "an invalid hypothesis or batch is fatal (exit 2)");
+
+  contactfusion::predictor::InspectOptions inspect;
+  CLI::App* inspect_cmd = app.add_subcommand("inspect", "Print what a URDF or robot config loads to (JSON)");
+  inspect_cmd->add_option("robot", inspect.robot, "ROBOT.urdf or ROBOT.yaml (config/robots/)")->required();
+  inspect_cmd->add_option("--joints", inspect.joints, "joint positions: name=value,name=value (rad, m)");
+  inspect_cmd->add_option("--package-path", inspect.package_paths, "a folder holding packages for package:// URIs");
+
+  contactfusion::predictor::RenderOptions render;
+  CLI::App* render_cmd = app.add_subcommand("render", "Draw the robot and objects to a PNG by ray casting (Bullet)");
+  render_cmd->add_option("--robot", render.robot, "robot config or URDF (default: the built-in robot)");
+  render_cmd->add_option("--objects", render.objects, "object list YAML (default: the built-in objects; none: no objects)");
+  render_cmd->add_option("--joints", render.joints, "joint positions name=value,... (default: the built-in ready pose)");
+  render_cmd->add_option("--output", render.output, "colour PNG; OUTPUT_ids.png and OUTPUT_ids.json are written beside it");
+  render_cmd->add_option("--width", render.width, "pixels");
+  render_cmd->add_option("--height", render.height, "pixels");
+  render_cmd->add_option("--eye", render.eye, "camera position x y z (m)")->expected(3);
+  render_cmd->add_option("--target", render.target, "point looked at x y z (m)")->expected(3);
+  render_cmd->add_option("--fov", render.fov_deg, "vertical field of view (deg)");
+
+  contactfusion::predictor::ReplayOptions replay;
+  CLI::App* replay_cmd = app.add_subcommand("replay", "Run the prediction service over recorded raw readings (JSON Lines)");
+  replay_cmd->add_option("input", replay.input, "readings (JSON Lines), or - for standard input")->required();
+  replay_cmd->add_option("--config", replay.config, "service YAML (default: config/service.yaml)");
+  replay_cmd->add_option("--output", replay.output, "write the JSON document here instead of standard output");
+  replay_cmd->add_option("--record", replay.record, "also write the fused batches as fuse JSON Lines");
+
+  contactfusion::predictor::ValidateOptions validate;
+  CLI::App* validate_cmd = app.add_subcommand("validate", "Run the validation experiment (paper Table I) on a simulated robot");
+  validate_cmd->add_option("--scenario", validate.scenario, "scenario YAML (default: config/scenarios/builtin.yaml)");
+  auto* seed_opt = validate_cmd->add_option("--seed", validate.seed, "the seed of the run (default 1)");
+  validate_cmd->add_option("--seeds", validate.seeds, "A-B: every seed from A to B; the table is their median")->excludes(seed_opt);
+  validate_cmd->add_option("--jobs", validate.jobs, "threads (default 2)");
+  validate_cmd->add_option("--report", validate.report, "output folder for results.json, timing.json, report.html (default: validation-report)");
+  bool no_progress = false;
+  validate_cmd->add_flag("--no-progress", no_progress, "no progress bar (drawn only when standard error is a terminal)");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  contactfusion::log().set_level(spdlog::level::from_str(log_level));
+
+  if (*fuse_cmd) return contactfusion::predictor::RunFuse(fuse, std::cin, std::cout, std::cerr);
+  if (*inspect_cmd) return contactfusion::predictor::RunInspect(inspect, std::cout, std::cerr);
+  if (*render_cmd) return contactfusion::predictor::RunRender(render, std::cout, std::cerr);
+  if (*replay_cmd) return contactfusion::predictor::RunReplay(replay, std::cin, std::cout, std::cerr);
+  if (*validate_cmd) {
+    validate.progress = !no_progress && contactfusion::predictor::StderrIsTerminal();
+    return contactfusion::predictor::RunValidate(validate, std::cout, std::cerr);
+  }
+  return 1;
+}

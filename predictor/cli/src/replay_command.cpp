@@ -1,0 +1,122 @@
+#include "contactfusion/cli/replay_command.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+
+#include "contactfusion/cli/data_dir.hpp"
+#include "contactfusion/common/error.hpp"
+#include "contactfusion/io/fuse_records.hpp"
+#include "contactfusion/io/readings.hpp"
+#include "contactfusion/io/service_config_yaml.hpp"
+#include "contactfusion/prediction/prediction_service.hpp"
+
+namespace contactfusion::predictor {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+Json V(const Eigen::Vector3d& v) { return Json::array({v.x(), v.y(), v.z()}); }
+
+}  // namespace
+
+int RunReplay(const ReplayOptions& options, std::istream& stdin_stream, std::ostream& out, std::ostream& err) {
+  std::unique_ptr<PredictionService> service;
+  try {
+    const std::string config = options.config.empty() ? DataFile("config/service.yaml") : options.config;
+    service = std::make_unique<PredictionService>(LoadServiceSetup(config));
+  } catch (const LoadError& e) {
+    err << "contactfusion replay: " << e.what() << '\n';
+    return 2;
+  }
+  std::ifstream file;
+  std::istream* in = &stdin_stream;
+  const std::string name = options.input == "-" ? "<stdin>" : options.input;
+  if (options.input != "-") {
+    file.open(options.input);
+    if (!file.good()) {
+      err << "contactfusion replay: " << options.input << ": cannot open the readings\n";
+      return 2;
+    }
+    in = &file;
+  }
+  const std::filesystem::path dir = std::filesystem::absolute(options.input == "-" ? "." : options.input).parent_path();
+  std::ofstream record;
+  std::unique_ptr<JsonlBatchRecorder> recorder;
+  if (!options.record.empty()) {
+    record.open(options.record);
+    recorder = std::make_unique<JsonlBatchRecorder>(&record);
+    service->Record(recorder.get());
+  }
+  const auto& model = service->mirror().model();
+  std::string text = "{\"cycles\": [";
+  std::size_t cycles = 0;
+  std::map<std::string, std::uint64_t> refused;
+  std::string line;
+  std::uint64_t line_number = 0;
+  try {
+    while (std::getline(*in, line)) {
+      ++line_number;
+      const std::string where = name + ":" + std::to_string(line_number);
+      const std::optional<Reading> reading = ParseReading(line, where, dir);
+      if (!reading) continue;
+      const std::optional<std::string> why = Deliver(*reading, service.get());
+      const std::string type = ReadingTypeName(reading->kind);
+      if (why) ++refused[type + ": " + *why];
+      for (const CycleOutput& c : service->TakeCycles()) {
+        Json cycle;
+        cycle["stamp_ns"] = c.stamp.ns();
+        Json contacts = Json::array();
+        for (const auto& a : c.contacts) {
+          Json o;
+          o["id"] = a.id;
+          o["link"] = a.link >= 0 ? Json(model.links()[a.link].name) : Json(nullptr);
+          o["object"] = a.object >= 0 ? Json(service->mirror().objects()[a.object].name) : Json(nullptr);
+          o["centroid"] = V(a.contact.centroid_W);
+          o["point_in_link"] = V(a.p_L);
+          o["normal"] = V(a.n_W);
+          o["sigma_m"] = a.contact.sigma_m;
+          o["peak_likelihood"] = a.contact.peak_likelihood;
+          o["total_likelihood"] = a.contact.total_likelihood;
+          o["force"] = a.contact.f_W ? V(*a.contact.f_W) : Json(nullptr);
+          contacts.push_back(std::move(o));
+        }
+        cycle["contacts"] = std::move(contacts);
+        Json events = Json::array();
+        for (const auto& e : c.events)
+          events.push_back({{"kind", e.kind == ContactEvent::Kind::kMade ? "made" : "broken"}, {"id", e.id}});
+        cycle["events"] = std::move(events);
+        Json surprises = Json::array();
+        for (const auto& s : c.surprises)
+          surprises.push_back({{"kind", s.kind == SurpriseEvent::Kind::kUnexpected ? "unexpected" : "missing"},
+                               {"position", V(s.p_W)}, {"magnitude", s.magnitude}});
+        cycle["surprises"] = std::move(surprises);
+        text += (cycles++ ? ",\n  " : "\n  ") + cycle.dump();
+      }
+    }
+  } catch (const InputError& e) {
+    err << "contactfusion replay: " << e.what() << '\n';
+    return 2;
+  }
+  text += cycles ? "\n],\n" : "],\n";
+  Json health = Json::array();
+  for (const auto& s : service->Health())
+    health.push_back({{"source", s.name}, {"active", s.active}, {"batches", s.batches},
+                      {"last_stamp_ns", s.last_stamp ? Json(s.last_stamp->ns()) : Json(nullptr)}});
+  Json refused_json = Json::object();
+  for (const auto& [k, v] : refused) refused_json[k] = v;
+  text += "\"health\": " + health.dump() + ",\n\"refused\": " + refused_json.dump() + "}\n";
+  if (options.output.empty()) {
+    out << text;
+  } else {
+    std::ofstream f(options.output);
+    f << text;
+  }
+  err << "contactfusion replay: " << line_number << " lines, " << cycles << " cycles\n";
+  return 0;
+}
+
+}  // namespace contactfusion::predictor

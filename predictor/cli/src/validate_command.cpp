@@ -1,0 +1,110 @@
+#include "contactfusion/cli/validate_command.hpp"
+
+#include <filesystem>
+#include <iomanip>
+#include <sstream>
+#include <ostream>
+
+#include "contactfusion/cli/data_dir.hpp"
+#include "contactfusion/cli/progress_bar.hpp"
+#include "contactfusion/common/error.hpp"
+#include "contactfusion/validation/report.hpp"
+#include "contactfusion/validation/runner.hpp"
+
+namespace contactfusion::predictor {
+namespace {
+
+std::vector<int> ParseSeeds(const ValidateOptions& o) {
+  if (o.seeds.empty()) return {o.seed};
+  const auto dash = o.seeds.find('-');
+  int a = 0, b = 0;
+  try {
+    a = std::stoi(o.seeds.substr(0, dash));
+    b = dash == std::string::npos ? a : std::stoi(o.seeds.substr(dash + 1));
+  } catch (const std::exception&) {
+    internal::ThrowLoadError("--seeds: got '", o.seeds, "', expected A-B (e.g. 1-5)");
+  }
+  CF_THROW_UNLESS(a <= b && b - a < 100, "--seeds: got '", o.seeds, "', expected A-B with A <= B (at most 100 seeds)");
+  std::vector<int> seeds;
+  for (int s = a; s <= b; ++s) seeds.push_back(s);
+  return seeds;
+}
+
+// The rows compared on the touches both detect (predictor/validation/README.md "Rows"): each row against
+// the first fused row ("All"), so a row that detects only easy touches cannot look better.
+std::string PairedComparison(const ValidationResults& r) {
+  std::size_t base = r.rows.size();
+  for (std::size_t i = 0; i < r.rows.size(); ++i)
+    if (r.rows[i].name == "All") base = i;
+  if (base == r.rows.size()) return "";
+  std::ostringstream os;
+  os << std::fixed << std::setprecision(2) << "\nOn the touches both detect (first seed), ε [cm] of each row vs All:\n";
+  for (std::size_t i = 0; i < r.rows.size(); ++i) {
+    if (i == base) continue;
+    double a = 0, b = 0;
+    int n = 0;
+    for (const TouchResult& t : r.touches) {
+      if (t.dropped || t.rows.size() != r.rows.size() || !t.rows[i].detected || !t.rows[base].detected) continue;
+      a += t.rows[i].error_m;
+      b += t.rows[base].error_m;
+      ++n;
+    }
+    os << "  " << std::left << std::setw(30) << r.rows[i].name << std::right << " n = " << std::setw(2) << n;
+    if (n > 0) os << "   " << std::setw(5) << 100 * a / n << " vs " << std::setw(5) << 100 * b / n;
+    os << "\n";
+  }
+  return os.str();
+}
+
+// With several seeds: each seed's ε per row, so the medians of the table can be checked and
+// their spread seen (results.json has every figure under seed_rows).
+std::string PerSeedErrors(const ValidationResults& r) {
+  if (r.seed_rows.size() < 2) return "";
+  std::ostringstream os;
+  os << std::fixed << std::setprecision(2) << "\nε [cm] per seed (" ;
+  for (std::size_t k = 0; k < r.seeds.size(); ++k) os << (k ? " " : "") << r.seeds[k];
+  os << "):\n";
+  for (std::size_t i = 0; i < r.rows.size(); ++i) {
+    os << "  " << std::left << std::setw(30) << r.rows[i].name << std::right;
+    for (const auto& seed : r.seed_rows) {
+      os << " " << std::setw(5);
+      if (i < seed.size() && seed[i].detected > 0) os << 100 * seed[i].error_mean_m;
+      else os << "-";  // nothing detected: no ε
+    }
+    os << "\n";
+  }
+  return os.str();
+}
+
+}  // namespace
+
+int RunValidate(const ValidateOptions& options, std::ostream& out, std::ostream& err) {
+  try {
+    const std::string path = options.scenario.empty() ? DataFile("config/scenarios/builtin.yaml") : options.scenario;
+    const ScenarioConfig scenario = LoadScenario(path);
+    CF_THROW_UNLESS(options.jobs >= 1 && options.jobs <= 64, "--jobs: expected 1..64, got ", options.jobs);
+    ValidationOptions run;
+    run.seeds = ParseSeeds(options);
+    run.jobs = options.jobs;
+    ProgressBar bar(&err, options.progress);
+    run.progress = bar.Callback();
+    const std::string dir = options.report.empty() ? "validation-report" : options.report;
+    std::filesystem::create_directories(dir);
+    ValidationTiming timing;
+    const ValidationResults results = RunValidation(scenario, run, &timing);
+    bar.Finish();
+    WriteResultsJson(results, dir + "/results.json");
+    WriteTimingJson(timing, dir + "/timing.json");
+    WriteReportHtml(results, dir + "/report.html");
+    out << TableText(results) << PerSeedErrors(results) << PairedComparison(results);
+    out << "touches: " << results.touches.size() << " (" << results.dropped << " dropped, "
+        << results.two_region_touches << " with two contact regions); " << timing.total_s << " s with " << timing.jobs
+        << " jobs\nwritten: " << dir << "/results.json, " << dir << "/timing.json, " << dir << "/report.html\n";
+    return 0;
+  } catch (const LoadError& e) {
+    err << "\ncontactfusion validate: " << e.what() << "\n";
+    return 2;
+  }
+}
+
+}  // namespace contactfusion::predictor

@@ -1,0 +1,116 @@
+#pragma once
+/// @file
+/// The simulator-in-the-loop predictor (paper §V-G; Support): robot–object contacts and near
+/// contacts in the scene mirror, at the current configuration and at the one predicted
+/// `horizon` seconds ahead, emitted as Support on the robot's surface. `mean_pose` is the
+/// paper's (binary 0.5 at the mean object pose); `sampled` spreads over K poses drawn from each
+/// object's pose distribution: p = weight × fraction / max fraction. That distribution is the
+/// mirror's estimate (the prior) or, once the depth camera has seen the object, the posterior
+/// given those points (Observe): sensing narrows what the simulator predicts.
+/// Fast path: a signed distance field per object (built once) queried at the robot's surface
+/// samples.
+
+#include <Eigen/Core>
+
+#include <memory>
+#include <vector>
+
+#include "contactfusion/common/timestamp.hpp"
+#include "contactfusion/fusion/internal/flat_key_map.hpp"
+#include "contactfusion/fusion/types.hpp"
+#include "contactfusion/fusion/voxel_key.hpp"
+#include "contactfusion/scene/object_sdf.hpp"
+#include "contactfusion/scene/scene_mirror.hpp"
+#include "contactfusion/scene/surface_samples.hpp"
+
+namespace contactfusion::generators {
+
+struct SimulatorSupportConfig {
+  enum class Mode { kMeanPose, kSampled };
+  Mode mode{Mode::kSampled};
+  int samples{16};                     ///< K poses per object and cycle (sampled mode), ≤ 64
+  double near_contact_distance{0.01};  ///< m
+  double weight{0.5};                  ///< the paper's value
+  double horizon{0.05};                ///< s
+  double sdf_resolution{0.005};        ///< m
+  /// Sampled mode: > 0 grades the Support by the robot point's distance d to the object,
+  /// λ²/(λ² + d²) (1 in contact), as Eq. (5) grades range evidence; 0: binary within near.
+  double graded_lambda{0.005};
+  /// Sampled mode: draw from each object's posterior given the observed depth points (below).
+  bool condition_on_depth{true};
+  double depth_sigma{0.01};       ///< m, of an observed point off the object's surface (voxel, camera error)
+  double depth_robust_scale{0.01};  ///< m, Cauchy scale: points of other things lose their pull
+  int depth_max_points{60};       ///< per object, evenly subsampled (bounds cost and overconfidence)
+  int depth_min_points{10};       ///< fewer constrain too little: the prior is used
+};
+
+class SimulatorSupportGenerator {
+ public:
+  /// Builds each object's SDF (environment objects, e.g. the table, are skipped) and the
+  /// robot's surface samples. @pre `mirror` outlives the predictor.
+  SimulatorSupportGenerator(const scene::SceneMirror* mirror, const SimulatorSupportConfig& config, const fusion::VoxelGrid& grid);
+
+  /// Support for the mirror's current estimates, the robot at `current` and at
+  /// q + horizon · `velocity`; poses are drawn with a seed derived from `stamp`.
+  void Predict(Timestamp stamp, const scene::KinematicsData& current, const Eigen::VectorXd& velocity,
+               fusion::HypothesisBatch* batch);
+
+  /// Points the depth camera sees (world frame): the range generator's scene points (every
+  /// few pixels, not the robot) or its hypotheses near the robot. Each is given to the object
+  /// whose surface at its estimate lies nearest (within 3σ of its position + 1 cm; points on
+  /// environment objects such as the table are left out), and each object with enough points
+  /// gets the posterior pose: MAP by
+  /// RefinePose with a Cauchy loss, covariance H⁻¹. Kept until the next call; an object whose
+  /// estimate changes meanwhile falls back to its prior. Sampled mode with condition_on_depth.
+  void Observe(const std::vector<Eigen::Vector3d>& points_W);
+  /// The distribution the sampled mode draws object `object` from (prior or posterior).
+  const scene::PoseEstimate& SamplingEstimate(int object) const;
+
+  /// A robot surface point that the mirror puts inside an object (at its mean pose).
+  struct Penetration {
+    Eigen::Vector3d p_W;
+    int link;
+    int object;
+    double depth;  ///< m, > 0
+  };
+  /// Robot surface samples deeper than `margin` inside an object at `data` (mean poses), into
+  /// `out` (cleared first; its storage is reused so the 1 kHz cycle does not allocate).
+  void Penetrations(const scene::KinematicsData& data, double margin, std::vector<Penetration>* out) const;
+  /// The SDF of a mirror object, or nullptr (environment objects have none).
+  const scene::ObjectSdf* Sdf(int object) const;
+
+ private:
+  void Accumulate(const scene::KinematicsData& data, int object, int sample, const Eigen::Isometry3d& X_WO);
+  const scene::PoseEstimate& FromSnapshot(std::size_t entry) const;  // SamplingEstimate on snapshot_
+
+  const scene::SceneMirror* mirror_;
+  SimulatorSupportConfig config_;
+  fusion::VoxelGrid grid_;
+  std::vector<int> objects_;                              // non-environment objects with an SDF
+  std::vector<std::unique_ptr<scene::ObjectSdf>> sdf_;    // per entry of objects_
+  std::vector<Eigen::AlignedBox3d> object_bounds_O_;      // per entry of objects_
+  std::vector<std::vector<scene::SurfacePoint>> samples_;  // per link
+  std::vector<Eigen::AlignedBox3d> link_bounds_L_;
+  scene::KinematicsData ahead_;
+  mutable scene::MirrorSnapshot snapshot_;  // reused per cycle
+  std::vector<Eigen::Isometry3d> poses_;
+  Eigen::VectorXd q_ahead_;
+  fusion::internal::FlatKeyMap index_;
+  struct Hit {
+    fusion::VoxelKey key;
+    std::uint64_t samples;  // bit per pose sample
+    double closeness;       // graded mode: the largest λ²/(λ² + d²) of its robot points
+  };
+  std::vector<Hit> hits_;
+  struct Posterior {
+    bool valid{false};
+    scene::PoseEstimate prior;  // the estimate it was computed from
+    scene::PoseEstimate posterior;
+  };
+  std::vector<Posterior> posterior_;                     // per entry of objects_
+  std::vector<std::vector<Eigen::Vector3d>> assigned_;    // per entry: its observed points
+  std::vector<double> association_radius_;                // per entry, of the latest Observe (m)
+  std::vector<Eigen::Isometry3d> X_OW_;                   // per entry, of the latest Observe
+};
+
+}  // namespace contactfusion::generators

@@ -1,0 +1,203 @@
+#include "contactfusion/generators/simulator_support_generator.hpp"
+
+#include <algorithm>
+#include <bitset>
+#include <cmath>
+#include <limits>
+
+#include "contactfusion/common/error.hpp"
+#include "contactfusion/scene/pose_refiner.hpp"
+
+namespace contactfusion::generators {
+
+SimulatorSupportGenerator::SimulatorSupportGenerator(const scene::SceneMirror* mirror, const SimulatorSupportConfig& config,
+                                         const fusion::VoxelGrid& grid)
+    : mirror_(mirror), config_(config), grid_(grid), ahead_(mirror->model()) {
+  CF_THROW_UNLESS(config.samples >= 1 && config.samples <= 64, "SimulatorSupportGenerator: samples: got ", config.samples,
+                  ", expected 1 to 64");
+  for (std::size_t o = 0; o < mirror->objects().size(); ++o) {
+    const scene::SceneObject& obj = mirror->objects()[o];
+    if (obj.environment) continue;
+    objects_.push_back(static_cast<int>(o));
+    // The field reaches past the near-contact band to where observed points of a 2 cm-off
+    // estimate still find the surface (beyond it, Distance is a lower bound).
+    sdf_.push_back(std::make_unique<scene::ObjectSdf>(obj.shapes, config.sdf_resolution,
+                                                      std::max(0.04, config.near_contact_distance + 2 * config.sdf_resolution)));
+    object_bounds_O_.push_back(scene::Bounds(obj.shapes));
+  }
+  posterior_.resize(objects_.size());
+  assigned_.resize(objects_.size());
+  const scene::RobotModel& m = mirror->model();
+  samples_.resize(m.links().size());
+  link_bounds_L_.resize(m.links().size());
+  for (std::size_t l = 0; l < m.links().size(); ++l) {
+    samples_[l] = scene::SampleLinkSurface(m, static_cast<int>(l), grid.voxel_size());
+    for (const auto& s : samples_[l]) link_bounds_L_[l].extend(s.p_L);
+  }
+}
+
+void SimulatorSupportGenerator::Accumulate(const scene::KinematicsData& data, int entry, int sample, const Eigen::Isometry3d& X_WO) {
+  const double near = config_.near_contact_distance;
+  Eigen::AlignedBox3d object_W;
+  for (int c = 0; c < 8; ++c) object_W.extend(X_WO * object_bounds_O_[entry].corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
+  object_W.min().array() -= near;
+  object_W.max().array() += near;
+  const Eigen::Isometry3d X_OW = X_WO.inverse();
+  for (std::size_t l = 0; l < samples_.size(); ++l) {
+    if (samples_[l].empty()) continue;
+    Eigen::AlignedBox3d link_W;
+    for (int c = 0; c < 8; ++c) link_W.extend(data.X_WL[l] * link_bounds_L_[l].corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
+    if (!link_W.intersects(object_W)) continue;
+    const Eigen::Isometry3d X_OL = X_OW * data.X_WL[l];
+    // The distance field is 1-Lipschitz (and a lower bound off its grid): a link whose centre
+    // is farther than its radius + near (+ a cell for interpolation) has no sample within near.
+    const double radius = 0.5 * link_bounds_L_[l].diagonal().norm();
+    if (sdf_[entry]->Distance(X_OL * link_bounds_L_[l].center()) > radius + near + config_.sdf_resolution) continue;
+    const double lambda2 = config_.graded_lambda * config_.graded_lambda;
+    for (const auto& s : samples_[l]) {
+      const double d = sdf_[entry]->Distance(X_OL * s.p_L);
+      if (d > near) continue;
+      const auto key = grid_.KeyOf(data.X_WL[l] * s.p_L);
+      if (!key) continue;
+      auto [index, inserted] = index_.Insert(key->Packed(), static_cast<std::uint32_t>(hits_.size()));
+      if (inserted) hits_.push_back({*key, 0, 0.0});
+      Hit& hit = hits_[*index];
+      hit.samples |= std::uint64_t{1} << sample;
+      hit.closeness = std::max(hit.closeness, lambda2 > 0 && d > 0 ? lambda2 / (lambda2 + d * d) : 1.0);
+    }
+  }
+}
+
+void SimulatorSupportGenerator::Observe(const std::vector<Eigen::Vector3d>& points_W) {
+  if (config_.mode != SimulatorSupportConfig::Mode::kSampled || !config_.condition_on_depth) return;
+  mirror_->Snapshot(&snapshot_);
+  for (auto& a : assigned_) a.clear();
+  association_radius_.resize(objects_.size());
+  X_OW_.resize(objects_.size());
+  for (std::size_t e = 0; e < objects_.size(); ++e) {  // once per call, not per point
+    association_radius_[e] = 3 * scene::PositionSigma(snapshot_.objects[objects_[e]]) + 0.01;  // 3σ + 1 cm
+    X_OW_[e] = snapshot_.objects[objects_[e]].X_WO.inverse();
+  }
+  for (const Eigen::Vector3d& p : points_W) {
+    int best = -1;
+    double best_d = std::numeric_limits<double>::infinity();
+    for (std::size_t e = 0; e < objects_.size(); ++e) {
+      const double d = std::abs(sdf_[e]->Distance(X_OW_[e] * p));
+      if (d <= association_radius_[e] && d < best_d) {
+        best_d = d;
+        best = static_cast<int>(e);
+      }
+    }
+    if (best < 0) continue;
+    // Only then the exact (slower) test: a point on the table is not the object's.
+    bool environment = false;
+    for (int o = 0; o < static_cast<int>(mirror_->objects().size()) && !environment; ++o)
+      environment = mirror_->objects()[o].environment && mirror_->collision().DistanceToObject(p, o, 0.01) <= 0.01;
+    if (!environment) assigned_[static_cast<std::size_t>(best)].push_back(p);
+  }
+  scene::RefinerConfig refiner;
+  refiner.contact_sigma = config_.depth_sigma;
+  refiner.robust_scale = config_.depth_robust_scale;
+  refiner.multi_start = false;
+  refiner.max_iterations = 15;
+  for (std::size_t e = 0; e < objects_.size(); ++e) {
+    Posterior& post = posterior_[e];
+    std::vector<Eigen::Vector3d>& pts = assigned_[e];
+    post.valid = static_cast<int>(pts.size()) >= config_.depth_min_points;
+    if (!post.valid) continue;
+    if (static_cast<int>(pts.size()) > config_.depth_max_points) {  // evenly subsampled, in order
+      const double step = static_cast<double>(pts.size()) / config_.depth_max_points;
+      for (int i = 0; i < config_.depth_max_points; ++i) pts[static_cast<std::size_t>(i)] = pts[static_cast<std::size_t>(i * step)];
+      pts.resize(static_cast<std::size_t>(config_.depth_max_points));
+    }
+    post.prior = snapshot_.objects[objects_[e]];
+    post.posterior = scene::RefinePose(*sdf_[e], post.prior, pts, refiner).estimate;
+  }
+}
+
+const scene::PoseEstimate& SimulatorSupportGenerator::SamplingEstimate(int object) const {
+  mirror_->Snapshot(&snapshot_);
+  for (std::size_t e = 0; e < objects_.size(); ++e)
+    if (objects_[e] == object) return FromSnapshot(e);
+  return snapshot_.objects.at(static_cast<std::size_t>(object));
+}
+
+const scene::PoseEstimate& SimulatorSupportGenerator::FromSnapshot(std::size_t entry) const {
+  const Posterior& post = posterior_[entry];
+  const scene::PoseEstimate& prior = snapshot_.objects[static_cast<std::size_t>(objects_[entry])];
+  // A posterior of an estimate since replaced (refinement, a new pose message) is stale.
+  const bool current =
+      post.valid && post.prior.X_WO.matrix() == prior.X_WO.matrix() && post.prior.covariance == prior.covariance;
+  return current && config_.condition_on_depth ? post.posterior : prior;
+}
+
+const scene::ObjectSdf* SimulatorSupportGenerator::Sdf(int object) const {
+  for (std::size_t e = 0; e < objects_.size(); ++e)
+    if (objects_[e] == object) return sdf_[e].get();
+  return nullptr;
+}
+
+void SimulatorSupportGenerator::Penetrations(const scene::KinematicsData& data, double margin,
+                                       std::vector<Penetration>* out) const {
+  out->clear();
+  mirror_->Snapshot(&snapshot_);
+  for (std::size_t e = 0; e < objects_.size(); ++e) {
+    const Eigen::Isometry3d& X_WO = snapshot_.objects[objects_[e]].X_WO;
+    const Eigen::Isometry3d X_OW = X_WO.inverse();
+    Eigen::AlignedBox3d object_W;
+    for (int c = 0; c < 8; ++c) object_W.extend(X_WO * object_bounds_O_[e].corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
+    for (std::size_t l = 0; l < samples_.size(); ++l) {
+      if (samples_[l].empty()) continue;
+      Eigen::AlignedBox3d link_W;  // only links whose bounds meet the object's can be inside it
+      for (int c = 0; c < 8; ++c) link_W.extend(data.X_WL[l] * link_bounds_L_[l].corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
+      if (!link_W.intersects(object_W)) continue;
+      for (const auto& s : samples_[l]) {
+        const Eigen::Vector3d p_W = data.X_WL[l] * s.p_L;
+        const double d = sdf_[e]->Distance(X_OW * p_W);
+        if (d < -margin) out->push_back({p_W, static_cast<int>(l), objects_[e], -d});
+      }
+    }
+  }
+}
+
+void SimulatorSupportGenerator::Predict(Timestamp stamp, const scene::KinematicsData& current, const Eigen::VectorXd& velocity,
+                                  fusion::HypothesisBatch* batch) {
+  batch->hypotheses.clear();
+  batch->stamp = stamp;
+  batch->type = fusion::HypothesisType::kSupport;
+  index_.Clear();
+  hits_.clear();
+  const bool sampled = config_.mode == SimulatorSupportConfig::Mode::kSampled;
+  const int k = sampled ? config_.samples : 1;
+  const scene::RobotModel& m = mirror_->model();
+  q_ahead_ = current.q;
+  if (velocity.size() == current.q.size() && velocity.allFinite()) q_ahead_ += config_.horizon * velocity;
+  scene::ForwardKinematics(m, current.X_WB, q_ahead_, &ahead_);
+  mirror_->Snapshot(&snapshot_);
+  for (std::size_t e = 0; e < objects_.size(); ++e) {
+    const int object = objects_[e];
+    // Seeded per cycle and object, so a replay gives the same Support.
+    const std::uint64_t seed = static_cast<std::uint64_t>(stamp.ns()) * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(object);
+    if (sampled) {
+      scene::SamplePoses(FromSnapshot(e), k, seed, &poses_);
+    } else {
+      poses_.assign(1, snapshot_.objects[object].X_WO);
+    }
+    for (int s = 0; s < k; ++s) {
+      Accumulate(current, static_cast<int>(e), s, poses_[static_cast<std::size_t>(s)]);
+      Accumulate(ahead_, static_cast<int>(e), s, poses_[static_cast<std::size_t>(s)]);
+    }
+  }
+  int max_count = 0;
+  for (const Hit& h : hits_) max_count = std::max(max_count, static_cast<int>(std::bitset<64>(h.samples).count()));
+  std::sort(hits_.begin(), hits_.end(), [](const Hit& a, const Hit& b) { return a.key < b.key; });
+  for (const Hit& hit : hits_) {
+    const int count = static_cast<int>(std::bitset<64>(hit.samples).count());
+    fusion::Hypothesis h;
+    h.p_W = grid_.CenterOf(hit.key);
+    h.likelihood = sampled ? config_.weight * hit.closeness * count / std::max(1, max_count) : config_.weight;
+    batch->hypotheses.push_back(h);
+  }
+}
+
+}  // namespace contactfusion::generators

@@ -1,0 +1,215 @@
+#include "contactfusion/io/readings.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+
+#include "contactfusion/common/error.hpp"
+#include "contactfusion/scene/png_writer.hpp"
+
+namespace contactfusion::predictor {
+namespace {
+
+using nlohmann::json;
+
+[[noreturn]] void Fail(const std::string& where, const std::string& field, const std::string& what) {
+  throw InputError(where + ": " + field + ": " + what);
+}
+
+const json& Field(const json& j, const char* key, const std::string& where, const char* expected) {
+  auto it = j.find(key);
+  if (it == j.end()) Fail(where, key, std::string("missing (expected ") + expected + ")");
+  return *it;
+}
+
+Timestamp Stamp(const json& j, const std::string& where) {
+  const json& s = Field(j, "stamp_ns", where, "an integer, nanoseconds");
+  if (!s.is_number_integer()) Fail(where, "stamp_ns", "expected an integer (int64 nanoseconds)");
+  return Timestamp(s.get<std::int64_t>());
+}
+
+std::vector<double> Numbers(const json& j, const char* key, const std::string& where, std::size_t size) {
+  const json& a = Field(j, key, where, "an array of numbers");
+  if (!a.is_array() || (size > 0 && a.size() != size)) Fail(where, key, "expected an array of " + (size ? std::to_string(size) + " " : std::string()) + "numbers");
+  std::vector<double> out;
+  for (const auto& v : a) {
+    if (!v.is_number()) Fail(where, key, "expected numbers only");
+    out.push_back(v.get<double>());
+  }
+  return out;
+}
+
+Eigen::Vector3d Vec3(const json& j, const char* key, const std::string& where) {
+  const auto v = Numbers(j, key, where, 3);
+  return {v[0], v[1], v[2]};
+}
+
+json V(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
+
+std::shared_ptr<const generators::DepthImage> ReadDepth(const json& j, Timestamp stamp, const std::string& where,
+                                                        const std::filesystem::path& dir) {
+  auto image = std::make_shared<generators::DepthImage>();
+  image->stamp = stamp;
+  image->width = Field(j, "width", where, "pixels").get<int>();
+  image->height = Field(j, "height", where, "pixels").get<int>();
+  image->depth.resize(static_cast<std::size_t>(image->width) * image->height);
+  if (j.contains("png")) {  // 16-bit PNG in millimetres, 0 = invalid
+    if (!j["png"].is_string()) Fail(where, "png", "expected a file name");
+    const std::filesystem::path p = dir / j["png"].get<std::string>();
+    int w = 0, h = 0;
+    std::vector<std::uint16_t> mm;
+    try {
+      mm = scene::ReadPngGray16(p.string(), &w, &h);
+    } catch (const LoadError& e) {
+      Fail(where, "png", e.what());
+    }
+    if (w != image->width || h != image->height)
+      Fail(where, "png", p.string() + " is " + std::to_string(w) + "x" + std::to_string(h) + ", not width x height");
+    for (std::size_t i = 0; i < mm.size(); ++i) image->depth[i] = static_cast<float>(mm[i]) * 0.001f;
+  } else {
+    const json& raw = Field(j, "raw", where, "a float32 file of width x height metres, or png");
+    if (!raw.is_string()) Fail(where, "raw", "expected a file name");
+    const std::filesystem::path p = dir / raw.get<std::string>();
+    std::ifstream f(p, std::ios::binary);
+    if (!f.good()) Fail(where, "raw", "cannot open " + p.string());
+    f.read(reinterpret_cast<char*>(image->depth.data()), static_cast<std::streamsize>(image->depth.size() * sizeof(float)));
+    if (f.gcount() != static_cast<std::streamsize>(image->depth.size() * sizeof(float)))
+      Fail(where, "raw", p.string() + " holds fewer than width x height float32 values");
+  }
+  return image;
+}
+
+}  // namespace
+
+const char* ReadingTypeName(Reading::Kind kind) {
+  switch (kind) {
+    case Reading::Kind::kJointState: return "joint_state";
+    case Reading::Kind::kWrench: return "wrench";
+    case Reading::Kind::kTactile: return "tactile";
+    case Reading::Kind::kDepth: return "depth";
+    case Reading::Kind::kObjectPose: return "object_pose";
+    case Reading::Kind::kTare: return "tare";
+    case Reading::Kind::kReset: return "reset";
+  }
+  return "?";
+}
+
+std::optional<Reading> ParseReading(const std::string& line, const std::string& where, const std::filesystem::path& dir) {
+  if (line.find_first_not_of(" \t\r") == std::string::npos) return std::nullopt;
+  json j;
+  try {
+    j = json::parse(line);
+  } catch (const json::parse_error& e) {
+    throw InputError(where + ": not valid JSON (" + e.what() + ")");
+  }
+  try {
+    if (!j.is_object() || !j.contains("type") || !j["type"].is_string()) Fail(where, "type", "expected a reading type string");
+    const std::string type = j["type"];
+    Reading r;
+    r.stamp = Stamp(j, where);
+    if (type == "joint_state") {
+      r.kind = Reading::Kind::kJointState;
+      const json& n = Field(j, "name", where, "an array of joint names");
+      if (!n.is_array()) Fail(where, "name", "expected an array of joint names");
+      auto names = std::make_shared<std::vector<std::string>>();
+      for (const auto& v : n) {
+        if (!v.is_string()) Fail(where, "name", "expected strings");
+        names->push_back(v);
+      }
+      r.joint_positions = Numbers(j, "position", where, names->size());
+      r.joint_names = std::move(names);
+    } else if (type == "wrench") {
+      r.kind = Reading::Kind::kWrench;
+      r.wrench.stamp = r.stamp;
+      r.wrench.force_S = Vec3(j, "force", where);
+      r.wrench.torque_S = Vec3(j, "torque", where);
+    } else if (type == "tactile") {
+      r.kind = Reading::Kind::kTactile;
+      r.tactile.stamp = r.stamp;
+      const json& pads = Field(j, "pads", where, "an array of pads");
+      if (!pads.is_array()) Fail(where, "pads", "expected an array of arrays of numbers");
+      for (std::size_t i = 0; i < pads.size(); ++i) {
+        json wrapper = {{"p", pads[i]}};
+        r.tactile.pads.push_back(Numbers(wrapper, "p", where + ": pads[" + std::to_string(i) + "]", 0));
+      }
+    } else if (type == "depth") {
+      r.kind = Reading::Kind::kDepth;
+      r.depth = ReadDepth(j, r.stamp, where, dir);
+    } else if (type == "object_pose") {
+      r.kind = Reading::Kind::kObjectPose;
+      const json& obj = Field(j, "object", where, "an object name");
+      if (!obj.is_string()) Fail(where, "object", "expected a name");
+      r.object = obj.get<std::string>();
+      scene::PoseEstimate& e = r.object_pose;
+      e.stamp = r.stamp;
+      e.X_WO.translation() = Vec3(j, "position", where);
+      const auto q = Numbers(j, "orientation", where, 4);  // x, y, z, w
+      e.X_WO.linear() = Eigen::Quaterniond(q[3], q[0], q[1], q[2]).normalized().toRotationMatrix();
+      if (j.contains("covariance")) {
+        const auto c = Numbers(j, "covariance", where, 36);
+        for (int k = 0; k < 36; ++k) e.covariance(k / 6, k % 6) = c[static_cast<std::size_t>(k)];
+      }
+    } else if (type == "tare") {
+      r.kind = Reading::Kind::kTare;
+    } else if (type == "reset") {
+      r.kind = Reading::Kind::kReset;
+    } else {
+      Fail(where, "type", "got \"" + type + "\", expected joint_state, wrench, tactile, depth, object_pose, tare or reset");
+    }
+    return r;
+  } catch (const json::exception& e) {
+    throw InputError(where + ": " + e.what());
+  }
+}
+
+std::string FormatReading(const Reading& r, const std::string& depth_file) {
+  json j;
+  j["type"] = ReadingTypeName(r.kind);
+  j["stamp_ns"] = r.stamp.ns();
+  switch (r.kind) {
+    case Reading::Kind::kJointState:
+      j["name"] = r.joint_names ? *r.joint_names : std::vector<std::string>{};
+      j["position"] = r.joint_positions;
+      break;
+    case Reading::Kind::kWrench:
+      j["force"] = V(r.wrench.force_S);
+      j["torque"] = V(r.wrench.torque_S);
+      break;
+    case Reading::Kind::kTactile: j["pads"] = r.tactile.pads; break;
+    case Reading::Kind::kDepth:
+      j["width"] = r.depth ? r.depth->width : 0;
+      j["height"] = r.depth ? r.depth->height : 0;
+      j["raw"] = depth_file;
+      break;
+    case Reading::Kind::kObjectPose: {
+      j["object"] = r.object;
+      j["position"] = V(r.object_pose.X_WO.translation());
+      const Eigen::Quaterniond q(r.object_pose.X_WO.linear());
+      j["orientation"] = {q.x(), q.y(), q.z(), q.w()};
+      std::vector<double> c(36);
+      for (int k = 0; k < 36; ++k) c[static_cast<std::size_t>(k)] = r.object_pose.covariance(k / 6, k % 6);
+      j["covariance"] = c;
+      break;
+    }
+    case Reading::Kind::kTare:
+    case Reading::Kind::kReset: break;
+  }
+  return j.dump();
+}
+
+std::optional<std::string> Deliver(const Reading& r, PredictionService* service) {
+  static const std::vector<std::string> kNoNames;
+  switch (r.kind) {
+    case Reading::Kind::kJointState:
+      return service->OnJointState(r.stamp, r.joint_names ? *r.joint_names : kNoNames, r.joint_positions);
+    case Reading::Kind::kWrench: return service->OnWrench(r.wrench);
+    case Reading::Kind::kTactile: return service->OnTactile(r.tactile);
+    case Reading::Kind::kDepth: return r.depth ? service->OnDepth(*r.depth) : std::optional<std::string>("no image");
+    case Reading::Kind::kObjectPose: return service->OnObjectPose(r.object, r.object_pose);
+    case Reading::Kind::kTare: service->Tare(); return std::nullopt;
+    case Reading::Kind::kReset: service->Reset(); return std::nullopt;
+  }
+  return std::nullopt;
+}
+
+}  // namespace contactfusion::predictor

@@ -1,0 +1,9 @@
+# What the robot's own model adds to fusion (paper §V-F, §VII): robot Null regions, contact
+# attribution, surprise, touches, and the PredictionService that runs it all per cycle.
+contactfusion_library(contactfusion_prediction prediction
+  src/null_regions.cpp
+  src/contact_attribution.cpp
+  src/surprise_detector.cpp
+  src/touch_episodes.cpp
+  src/prediction_service.cpp)
+target_link_libraries(contactfusion_prediction PUBLIC contactfusion_generators)

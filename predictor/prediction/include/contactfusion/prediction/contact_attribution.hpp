@@ -1,0 +1,63 @@
+#pragma once
+/// @file
+/// Contact attribution and events: each condensed contact gets the robot link it lies on,
+/// the point in that link's frame, the surface normal, the object it touches (the nearest
+/// mirror object within 3σ of its pose estimate) and an id stable across cycles, so a
+/// contact-driven controller sees contacts made and broken.
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <vector>
+
+#include "contactfusion/common/timestamp.hpp"
+#include "contactfusion/fusion/condenser.hpp"
+#include "contactfusion/scene/scene_mirror.hpp"
+#include "contactfusion/scene/sphere_model.hpp"
+
+namespace contactfusion::predictor {
+
+struct AttributedContact {
+  fusion::Contact contact;
+  int link{-1};
+  Eigen::Vector3d p_L{Eigen::Vector3d::Zero()};  ///< centroid in the link frame (m)
+  Eigen::Vector3d n_W{Eigen::Vector3d::UnitZ()};  ///< outward robot surface normal
+  /// The robot surface point nearest the centroid (the centroid moved along n_W onto the
+  /// mirror's surface): where on the robot the contact is; the centroid when no link is near.
+  Eigen::Vector3d surface_W{Eigen::Vector3d::Zero()};
+  int object{-1};                                 ///< −1: no mirror object within 3σ
+  std::uint64_t id{0};                            ///< stable across cycles
+};
+
+struct ContactEvent {
+  enum class Kind { kMade, kBroken };
+  Kind kind;
+  std::uint64_t id;
+  Timestamp stamp;
+  int link;
+  int object;
+  Eigen::Vector3d p_W;
+};
+
+class ContactAttributor {
+ public:
+  /// `match_radius`: a contact on the same link within this of last cycle's keeps its id (m).
+  ContactAttributor(const scene::SceneMirror* mirror, double match_radius = 0.02);
+
+  void Attribute(Timestamp stamp, const std::vector<fusion::Contact>& contacts, const scene::KinematicsData& data,
+                 std::vector<AttributedContact>* out, std::vector<ContactEvent>* events);
+
+ private:
+  const scene::SceneMirror* mirror_;
+  double match_radius_;
+  scene::SphereModel spheres_;
+  std::vector<AttributedContact> previous_;
+  std::vector<AttributedContact> spare_, spare_previous_;  // surplus contacts, kept with their storage
+  std::uint64_t next_id_{1};
+  scene::MirrorSnapshot snapshot_;
+  std::vector<scene::PoseEstimate> previous_objects_;  // the estimates previous_ was attributed with
+  std::vector<bool> matched_;
+  std::vector<double> object_sigma_;  // PositionSigma per object, this cycle
+};
+
+}  // namespace contactfusion::predictor

@@ -1,0 +1,203 @@
+#pragma once
+/// @file
+/// The whole pipeline behind one object: the scene mirror, the generators, the simulator
+/// predictor and Null regions feeding the integrator; each cycle condensed, attributed and
+/// checked for surprises. It cycles at the F/T rate (only the F/T source gates); tactile,
+/// range, finger, motion and the simulator deliver at their own rates. Deterministic for a
+/// given input stream (no wall clock). Built from loaded values (ServiceSetup); the io folder
+/// loads them from a service YAML file (LoadServiceSetup).
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "contactfusion/fusion/condenser.hpp"
+#include "contactfusion/fusion/integrator.hpp"
+#include "contactfusion/generators/finger_pose_generator.hpp"
+#include "contactfusion/generators/force_torque_generator.hpp"
+#include "contactfusion/generators/generators_config.hpp"
+#include "contactfusion/generators/hand_model.hpp"
+#include "contactfusion/generators/motion_support_generator.hpp"
+#include "contactfusion/generators/range_generator.hpp"
+#include "contactfusion/generators/tactile_generator.hpp"
+#include "contactfusion/generators/simulator_support_generator.hpp"
+#include "contactfusion/prediction/contact_attribution.hpp"
+#include "contactfusion/prediction/null_regions.hpp"
+#include "contactfusion/prediction/surprise_detector.hpp"
+#include "contactfusion/prediction/touch_episodes.hpp"
+#include "contactfusion/scene/object_config.hpp"
+#include "contactfusion/scene/pose_refiner.hpp"
+#include "contactfusion/scene/robot_config.hpp"
+#include "contactfusion/scene/scene_mirror.hpp"
+
+namespace contactfusion::predictor {
+
+/// The service's own settings (the keys of config/service.yaml).
+struct ServiceConfig {
+  std::string robot;       ///< robot config or URDF
+  std::string objects;     ///< object list ("" for none)
+  std::string generators;  ///< generator config ("" for defaults)
+  std::string fusion;      ///< integrator + condenser config, the `fuse` format ("" for defaults)
+  std::string simulator{"sampled"};  ///< sampled | mean_pose | off
+  double inside_robot_margin{0.005};  ///< Null inside the robot's spheres shrunk by this (0: off)
+  bool null_seen_through{true};       ///< Null where the latest depth image sees through
+  /// The generators whose hypotheses are fused (of ft, tactile, range, finger, motion); the
+  /// rest still read their sensors, and the F/T still paces the cycles with empty batches.
+  std::vector<std::string> sources{"ft", "tactile", "range", "finger", "motion"};
+  bool refine{true};  ///< refine an object's pose from its touches (needs the simulator)
+  /// Hz: how often the simulator predicts (at most the F/T rate). Its Support looks 50 ms
+  /// ahead, so 100 Hz loses little and costs a tenth of predicting every F/T reading.
+  double simulator_rate{100};
+  /// Hz: how often motion support predicts (its velocity still takes every joint state). Its
+  /// Support also looks 50 ms ahead, over which 10 ms of motion moves little.
+  double motion_rate{100};
+  /// Hz: how often stored entries are re-checked against the robot's moving interior
+  /// (incoming hypotheses are checked at every cycle; a new depth image re-checks at once).
+  double null_refresh_rate{100};
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("robot", &robot);
+    a->Visit("objects", &objects);
+    a->Visit("generators", &generators);
+    a->Visit("fusion", &fusion);
+    a->Visit("simulator", &simulator);
+    a->Visit("inside_robot_margin", &inside_robot_margin);
+    a->Visit("null_seen_through", &null_seen_through);
+    a->Visit("sources", &sources);
+    a->Visit("refine", &refine);
+    a->Visit("simulator_rate", &simulator_rate);
+    a->Visit("motion_rate", &motion_rate);
+    a->Visit("null_refresh_rate", &null_refresh_rate);
+  }
+};
+
+/// Wall-clock cost of the latest call per stage (µs), for benchmarks and logs only: the
+/// outputs never depend on it.
+struct StageTimes {
+  double joint_state_us{0}, motion_us{0}, finger_us{0}, simulator_us{0}, force_torque_us{0}, integrator_us{0},
+      condense_us{0}, attribution_us{0};
+};
+
+/// One fusion cycle's output.
+struct CycleOutput {
+  Timestamp stamp;
+  std::vector<AttributedContact> contacts;
+  std::vector<ContactEvent> events;
+  std::vector<SurpriseEvent> surprises;
+  fusion::RejectionCounts rejected;  ///< since the previous cycle
+  /// Objects whose pose estimate this cycle refined from their touches (applied to the mirror).
+  std::vector<std::pair<int, scene::PoseEstimate>> refined;
+};
+
+/// @throws LoadError naming `name` and the key when a rate, source or simulator mode is invalid.
+void ValidateServiceConfig(const ServiceConfig& config, const std::string& name);
+
+/// Everything the service is built from, loaded: its settings, the robot, the objects of the
+/// mirror, the generators' and the fusion's configuration.
+struct ServiceSetup {
+  std::string name{"service"};  ///< names the setup in messages (its file, when loaded from one)
+  ServiceConfig config;
+  scene::Robot robot;
+  std::vector<scene::SceneObject> objects;
+  generators::GeneratorsConfig generators;
+  fusion::IntegratorSpec integrator;
+  fusion::CondenserSpec condenser;
+};
+
+/// Where a recording of the service's batches goes (io's JSON Lines writer implements it).
+class BatchRecorder {
+ public:
+  virtual ~BatchRecorder() = default;
+  /// A source as it was plugged, so a replay builds the same integrator.
+  virtual void OnPlug(const std::string& source, const fusion::SourceSettings& settings, Timestamp stamp) = 0;
+  /// A batch as it is handed to the integrator.
+  virtual void OnBatch(const std::string& source, const fusion::HypothesisBatch& batch) = 0;
+};
+
+class PredictionService {
+ public:
+  /// @throws LoadError naming `setup.name` and the key when a setting is out of range.
+  explicit PredictionService(ServiceSetup setup);
+  ~PredictionService();
+
+  /// Each input returns a reason when it is refused (nothing changes then).
+  std::optional<std::string> OnJointState(Timestamp stamp, const std::vector<std::string>& names,
+                                          const std::vector<double>& positions);
+  std::optional<std::string> OnWrench(const generators::WrenchReading& reading);
+  std::optional<std::string> OnTactile(const generators::TactileReading& reading);
+  std::optional<std::string> OnDepth(const generators::DepthImage& image);
+  std::optional<std::string> OnObjectPose(const std::string& object, const scene::PoseEstimate& estimate);
+  /// Takes the next wrench as the F/T bias; captures the finger references.
+  void Tare();
+  void Reset();
+  /// Plugs or unplugs a source at run time (e.g. a sensor driver restarting); the reason on
+  /// refusal (unknown or already plugged source, bad settings).
+  std::optional<std::string> Plug(const std::string& source, const fusion::SourceSettings& settings, Timestamp stamp);
+  std::optional<std::string> Unplug(const std::string& source, Timestamp stamp);
+
+  /// The cycles completed since the last call, into `out` (replaced). The service keeps the
+  /// vector handed in as storage for the next cycles, so a caller that passes the same vector
+  /// every time gets its cycles without heap allocation in steady state.
+  void TakeCycles(std::vector<CycleOutput>* out);
+  /// The same, into a new vector (allocates; for tools and tests).
+  std::vector<CycleOutput> TakeCycles();
+  std::vector<fusion::SourceStatus> Health() const { return integrator_->Sources(); }
+  const scene::SceneMirror& mirror() const { return *mirror_; }
+  const StageTimes& stage_times() const { return times_; }
+  const fusion::HypothesisSpace& space() const { return integrator_->space(); }
+  const fusion::CondenserSpec& condenser() const { return condenser_; }
+
+  /// From now on, hands every batch to `recorder` (after plug events for every source, with
+  /// their settings); nullptr stops recording. @pre `recorder` outlives the recording.
+  void Record(BatchRecorder* recorder);
+
+ private:
+  void Build(ServiceSetup setup);
+  bool Fused(const std::string& source) const;
+  void Add(const std::string& source, fusion::HypothesisBatch* batch);
+  void OnCycle(Timestamp stamp);
+  void RefineFromTouches(CycleOutput* out);  // scene refinement from earlier touches (OnCycle)
+
+  ServiceConfig config_;
+  generators::GeneratorsConfig generators_config_;
+  fusion::CondenserSpec condenser_;
+  std::unique_ptr<scene::SceneMirror> mirror_;
+  std::unique_ptr<generators::HandModel> hand_;
+  std::unique_ptr<scene::SphereModel> robot_spheres_;
+  std::unique_ptr<generators::ForceTorqueGenerator> ft_;
+  std::unique_ptr<generators::TactileGenerator> tactile_;
+  std::unique_ptr<generators::RangeGenerator> range_;
+  std::unique_ptr<generators::FingerPoseGenerator> finger_;
+  std::unique_ptr<generators::MotionSupportGenerator> motion_;
+  std::unique_ptr<generators::SimulatorSupportGenerator> simulator_;
+  std::unique_ptr<fusion::Integrator> integrator_;
+  std::shared_ptr<SeenThroughRegion> seen_through_;
+  std::shared_ptr<InsideRobotRegion> inside_robot_;
+  std::vector<Eigen::Vector3d> observed_;  // the latest range hypotheses' points, for the simulator
+  std::unique_ptr<ContactAttributor> attributor_;
+  SurpriseDetector surprise_;
+  fusion::CondenseScratch scratch_;
+  std::vector<fusion::Contact> contacts_;
+  fusion::HypothesisBatch batch_, last_support_, support_;
+  std::vector<generators::SimulatorSupportGenerator::Penetration> penetrations_;  // reused each cycle
+  const Eigen::VectorXd no_velocity_;  // without motion support: the simulator assumes none
+  std::vector<CycleOutput> cycles_;  // the first cycles_used_ are completed; the rest is reusable storage
+  std::size_t cycles_used_ = 0;
+  fusion::RejectionCounts pending_;
+  bool tare_next_{false};
+  std::optional<Timestamp> next_prediction_;  // the simulator's next due stamp
+  std::optional<Timestamp> next_motion_;      // motion support's next due stamp
+  std::optional<Timestamp> next_null_refresh_;  // the robot interior's next re-check of stored entries
+  // Places touched per object (refinement input), and how many were used last.
+  std::unique_ptr<TouchEpisodes> touches_;
+  std::map<int, std::size_t> refined_with_;
+  std::map<int, scene::PoseEstimate> touch_prior_;  // the estimate before any touch refined it
+
+  StageTimes times_;
+  BatchRecorder* record_{nullptr};
+};
+
+}  // namespace contactfusion::predictor

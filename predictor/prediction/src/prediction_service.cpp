@@ -1,0 +1,324 @@
+#include "contactfusion/prediction/prediction_service.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "contactfusion/common/error.hpp"
+
+namespace contactfusion::predictor {
+namespace {
+
+// Microseconds since `start` (timing only).
+double Since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
+}
+
+fusion::SourceSettings Source(fusion::HypothesisType type, double ttl_s, double silence_s, bool single, bool gating) {
+  fusion::SourceSettings s;
+  s.type = type;
+  s.ttl = Duration(static_cast<std::int64_t>(ttl_s * 1e9));
+  s.silence_timeout = Duration(static_cast<std::int64_t>(silence_s * 1e9));
+  s.single_contact = single;
+  s.gating = gating;
+  return s;
+}
+
+// True when a stage running at `rate` Hz is due at `stamp` (5 % of a period early counts, so
+// readings at that very rate with jitter are all taken), or time went back by more than a
+// second (a new recording); then schedules its next stamp.
+bool Due(std::optional<Timestamp>* next, Timestamp stamp, double rate) {
+  const auto period = static_cast<std::int64_t>(1e9 / rate);
+  if (*next && stamp.ns() + period / 20 < (*next)->ns() && stamp.ns() >= (*next)->ns() - 1000000000) return false;
+  *next = Timestamp(stamp.ns() + period);
+  return true;
+}
+
+}  // namespace
+
+void ValidateServiceConfig(const ServiceConfig& config, const std::string& name) {
+  for (const auto& [key, rate] : {std::pair<const char*, double>{"simulator_rate", config.simulator_rate},
+                                  {"motion_rate", config.motion_rate}, {"null_refresh_rate", config.null_refresh_rate}})
+    CF_THROW_UNLESS(rate > 0 && std::isfinite(rate), name, ": ", key, ": expected a rate > 0 Hz, got ", rate);
+  for (const std::string& s : config.sources)
+    CF_THROW_UNLESS(s == "ft" || s == "tactile" || s == "range" || s == "finger" || s == "motion", name,
+                    ": sources: got '", s, "', expected ft, tactile, range, finger or motion");
+  CF_THROW_UNLESS(config.simulator == "sampled" || config.simulator == "mean_pose" || config.simulator == "off",
+                  name, ": simulator: got '", config.simulator, "', expected sampled, mean_pose or off");
+}
+
+PredictionService::PredictionService(ServiceSetup setup) { Build(std::move(setup)); }
+
+bool PredictionService::Fused(const std::string& source) const {
+  return std::find(config_.sources.begin(), config_.sources.end(), source) != config_.sources.end();
+}
+
+void PredictionService::Build(ServiceSetup setup) {
+  ValidateServiceConfig(setup.config, setup.name);
+  config_ = std::move(setup.config);
+  condenser_ = setup.condenser;
+  generators_config_ = std::move(setup.generators);
+  mirror_ = std::make_unique<scene::SceneMirror>(std::move(setup.robot), std::move(setup.objects));
+  const scene::Robot& robot = mirror_->robot();
+  const fusion::VoxelGrid grid(setup.integrator.space.voxel_size);
+
+  // Sources: the fusion config may set them; the service's defaults keep the 1 kHz budget —
+  // only the F/T gates, every other source delivers at its own rate.
+  fusion::IntegratorSpec spec = setup.integrator;
+  auto plug = [&](const std::string& name, const fusion::SourceSettings& defaults) {
+    if (name != "ft" && name != "simulator" && !Fused(name)) return;
+    if (!spec.sources.count(name)) spec.sources[name] = defaults;
+  };
+  const auto regular = fusion::HypothesisType::kRegular, support = fusion::HypothesisType::kSupport;
+  if (robot.force_torque) {
+    hand_ = std::make_unique<generators::HandModel>(robot, grid.voxel_size());
+    ft_ = std::make_unique<generators::ForceTorqueGenerator>(hand_.get(), generators_config_.force_torque, grid);
+    motion_ = std::make_unique<generators::MotionSupportGenerator>(hand_.get(), generators_config_.motion_support, grid);
+    plug("ft", Source(regular, 0.01, 0.005, true, true));
+    // Its Support lives until the next prediction is due (and a half period more).
+    plug("motion", Source(support, std::max(0.01, 1.5 / config_.motion_rate), 0.05 + 1.0 / config_.motion_rate, false, false));
+  }
+  if (!robot.tactile_pads.empty()) {
+    tactile_ = std::make_unique<generators::TactileGenerator>(robot, generators_config_.tactile, grid);
+    plug("tactile", Source(regular, 0.02, 0.05, false, false));
+  }
+  robot_spheres_ = std::make_unique<scene::SphereModel>(robot.model);
+  if (robot.depth_camera) {
+    range_ = std::make_unique<generators::RangeGenerator>(robot, robot_spheres_.get(), generators_config_.range, grid);
+    // A depth image arrives late (a Kinect: ≈ 40 ms) every 33 ms: its entries must outlive
+    // delay + period, or the evidence blinks off before each new image.
+    plug("range", Source(regular, 0.1, 0.2, false, false));
+  }
+  if (!robot.compliant_joints.empty()) {
+    finger_ = std::make_unique<generators::FingerPoseGenerator>(robot, generators_config_.finger_pose, grid);
+    plug("finger", Source(regular, 0.01, 0.05, true, false));
+  }
+  if (config_.simulator != "off") {
+    generators::SimulatorSupportConfig sim;
+    sim.mode = config_.simulator == "mean_pose" ? generators::SimulatorSupportConfig::Mode::kMeanPose
+                                               : generators::SimulatorSupportConfig::Mode::kSampled;
+    simulator_ = std::make_unique<generators::SimulatorSupportGenerator>(mirror_.get(), sim, grid);
+    // Its Support lives until the next prediction is due (and a half period more).
+    plug("simulator", Source(support, std::max(0.01, 1.5 / config_.simulator_rate), 0.05 + 1.0 / config_.simulator_rate, false, false));
+  }
+  integrator_ = std::make_unique<fusion::Integrator>(spec);
+  if (config_.inside_robot_margin > 0) {
+    inside_robot_ = std::make_shared<InsideRobotRegion>(robot_spheres_.get(), config_.inside_robot_margin);
+    integrator_->SetNullRegion("inside_robot", inside_robot_);
+  }
+  if (config_.null_seen_through && robot.depth_camera && Fused("range")) {
+    seen_through_ = std::make_shared<SeenThroughRegion>(*robot.depth_camera, grid.voxel_size());
+    integrator_->SetNullRegion("seen_through", seen_through_);
+  }
+  std::vector<fusion::SourceId> touch_sources;  // the sources that feel a touch
+  for (const char* name : {"ft", "tactile", "finger"})
+    if (Fused(name))
+      if (auto id = integrator_->FindSource(name)) touch_sources.push_back(*id);
+  touches_ = std::make_unique<TouchEpisodes>(std::move(touch_sources));
+  attributor_ = std::make_unique<ContactAttributor>(mirror_.get());
+  robot_spheres_->Update(mirror_->kinematics());
+}
+
+PredictionService::~PredictionService() = default;
+
+void PredictionService::Record(BatchRecorder* recorder) {
+  record_ = recorder;
+  if (record_ == nullptr) return;
+  // The sources as plug events, so `contactfusion fuse` replays the same integrator.
+  const Timestamp t = integrator_->now().value_or(Timestamp(0));
+  for (const auto& s : integrator_->Sources()) record_->OnPlug(s.name, s.settings, t);
+}
+
+void PredictionService::Add(const std::string& source, fusion::HypothesisBatch* batch) {
+  const auto id = integrator_->FindSource(source);
+  if (!id) return;
+  // A source left out of the fusion is not plugged; the F/T still paces the cycles.
+  if (source == "ft" && !Fused("ft")) batch->hypotheses.clear();
+  batch->source = *id;
+  if (record_ != nullptr) record_->OnBatch(source, *batch);
+  auto start = std::chrono::steady_clock::now();
+  const fusion::UpdateResult r = integrator_->Add(*batch);
+  times_.integrator_us += Since(start);
+  pending_ += r.rejected;
+  if (r.cycle) OnCycle(r.cycle_stamp);
+}
+
+void PredictionService::OnCycle(Timestamp stamp) {
+  if (cycles_used_ == cycles_.size()) cycles_.emplace_back();
+  CycleOutput& out = cycles_[cycles_used_++];
+  out.events.clear();  // contacts and surprises are cleared by their producers
+  out.surprises.clear();
+  out.refined.clear();
+  out.stamp = stamp;
+  out.rejected = pending_;
+  pending_ = {};
+  auto start = std::chrono::steady_clock::now();
+  fusion::Condense(condenser_, integrator_->space(), &scratch_, &contacts_);
+  times_.condense_us = Since(start);
+  start = std::chrono::steady_clock::now();
+  attributor_->Attribute(stamp, contacts_, mirror_->kinematics(), &out.contacts, &out.events);
+  if (simulator_) {
+    simulator_->Penetrations(mirror_->kinematics(), surprise_.margin(), &penetrations_);
+    surprise_.Detect(stamp, out.contacts, last_support_, penetrations_, &out.surprises);
+  }
+  times_.attribution_us = Since(start);
+  if (simulator_ && config_.refine) RefineFromTouches(&out);
+}
+
+// Scene refinement from earlier touches (TouchEpisodes): an object touched at three or more
+// distinct places (1 cm apart) gets its pose re-estimated from them and its prior, and the
+// mirror takes the result.
+void PredictionService::RefineFromTouches(CycleOutput* cycle) {
+  CycleOutput& out = *cycle;
+  // A place the object's current estimate (the depth posterior when there is one) puts more
+  // than 2σ + 1 cm from its surface is not where this object was touched (a felt contact on a
+  // neighbouring finger, most often): left out rather than bending the pose towards it.
+  touches_->Observe(out.contacts, 0.01, [&](int object, const Eigen::Vector3d& place) {
+    const scene::ObjectSdf* sdf = simulator_->Sdf(object);
+    if (sdf == nullptr) return true;
+    const scene::PoseEstimate& now = simulator_->SamplingEstimate(object);
+    return std::abs(sdf->Distance(now.X_WO.inverse() * place)) <= 2 * scene::PositionSigma(now) + 0.01;
+  });
+  scene::RefinerConfig refiner;
+  refiner.contact_sigma = 0.01;  // a condensed contact is good to about a centimetre, not to a probe's 3 mm
+  refiner.robust_scale = 0.01;
+  for (const auto& [object, points] : touches_->places()) {
+    const scene::ObjectSdf* sdf = simulator_->Sdf(object);
+    if (sdf == nullptr || points.size() < 3 || refined_with_[object] == points.size()) continue;
+    // From the estimate before the touches (refining the refined pose again would count
+    // the same touches twice).
+    if (!touch_prior_.count(object)) touch_prior_[object] = mirror_->Snapshot().objects[object];
+    const scene::RefinedPose r = scene::RefinePose(*sdf, touch_prior_[object], points, refiner);
+    if (!mirror_->SetObjectEstimate(object, r.estimate)) out.refined.emplace_back(object, r.estimate);
+    refined_with_[object] = points.size();
+  }
+}
+
+std::optional<std::string> PredictionService::OnJointState(Timestamp stamp, const std::vector<std::string>& names,
+                                                           const std::vector<double>& positions) {
+  times_ = {};
+  auto start = std::chrono::steady_clock::now();
+  if (auto e = mirror_->SetJointPositions(names, positions, stamp)) return e->message;
+  robot_spheres_->Update(mirror_->kinematics());
+  if (inside_robot_ && Due(&next_null_refresh_, stamp, config_.null_refresh_rate)) inside_robot_->Moved();
+  times_.joint_state_us = Since(start);
+  if (motion_) {
+    if (auto e = motion_->AddJointState(stamp, mirror_->kinematics().q)) return e;  // the velocity, also for the simulator
+    if (Fused("motion") && Due(&next_motion_, stamp, config_.motion_rate)) {
+      start = std::chrono::steady_clock::now();
+      motion_->Generate(&batch_);
+      times_.motion_us = Since(start);
+      Add("motion", &batch_);
+    }
+  }
+  start = std::chrono::steady_clock::now();
+  if (finger_ && Fused("finger") && !finger_->Generate(stamp, mirror_->kinematics(), &batch_)) {
+    times_.finger_us = Since(start);
+    Add("finger", &batch_);
+  }
+  return std::nullopt;
+}
+
+std::optional<std::string> PredictionService::OnWrench(const generators::WrenchReading& reading) {
+  if (!ft_) return std::string("no F/T sensor in the robot config");
+  if (tare_next_) {
+    ft_->Tare(reading, mirror_->kinematics());
+    tare_next_ = false;
+  }
+  if (simulator_ && Due(&next_prediction_, reading.stamp, config_.simulator_rate)) {
+    const auto start = std::chrono::steady_clock::now();
+    simulator_->Predict(reading.stamp, mirror_->kinematics(), motion_ ? motion_->Velocity() : no_velocity_, &last_support_);
+    times_.simulator_us = Since(start);
+    support_ = last_support_;
+    Add("simulator", &support_);
+  }
+  const auto start = std::chrono::steady_clock::now();
+  if (auto e = ft_->Generate(reading, mirror_->kinematics(), &batch_)) return e;
+  times_.force_torque_us = Since(start);
+  Add("ft", &batch_);  // the F/T gates: this fires the cycle
+  return std::nullopt;
+}
+
+std::optional<std::string> PredictionService::OnTactile(const generators::TactileReading& reading) {
+  if (!tactile_) return std::string("no tactile pads in the robot config");
+  if (auto e = tactile_->Generate(reading, mirror_->kinematics(), &batch_)) return e;
+  Add("tactile", &batch_);
+  return std::nullopt;
+}
+
+std::optional<std::string> PredictionService::OnDepth(const generators::DepthImage& image) {
+  if (!range_) return std::string("no depth camera in the robot config");
+  if (!Fused("range")) return std::nullopt;  // read but not fused: skip the 3 ms of work
+  if (auto e = range_->Generate(image, mirror_->kinematics(), &batch_)) return e;
+  if (seen_through_) {
+    const scene::DepthCamera& cam = *mirror_->robot().depth_camera;
+    const Eigen::Isometry3d X_WC = cam.link < 0 ? cam.X_LC : Eigen::Isometry3d(mirror_->kinematics().X_WL[cam.link] * cam.X_LC);
+    seen_through_->Update(image, X_WC);
+  }
+  if (simulator_) {  // what the camera sees of the objects narrows the prediction
+    if (!range_->scene_points().empty()) {
+      simulator_->Observe(range_->scene_points());
+    } else {  // scene points off: the object points near the robot
+      observed_.clear();
+      for (const fusion::Hypothesis& h : batch_.hypotheses) observed_.push_back(h.p_W);
+      simulator_->Observe(observed_);
+    }
+  }
+  Add("range", &batch_);
+  return std::nullopt;
+}
+
+std::optional<std::string> PredictionService::OnObjectPose(const std::string& object, const scene::PoseEstimate& estimate) {
+  const auto index = mirror_->FindObject(object);
+  if (!index) return "unknown object '" + object + "'";
+  if (auto e = mirror_->SetObjectEstimate(*index, estimate)) return e->message;
+  touch_prior_.erase(*index);  // a new prior: the touches refine this one
+  refined_with_.erase(*index);
+  return std::nullopt;
+}
+
+void PredictionService::Tare() {
+  tare_next_ = true;
+  if (finger_) finger_->Reset(mirror_->kinematics());  // the fingers at rest are the reference
+}
+
+namespace {
+std::optional<std::string> FirstReason(const fusion::UpdateResult& r) {
+  for (fusion::RejectReason reason : fusion::kAllRejectReasons)
+    if (r.rejected[reason] > 0) return std::string(fusion::ReasonName(reason));
+  return std::nullopt;
+}
+}  // namespace
+
+std::optional<std::string> PredictionService::Plug(const std::string& source, const fusion::SourceSettings& settings,
+                                                   Timestamp stamp) {
+  const fusion::UpdateResult r = integrator_->Plug(source, settings, stamp);
+  if (!r.accepted) return FirstReason(r);
+  if (r.cycle) OnCycle(r.cycle_stamp);
+  return std::nullopt;
+}
+
+std::optional<std::string> PredictionService::Unplug(const std::string& source, Timestamp stamp) {
+  const fusion::UpdateResult r = integrator_->Unplug(source, stamp);
+  if (!r.accepted) return FirstReason(r);
+  if (r.cycle) OnCycle(r.cycle_stamp);
+  return std::nullopt;
+}
+
+void PredictionService::Reset() {
+  if (finger_) finger_->Reset(mirror_->kinematics());
+}
+
+void PredictionService::TakeCycles(std::vector<CycleOutput>* out) {
+  out->swap(cycles_);
+  out->resize(cycles_used_);  // the caller's old cycles become storage for the next ones
+  cycles_used_ = 0;
+}
+
+std::vector<CycleOutput> PredictionService::TakeCycles() {
+  std::vector<CycleOutput> out;
+  TakeCycles(&out);
+  return out;
+}
+
+}  // namespace contactfusion::predictor

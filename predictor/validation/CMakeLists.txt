@@ -1,0 +1,17 @@
+# The validation experiment (paper §VI-A, Table I): scenario, sensor models, protocol,
+# metrics and the report. The report's stylesheet and script are files of their own,
+# embedded at build time.
+set(report_assets ${CMAKE_CURRENT_SOURCE_DIR}/report/report.css ${CMAKE_CURRENT_SOURCE_DIR}/report/report.js)
+set(report_assets_cpp ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp)
+add_custom_command(OUTPUT ${report_assets_cpp}
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${report_assets_cpp} -DCSS=${CMAKE_CURRENT_SOURCE_DIR}/report/report.css
+          -DJS=${CMAKE_CURRENT_SOURCE_DIR}/report/report.js -P ${PROJECT_SOURCE_DIR}/cmake/EmbedReportAssets.cmake
+  DEPENDS ${report_assets} ${PROJECT_SOURCE_DIR}/cmake/EmbedReportAssets.cmake
+  COMMENT "Embedding the report's stylesheet and script")
+contactfusion_library(contactfusion_validation validation
+  src/scenario.cpp
+  src/sensor_models.cpp
+  src/runner.cpp
+  src/report.cpp
+  ${report_assets_cpp})
+target_link_libraries(contactfusion_validation PUBLIC contactfusion_io contactfusion_scene_sim)

@@ -1,0 +1,142 @@
+#pragma once
+/// @file
+/// A validation scenario (config/scenarios/builtin.yaml documents every key): the true world
+/// (robot and objects), the service that watches it, the touches (objects and approach
+/// directions), the sensor noise and the mirror's errors, the protocol's parameters and the
+/// rows. The defaults are the experiment of predictor/validation/README.md.
+
+#include <Eigen/Core>
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "contactfusion/validation/sensor_models.hpp"
+#include "contactfusion/validation/results.hpp"
+
+namespace contactfusion::predictor {
+
+/// One object to touch: `directions` generated approach directions, or the explicit list.
+struct TouchTargetConfig {
+  std::string object;
+  int directions{15};
+  std::vector<Eigen::Vector3d> approaches;  ///< unit motion directions (world); overrides `directions`
+  double azimuth_span_deg{120};  ///< generated azimuths spread over ± half of this around +x
+  std::optional<double> aim_height;  ///< instead of protocol.aim_height
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("object", &object);
+    a->Visit("directions", &directions);
+    a->Visit("approaches", &approaches);
+    a->Visit("azimuth_span_deg", &azimuth_span_deg);
+    a->Visit("aim_height", &aim_height);
+  }
+};
+
+/// What the mirror gets wrong (the contract's defaults).
+struct MirrorErrorConfig {
+  double link_offset{0.002};              ///< m, U(±) per axis on every joint origin
+  double object_position_sigma{0.02};     ///< m per axis
+  double object_rotation_sigma_deg{2.0};  ///< per axis
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("link_offset", &link_offset);
+    a->Visit("object_position_sigma", &object_position_sigma);
+    a->Visit("object_rotation_sigma_deg", &object_rotation_sigma_deg);
+  }
+};
+
+struct ProtocolConfig {
+  double speed{0.02};       ///< m/s, the guarded move
+  double standoff{0.03};    ///< m before the surface the mirror expects (backed off 3 cm at a time when already in contact)
+  double overshoot{0.04};   ///< m past it before the touch is given up
+  double settle{0.1};       ///< s at rest before the move (the F/T is tared at its end)
+  double hold{0.2};         ///< s held after the stop (the touch window's end)
+  double gap{1.0};          ///< s between touches
+  std::string tool_link{"palm"};
+  Eigen::Vector3d tool_point{0, 0, 0.2};  ///< in tool_link; it moves along the direction
+  double aim_height{0.5};  ///< aim at this fraction of the object's height (its bounds' z), centred
+  std::map<std::string, double> posture;  ///< hand joints held during the move (rad)
+  std::map<std::string, double> home;     ///< the IK seed (rad); unnamed joints 0
+  double region_distance{0.015};  ///< m: ground-truth contact points this close are one region
+  double detect_radius{0.05};     ///< m: a contact this close to the ground truth detects it
+  double min_region_force{0.05};  ///< N: lighter regions are not ground truth
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("speed", &speed);
+    a->Visit("standoff", &standoff);
+    a->Visit("overshoot", &overshoot);
+    a->Visit("settle", &settle);
+    a->Visit("hold", &hold);
+    a->Visit("gap", &gap);
+    a->Visit("tool_link", &tool_link);
+    a->Visit("tool_point", &tool_point);
+    a->Visit("aim_height", &aim_height);
+    a->Visit("posture", &posture);
+    a->Visit("home", &home);
+    a->Visit("region_distance", &region_distance);
+    a->Visit("detect_radius", &detect_radius);
+    a->Visit("min_region_force", &min_region_force);
+  }
+};
+
+/// One row: which generators are fused and how.
+struct RowConfig {
+  std::string name;
+  std::vector<std::string> sources;      ///< of ft, tactile, range, finger, motion
+  std::string force_method{"line_of_action"};  ///< line_of_action | paper_lines
+  std::string simulator{"off"};          ///< off | mean_pose | sampled
+  bool refine{false};
+  std::optional<PaperFigures> paper;
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("name", &name);
+    a->Visit("sources", &sources);
+    a->Visit("force_method", &force_method);
+    a->Visit("simulator", &simulator);
+    a->Visit("refine", &refine);
+  }
+};
+
+struct ScenarioConfig {
+  std::string name{"scenario"};
+  std::string robot;    ///< the true robot (robot config), relative to the scenario file
+  std::string objects;  ///< the true world's objects; the service's mirror uses its own list
+  std::string service;  ///< service config: mirror objects, generators, fusion
+  std::vector<TouchTargetConfig> targets;
+  SensorNoiseConfig noise;
+  MirrorErrorConfig mirror_errors;
+  ProtocolConfig protocol;
+  std::vector<RowConfig> rows;  ///< empty: the contract's nine rows
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("name", &name);
+    a->Visit("robot", &robot);
+    a->Visit("objects", &objects);
+    a->Visit("service", &service);
+    a->Visit("targets", &targets);
+    a->Visit("noise", &noise);
+    a->Visit("mirror_errors", &mirror_errors);
+    a->Visit("protocol", &protocol);
+    a->Visit("rows", &rows);
+  }
+};
+
+/// Reads `path` strictly; relative paths become absolute against its folder; empty rows
+/// become the contract's nine with the paper's figures. @throws LoadError (file:line: key).
+ScenarioConfig LoadScenario(const std::string& path);
+
+/// The contract's rows (predictor/validation/README.md "Rows") with Table I's figures.
+std::vector<RowConfig> ContractRows();
+
+/// `count` approach directions toward an object in front of the robot: three elevations
+/// (horizontal, 30° and 55° from above) × azimuths spread over ±span/2 around +x.
+std::vector<Eigen::Vector3d> GenerateApproaches(int count, double azimuth_span_deg = 120);
+
+}  // namespace contactfusion::predictor

@@ -1,0 +1,277 @@
+'use strict';
+
+const DATA = JSON.parse(document.getElementById('report-data').textContent);
+
+const COLOURS = {
+  error: '#1f77b4',        // ε bars
+  sigma: '#ff7f0e',        // σ bars
+  background: 0xf4f6f8,    // 3D view
+  classes: [0x000000, 0x00c000, 0xe00000],  // discarded, above threshold, contact (Fig. 3)
+  contact: 0x900000,       // condensed contacts
+  groundTruth: 0x0050ff,   // ground-truth contact regions
+};
+const CLASS_NAMES = ['discarded', 'above threshold', 'contact'];
+const WEBGL_UNAVAILABLE = 'WebGL is unavailable in this browser: the 3D view cannot be drawn';
+
+function plural(n, noun) {
+  return n + ' ' + noun + (n === 1 ? '' : 's');
+}
+
+function touchLabel(t) {
+  const touch = DATA.touches[t];
+  return 'touch ' + (t + 1) + ' (' + touch.object + ', direction ' + touch.direction + ')';
+}
+
+// ---- Per-touch chart (Fig. 7): one group of touch slots per row, ε and σ bars in cm ----
+
+function drawChart() {
+  const status = document.getElementById('chart-status');
+  if (typeof Chart === 'undefined') {
+    status.textContent = 'Chart could not be drawn: Chart.js did not load';
+    return;
+  }
+  const slots = [];   // {row, touch, detected} or null between groups
+  const groups = [];  // {name, first, last} slot indices
+  DATA.rows.forEach((row, r) => {
+    if (r > 0) slots.push(null);
+    const first = slots.length;
+    DATA.touches.forEach((touch, t) => {
+      if (touch.dropped || touch.rows.length <= r) return;
+      slots.push({row: r, touch: t, result: touch.rows[r]});
+    });
+    if (slots.length > first) groups.push({name: row.name, first: first, last: slots.length - 1});
+  });
+  const valueOf = (key) => slots.map((s) => (s && s.result.detected && s.result[key] !== null ?
+                                             100 * s.result[key] : null));
+
+  // Row names under each group, and a grey × for touches the row did not detect.
+  const groupLabels = {
+    id: 'groupLabels',
+    afterDraw(chart) {
+      const ctx = chart.ctx;
+      const x = chart.scales.x;
+      ctx.save();
+      ctx.textAlign = 'center';
+      ctx.fillStyle = '#333333';
+      // Each row's name within its own group's width: wrapped at spaces onto up to three
+      // lines, the font stepping down until the longest word fits (nine names, narrow chart).
+      groups.forEach((g) => {
+        const left = x.getPixelForValue(g.first), right = x.getPixelForValue(g.last);
+        const width = Math.max(20, right - left + 4);
+        let size = 10, lines = [];
+        for (; size >= 7; --size) {
+          ctx.font = 'bold ' + size + 'px sans-serif';
+          lines = [];
+          g.name.split(' ').forEach((word) => {
+            const last = lines.length ? lines[lines.length - 1] + ' ' + word : null;
+            if (last !== null && ctx.measureText(last).width <= width) lines[lines.length - 1] = last;
+            else lines.push(word);
+          });
+          if (lines.length <= 3 && lines.every((l) => ctx.measureText(l).width <= width)) break;
+        }
+        const lineHeight = size + 2;
+        lines.slice(0, 3).forEach((line, k) => {
+          ctx.fillText(line, (left + right) / 2, chart.height - 4 - (Math.min(lines.length, 3) - 1 - k) * lineHeight);
+        });
+      });
+      ctx.font = '12px sans-serif';
+      ctx.fillStyle = '#999999';
+      slots.forEach((s, i) => {
+        if (s && !s.result.detected) ctx.fillText('\u00d7', x.getPixelForValue(i), chart.chartArea.bottom - 3);
+      });
+      ctx.restore();
+    },
+  };
+
+  try {
+    new Chart(document.getElementById('touch-chart'), {
+      type: 'bar',
+      data: {
+        labels: slots.map((s) => (s ? String(s.touch + 1) : '')),
+        datasets: [
+          {label: '\u03b5 (cm)', data: valueOf('error_m'), backgroundColor: COLOURS.error},
+          {label: '\u03c3 (cm)', data: valueOf('sigma_m'), backgroundColor: COLOURS.sigma},
+        ],
+      },
+      options: {
+        animation: false,
+        responsive: true,
+        maintainAspectRatio: false,
+        layout: {padding: {bottom: 40}},
+        scales: {
+          x: {ticks: {autoSkip: true, maxRotation: 0}, grid: {display: false},
+              title: {display: true, text: 'touch (× not detected)'}},
+          y: {beginAtZero: true, title: {display: true, text: 'cm'}},
+        },
+        plugins: {
+          tooltip: {callbacks: {title: (items) => {
+            const s = slots[items[0].dataIndex];
+            return s ? DATA.rows[s.row].name + ', ' + touchLabel(s.touch) : '';
+          }}},
+        },
+      },
+      plugins: [groupLabels],
+    });
+    status.textContent = 'Chart drawn: ' + DATA.rows.length + ' rows, ' +
+                         slots.filter((s) => s).length + ' touch slots';
+  } catch (e) {
+    status.textContent = 'Chart could not be drawn: ' + e.message;
+  }
+}
+
+// ---- 3D view (Fig. 3): voxels of the hypothesis space, contacts and ground truth ----
+
+// A WebGL renderer, or null when this browser has no WebGL.
+function createRenderer() {
+  if (typeof THREE === 'undefined') return null;
+  let gl = null;
+  try {
+    const probe = document.createElement('canvas');
+    gl = probe.getContext('webgl') || probe.getContext('experimental-webgl');
+  } catch (e) {
+    gl = null;
+  }
+  if (!gl) return null;
+  try {
+    return new THREE.WebGLRenderer({antialias: true, preserveDrawingBuffer: true});
+  } catch (e) {
+    return null;
+  }
+}
+
+function instancedBoxes(points, size, colour) {
+  const geometry = new THREE.BoxBufferGeometry(size, size, size);
+  const mesh = new THREE.InstancedMesh(geometry, new THREE.MeshLambertMaterial({color: colour}), points.length);
+  const matrix = new THREE.Matrix4();
+  points.forEach((p, i) => mesh.setMatrixAt(i, matrix.makeTranslation(p[0], p[1], p[2])));
+  mesh.instanceMatrix.needsUpdate = true;
+  mesh.frustumCulled = false;
+  return mesh;
+}
+
+// Markers drawn over the voxels (no depth test) so they stay visible inside voxel clusters.
+function spheres(points, radius, colour) {
+  const group = new THREE.Group();
+  const geometry = new THREE.SphereBufferGeometry(radius, 20, 14);
+  const material = new THREE.MeshLambertMaterial({color: colour, depthTest: false});
+  points.forEach((p) => {
+    const sphere = new THREE.Mesh(geometry, material);
+    sphere.position.set(p[0], p[1], p[2]);
+    sphere.renderOrder = 1;
+    group.add(sphere);
+  });
+  return group;
+}
+
+function boundingSphere(view) {
+  const box = new THREE.Box3();
+  const add = (p) => box.expandByPoint(new THREE.Vector3(p[0], p[1], p[2]));
+  view.voxels.forEach(add);
+  view.contacts.forEach(add);
+  view.ground_truth.forEach(add);
+  if (box.isEmpty()) return {center: new THREE.Vector3(), radius: 0.05};
+  const center = box.getCenter(new THREE.Vector3());
+  const radius = Math.max(0.5 * box.getSize(new THREE.Vector3()).length(), 2 * view.voxel_size);
+  return {center: center, radius: radius};
+}
+
+function drawViews() {
+  const status = document.getElementById('webgl-status');
+  const box = document.getElementById('view-box');
+  const select = document.getElementById('view-select');
+  const showDiscarded = document.getElementById('show-discarded');
+  if (DATA.views.length === 0) {
+    status.textContent = 'No 3D views in this run';
+    select.disabled = true;
+    return;
+  }
+  DATA.views.forEach((view, i) => {
+    const option = document.createElement('option');
+    option.value = String(i);
+    option.textContent = touchLabel(view.touch) + ' \u2014 ' + view.row;
+    select.appendChild(option);
+  });
+  const renderer = createRenderer();
+  if (renderer === null) {
+    status.textContent = WEBGL_UNAVAILABLE;
+    status.classList.add('unavailable');
+    select.disabled = true;
+    showDiscarded.disabled = true;
+    return;
+  }
+  renderer.setPixelRatio(window.devicePixelRatio || 1);
+  box.insertBefore(renderer.domElement, status);
+
+  const camera = new THREE.PerspectiveCamera(40, 1, 0.001, 100);
+  camera.up.set(0, 0, 1);  // z up, as the robot's world frame
+  const orbit = {azimuth: -0.9, elevation: 0.5, distance: 1, center: new THREE.Vector3()};
+  let scene = null;
+
+  function render() {
+    const width = box.clientWidth;
+    const height = box.clientHeight;
+    renderer.setSize(width, height);
+    camera.aspect = width / height;
+    const ce = Math.cos(orbit.elevation);
+    camera.position.set(orbit.center.x + orbit.distance * ce * Math.cos(orbit.azimuth),
+                        orbit.center.y + orbit.distance * ce * Math.sin(orbit.azimuth),
+                        orbit.center.z + orbit.distance * Math.sin(orbit.elevation));
+    camera.near = orbit.distance / 100;
+    camera.far = orbit.distance * 10;
+    camera.updateProjectionMatrix();
+    camera.lookAt(orbit.center);
+    renderer.render(scene, camera);
+  }
+
+  function show(index) {
+    const view = DATA.views[index];
+    scene = new THREE.Scene();
+    scene.background = new THREE.Color(COLOURS.background);
+    scene.add(new THREE.AmbientLight(0xffffff, 0.55));
+    const sun = new THREE.DirectionalLight(0xffffff, 0.55);
+    sun.position.set(0.6, -1.0, 1.4);
+    scene.add(sun);
+    const counts = [0, 0, 0];
+    COLOURS.classes.forEach((colour, c) => {
+      const points = view.voxels.filter((v) => v[3] === c);
+      counts[c] = points.length;
+      if (points.length > 0 && (c !== 0 || showDiscarded.checked)) {
+        scene.add(instancedBoxes(points, 0.9 * view.voxel_size, colour));
+      }
+    });
+    scene.add(spheres(view.contacts, 1.2 * view.voxel_size, COLOURS.contact));
+    scene.add(spheres(view.ground_truth, 1.2 * view.voxel_size, COLOURS.groundTruth));
+    const bounds = boundingSphere(view);
+    orbit.center.copy(bounds.center);
+    orbit.distance = 0.9 * bounds.radius / Math.sin(camera.fov * Math.PI / 360);
+    render();
+    status.textContent = '3D view: ' + view.voxels.length + ' voxels (' +
+                         counts.map((n, c) => n + ' ' + CLASS_NAMES[c]).join(', ') + '), ' +
+                         plural(view.contacts.length, 'condensed contact') + ', ' +
+                         plural(view.ground_truth.length, 'ground-truth region');
+  }
+
+  // Drag to orbit, wheel to zoom.
+  let drag = null;
+  renderer.domElement.addEventListener('pointerdown', (e) => { drag = {x: e.clientX, y: e.clientY}; });
+  window.addEventListener('pointerup', () => { drag = null; });
+  window.addEventListener('pointermove', (e) => {
+    if (drag === null) return;
+    orbit.azimuth -= 0.01 * (e.clientX - drag.x);
+    orbit.elevation = Math.max(-1.5, Math.min(1.5, orbit.elevation + 0.01 * (e.clientY - drag.y)));
+    drag = {x: e.clientX, y: e.clientY};
+    render();
+  });
+  renderer.domElement.addEventListener('wheel', (e) => {
+    e.preventDefault();
+    orbit.distance *= e.deltaY > 0 ? 1.1 : 1 / 1.1;
+    render();
+  }, {passive: false});
+  window.addEventListener('resize', render);
+  select.addEventListener('change', () => show(Number(select.value)));
+  showDiscarded.addEventListener('change', () => show(Number(select.value)));
+  show(0);
+}
+
+drawChart();
+drawViews();

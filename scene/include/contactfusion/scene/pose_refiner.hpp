@@ -1,0 +1,39 @@
+#pragma once
+/// @file
+/// Scene refinement from contacts: the maximum a posteriori pose of an object given contact
+/// points that lie on its surface and a prior (mean, covariance), by Gauss–Newton on the
+/// signed distances; the result updates the scene mirror's estimate.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <vector>
+
+#include "contactfusion/scene/object_sdf.hpp"
+#include "contactfusion/scene/scene_mirror.hpp"
+
+namespace contactfusion::scene {
+
+struct RefinerConfig {
+  double contact_sigma{0.003};  ///< σ of a contact point off the surface (m)
+  int max_iterations{30};
+  /// > 0: a Cauchy loss of this scale (m), so points that belong to something else (another
+  /// object, the robot) lose their pull; 0: plain least squares.
+  double robust_scale{0.0};
+  /// Also start from ±1σ along each translation axis and keep the best (few points near an
+  /// edge can fall onto the wrong face); false: from the prior mean only.
+  bool multi_start{true};
+};
+
+struct RefinedPose {
+  scene::PoseEstimate estimate;  ///< MAP pose and the covariance H⁻¹ (same δ convention as the mirror)
+  int iterations{0};
+  double rms_distance{0.0};  ///< of the contacts to the refined surface (m)
+};
+
+/// @pre prior.covariance is symmetric positive definite on the constrained axes (a singular
+///      prior is regularised with 1e-9 m² / rad²).
+RefinedPose RefinePose(const scene::ObjectSdf& sdf, const scene::PoseEstimate& prior,
+                       const std::vector<Eigen::Vector3d>& contacts_W, const RefinerConfig& config = {});
+
+}  // namespace contactfusion::scene

@@ -1,0 +1,163 @@
+#include "contactfusion/generators/simulator_support_generator.hpp"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+
+#include "contactfusion/io/robot_config_yaml.hpp"
+#include "contactfusion/io/scene_config_yaml.hpp"
+
+namespace contactfusion::generators {
+namespace {
+
+const std::string kSource = CONTACTFUSION_SOURCE_DIR;
+
+class SimulatorSupportGeneratorTest : public ::testing::Test {
+ protected:
+  SimulatorSupportGeneratorTest()
+      : mirror_(predictor::LoadRobot(kSource + "/config/robots/builtin.yaml"), predictor::LoadObjects(kSource + "/config/scenes/builtin_objects.yaml")),
+        grid_(0.005) {
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(mirror_.model().num_positions());
+    scene::SetJointPositions(mirror_.model(), {"joint2", "joint4", "joint6"}, {0.75, 1.45, 0.4}, &q);
+    mirror_.SetConfiguration(q, Timestamp(1));
+    cylinder_ = *mirror_.FindObject("cylinder");
+    const int tip_link = *mirror_.model().FindLink("finger1_distal");
+    tip_ = mirror_.kinematics().X_WL[tip_link] * Eigen::Vector3d(0, 0, 0.056);
+  }
+  // The cylinder (r = 4 cm, 18 cm tall, base at its origin) just below the fingertip.
+  void PlaceCylinder(const Eigen::Vector3d& top_centre, double sigma) {
+    scene::PoseEstimate e;
+    e.X_WO.translation() = top_centre - Eigen::Vector3d(0, 0, 0.18);
+    e.covariance.diagonal().head<3>().setConstant(sigma * sigma);
+    e.covariance.diagonal().tail<3>().setConstant(std::pow(2 * M_PI / 180, 2) * (sigma > 0));
+    ASSERT_FALSE(mirror_.SetObjectEstimate(cylinder_, e));
+  }
+  scene::SceneMirror mirror_;
+  fusion::VoxelGrid grid_;
+  int cylinder_ = -1;
+  Eigen::Vector3d tip_;
+};
+
+TEST_F(SimulatorSupportGeneratorTest, MeanPoseGivesBinarySupportAtTheNearContact) {
+  SimulatorSupportConfig config;
+  config.mode = SimulatorSupportConfig::Mode::kMeanPose;
+  SimulatorSupportGenerator predictor(&mirror_, config, grid_);
+  PlaceCylinder(tip_ - Eigen::Vector3d(0, 0, 0.005), 0.0);
+  fusion::HypothesisBatch batch;
+  const Eigen::VectorXd still = Eigen::VectorXd::Zero(mirror_.model().num_positions());
+  predictor.Predict(Timestamp(2), mirror_.kinematics(), still, &batch);
+  ASSERT_FALSE(batch.hypotheses.empty());
+  EXPECT_EQ(batch.type, fusion::HypothesisType::kSupport);
+  for (const auto& h : batch.hypotheses) {
+    EXPECT_DOUBLE_EQ(h.likelihood, 0.5);
+    EXPECT_LT((h.p_W - tip_).norm(), 0.06);
+  }
+  PlaceCylinder(tip_ + Eigen::Vector3d(0.5, 0.5, -0.3), 0.0);  // far away
+  predictor.Predict(Timestamp(3), mirror_.kinematics(), still, &batch);
+  EXPECT_TRUE(batch.hypotheses.empty());
+}
+
+TEST_F(SimulatorSupportGeneratorTest, PredictedMotionReachesAContactAhead) {
+  SimulatorSupportConfig config;
+  config.mode = SimulatorSupportConfig::Mode::kMeanPose;
+  config.horizon = 0.5;
+  SimulatorSupportGenerator predictor(&mirror_, config, grid_);
+  PlaceCylinder(tip_ - Eigen::Vector3d(0, 0, 0.04), 0.0);  // 4 cm below: no near contact now
+  fusion::HypothesisBatch batch;
+  Eigen::VectorXd v = Eigen::VectorXd::Zero(mirror_.model().num_positions());
+  predictor.Predict(Timestamp(2), mirror_.kinematics(), v, &batch);
+  EXPECT_TRUE(batch.hypotheses.empty());
+  v[1] = 0.15;  // shoulder pitch: the hand moves down towards the cylinder
+  predictor.Predict(Timestamp(3), mirror_.kinematics(), v, &batch);
+  EXPECT_FALSE(batch.hypotheses.empty());
+}
+
+TEST_F(SimulatorSupportGeneratorTest, SampledSpreadsOverPosesAndIsSeededByStamp) {
+  SimulatorSupportGenerator predictor(&mirror_, {}, grid_);
+  PlaceCylinder(tip_ - Eigen::Vector3d(0, 0, 0.005), 0.02);
+  const Eigen::VectorXd still = Eigen::VectorXd::Zero(mirror_.model().num_positions());
+  fusion::HypothesisBatch a, b, c;
+  const auto start = std::chrono::steady_clock::now();
+  predictor.Predict(Timestamp(2), mirror_.kinematics(), still, &a);
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  predictor.Predict(Timestamp(2), mirror_.kinematics(), still, &b);
+  predictor.Predict(Timestamp(3), mirror_.kinematics(), still, &c);
+  ASSERT_FALSE(a.hypotheses.empty());
+  double peak = 0, low = 1;
+  for (const auto& h : a.hypotheses) {
+    peak = std::max(peak, h.likelihood);
+    low = std::min(low, h.likelihood);
+  }
+  EXPECT_DOUBLE_EQ(peak, 0.5);  // p = weight × fraction / max fraction
+  EXPECT_LT(low, 0.5);          // poses disagree: some voxels get fewer samples
+  ASSERT_EQ(a.hypotheses.size(), b.hypotheses.size());
+  for (std::size_t i = 0; i < a.hypotheses.size(); ++i) EXPECT_EQ(a.hypotheses[i].p_W, b.hypotheses[i].p_W);
+  bool differs = a.hypotheses.size() != c.hypotheses.size();
+  for (std::size_t i = 0; !differs && i < a.hypotheses.size(); ++i) differs = a.hypotheses[i].likelihood != c.hypotheses[i].likelihood;
+  EXPECT_TRUE(differs);
+  std::printf("simulation predictor, sampled K = 16: %.2f ms per cycle\n", ms);
+}
+
+// Sampled Support is graded by the robot point's distance to the object (λ = 5 mm): with every
+// pose sample alike, points in contact get the full weight, points up to 1 cm away less; with
+// graded_lambda 0 it is binary like mean_pose.
+TEST_F(SimulatorSupportGeneratorTest, SampledSupportIsGradedByDistance) {
+  PlaceCylinder(tip_ - Eigen::Vector3d(0, 0, 0.002), 0.0);
+  const Eigen::VectorXd still = Eigen::VectorXd::Zero(mirror_.model().num_positions());
+  auto range = [&](double lambda) {
+    SimulatorSupportConfig config;
+    config.graded_lambda = lambda;
+    SimulatorSupportGenerator predictor(&mirror_, config, grid_);
+    fusion::HypothesisBatch batch;
+    predictor.Predict(Timestamp(2), mirror_.kinematics(), still, &batch);
+    double low = 1, high = 0;
+    for (const auto& h : batch.hypotheses) {
+      low = std::min(low, h.likelihood);
+      high = std::max(high, h.likelihood);
+    }
+    EXPECT_FALSE(batch.hypotheses.empty());
+    return std::make_pair(low, high);
+  };
+  const auto graded = range(0.005), binary = range(0.0);
+  EXPECT_DOUBLE_EQ(graded.second, 0.5);
+  EXPECT_LT(graded.first, 0.5 * 0.5);  // λ²/(λ² + d²) < 1/2 beyond 5 mm
+  EXPECT_GE(graded.first, 0.5 * 0.2 - 1e-9);  // d ≤ 1 cm: at least 1/5
+  EXPECT_DOUBLE_EQ(binary.first, 0.5);
+  EXPECT_DOUBLE_EQ(binary.second, 0.5);
+}
+
+// Depth points of the true top face near the hand pull the sampled mode's distribution to the
+// truth along what they constrain (the height) and leave the rest to the prior; points of
+// something else barely move it; too few points, or a new estimate, fall back to the prior.
+TEST_F(SimulatorSupportGeneratorTest, SampledDrawsFromThePosteriorGivenDepthPoints) {
+  SimulatorSupportGenerator predictor(&mirror_, {}, grid_);
+  const Eigen::Vector3d true_top = tip_ - Eigen::Vector3d(0, 0, 0.005);
+  const Eigen::Vector3d believed_top = true_top + Eigen::Vector3d(0.01, -0.01, 0.015);
+  PlaceCylinder(believed_top, 0.02);
+  const scene::PoseEstimate prior = mirror_.Snapshot().objects[cylinder_];
+  std::vector<Eigen::Vector3d> seen;
+  for (double x = -0.03; x <= 0.03; x += 0.005)
+    for (double y = -0.03; y <= 0.03; y += 0.005)
+      if (std::hypot(x, y) < 0.035) seen.push_back(true_top + Eigen::Vector3d(x, y, 0));
+  for (int i = 0; i < 8; ++i) seen.push_back(true_top + Eigen::Vector3d(0.045, 0.01 * i - 0.04, 0.03));  // another thing
+  predictor.Observe(seen);
+  const scene::PoseEstimate& post = predictor.SamplingEstimate(cylinder_);
+  const Eigen::Vector3d moved = post.X_WO.translation() - prior.X_WO.translation();
+  EXPECT_NEAR(post.X_WO.translation().z() + 0.18, true_top.z(), 0.003);
+  EXPECT_LT(std::abs(moved.x()), 0.004);  // a flat face says little about x and y
+  EXPECT_LT(std::abs(moved.y()), 0.004);
+  EXPECT_LT(post.covariance(2, 2), 0.1 * prior.covariance(2, 2));
+  // The Support follows: at least one sampled pose now touches the hand (none above 1 cm).
+  fusion::HypothesisBatch batch;
+  predictor.Predict(Timestamp(2), mirror_.kinematics(), Eigen::VectorXd::Zero(mirror_.model().num_positions()), &batch);
+  EXPECT_FALSE(batch.hypotheses.empty());
+
+  predictor.Observe(std::vector<Eigen::Vector3d>(seen.begin(), seen.begin() + 5));  // too few
+  EXPECT_EQ(predictor.SamplingEstimate(cylinder_).X_WO.matrix(), prior.X_WO.matrix());
+  predictor.Observe(seen);
+  PlaceCylinder(believed_top + Eigen::Vector3d(0, 0, 0.001), 0.02);  // a new estimate: the posterior is stale
+  EXPECT_EQ(predictor.SamplingEstimate(cylinder_).X_WO.matrix(), mirror_.Snapshot().objects[cylinder_].X_WO.matrix());
+}
+
+}  // namespace
+}  // namespace contactfusion::generators

@@ -1,0 +1,116 @@
+#include "contactfusion/io/readings.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <fstream>
+
+#include "contactfusion/io/service_config_yaml.hpp"
+#include "test_utils.hpp"
+
+namespace contactfusion::predictor {
+namespace {
+
+Reading Parse(const std::string& line) {
+  const std::optional<Reading> r = ParseReading(line, "in.jsonl:1", ::testing::TempDir());
+  EXPECT_TRUE(r.has_value()) << line;
+  return r.value_or(Reading{});
+}
+
+TEST(ReadingsTest, ParsesEveryKind) {
+  const Reading j = Parse(R"({"type": "joint_state", "stamp_ns": 5, "name": ["a", "b"], "position": [0.1, 0.2]})");
+  EXPECT_EQ(j.kind, Reading::Kind::kJointState);
+  EXPECT_EQ(j.stamp, Timestamp(5));
+  EXPECT_EQ(*j.joint_names, (std::vector<std::string>{"a", "b"}));
+  EXPECT_EQ(j.joint_positions, (std::vector<double>{0.1, 0.2}));
+  const Reading w = Parse(R"({"type": "wrench", "stamp_ns": 6, "force": [1, 2, 3], "torque": [4, 5, 6]})");
+  EXPECT_EQ(w.wrench.force_S, Eigen::Vector3d(1, 2, 3));
+  EXPECT_EQ(w.wrench.stamp, Timestamp(6));
+  const Reading t = Parse(R"({"type": "tactile", "stamp_ns": 7, "pads": [[0, 0.5], [1]]})");
+  ASSERT_EQ(t.tactile.pads.size(), 2u);
+  EXPECT_EQ(t.tactile.pads[0][1], 0.5);
+  const Reading o = Parse(R"({"type": "object_pose", "stamp_ns": 8, "object": "box", "position": [1, 0, 0], "orientation": [0, 0, 0, 1]})");
+  EXPECT_EQ(o.object, "box");
+  EXPECT_EQ(o.object_pose.X_WO.translation(), Eigen::Vector3d(1, 0, 0));
+  EXPECT_EQ(Parse(R"({"type": "tare", "stamp_ns": 9})").kind, Reading::Kind::kTare);
+  EXPECT_EQ(Parse(R"({"type": "reset", "stamp_ns": 9})").kind, Reading::Kind::kReset);
+  EXPECT_FALSE(ParseReading("  \t", "in.jsonl:2", "."));
+}
+
+TEST(ReadingsTest, DepthFromARawFileRelativeToTheReadings) {
+  const std::string dir = ::testing::TempDir();
+  const std::vector<float> metres{0.5f, 0.f, 1.25f, 2.f, 0.75f, 1.f};
+  std::ofstream(dir + "/ReadingsTest.depth.raw", std::ios::binary)
+      .write(reinterpret_cast<const char*>(metres.data()), static_cast<std::streamsize>(metres.size() * sizeof(float)));
+  const Reading d = Parse(R"({"type": "depth", "stamp_ns": 3, "width": 3, "height": 2, "raw": "ReadingsTest.depth.raw"})");
+  ASSERT_NE(d.depth, nullptr);
+  EXPECT_EQ(d.depth->width, 3);
+  EXPECT_EQ(d.depth->depth, metres);
+  EXPECT_THROW(Parse(R"({"type": "depth", "stamp_ns": 3, "width": 4, "height": 2, "raw": "ReadingsTest.depth.raw"})"), InputError);
+}
+
+TEST(ReadingsTest, MalformedLinesNameTheLineAndField) {
+  auto message = [](const std::string& line) {
+    try {
+      ParseReading(line, "in.jsonl:4", ".");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message(R"({"type": "wrench", "stamp_ns": 1, "force": [1, 2], "torque": [0, 0, 0]})"),
+            "in.jsonl:4: force: expected an array of 3 numbers");
+  EXPECT_EQ(message(R"({"type": "wrench", "stamp_ns": 1.5})"), "in.jsonl:4: stamp_ns: expected an integer (int64 nanoseconds)");
+  EXPECT_EQ(message(R"({"type": "jump", "stamp_ns": 1})").rfind("in.jsonl:4: type: got \"jump\"", 0), 0u);
+  EXPECT_EQ(message("{not json").rfind("in.jsonl:4: not valid JSON", 0), 0u);
+  EXPECT_EQ(message(R"({"type": "joint_state", "stamp_ns": 1, "name": ["a"], "position": [1, 2]})"),
+            "in.jsonl:4: position: expected an array of 1 numbers");
+}
+
+// FormatReading then ParseReading gives the same reading back, kind for kind.
+TEST(ReadingsTest, FormatThenParseRoundTrips) {
+  Reading j;
+  j.kind = Reading::Kind::kJointState;
+  j.stamp = Timestamp(11);
+  j.joint_names = std::make_shared<const std::vector<std::string>>(std::vector<std::string>{"q1", "q2"});
+  j.joint_positions = {0.25, -1.5};
+  Reading w;
+  w.kind = Reading::Kind::kWrench;
+  w.stamp = w.wrench.stamp = Timestamp(12);
+  w.wrench.force_S = Eigen::Vector3d(0.1, -2, 3.5);
+  w.wrench.torque_S = Eigen::Vector3d(0, 0.01, -0.02);
+  Reading t;
+  t.kind = Reading::Kind::kTactile;
+  t.stamp = t.tactile.stamp = Timestamp(13);
+  t.tactile.pads = {{0, 0.5, 1}, {0.25}};
+  Reading o;
+  o.kind = Reading::Kind::kObjectPose;
+  o.stamp = o.object_pose.stamp = Timestamp(14);
+  o.object = "cylinder";
+  o.object_pose.X_WO.translation() = Eigen::Vector3d(0.7, 0.1, 0.8);
+  o.object_pose.covariance = scene::Matrix6d::Identity() * 4e-4;
+  for (const Reading& r : {j, w, t, o}) {
+    const Reading back = Parse(FormatReading(r));
+    EXPECT_EQ(back.kind, r.kind);
+    EXPECT_EQ(back.stamp, r.stamp);
+    EXPECT_EQ(FormatReading(back), FormatReading(r));
+  }
+}
+
+// Deliver hands each kind to the service: a joint state it knows is taken, one it does not
+// is refused with the service's reason.
+TEST(ReadingsTest, DeliverHandsTheReadingToTheService) {
+  PredictionService service(LoadServiceSetup(std::string(CONTACTFUSION_SOURCE_DIR) + "/config/service.yaml"));
+  Reading j = Parse(R"({"type": "joint_state", "stamp_ns": 1000000, "name": ["joint2"], "position": [0.5]})");
+  EXPECT_FALSE(Deliver(j, &service));
+  const auto names = service.mirror().model().PositionNames();
+  const auto at = std::find(names.begin(), names.end(), "joint2") - names.begin();
+  EXPECT_NEAR(service.mirror().kinematics().q[at], 0.5, 1e-12);
+  Reading bad = Parse(R"({"type": "joint_state", "stamp_ns": 2000000, "name": ["elbow"], "position": [0.5]})");
+  const std::optional<std::string> why = Deliver(bad, &service);
+  ASSERT_TRUE(why);
+  EXPECT_NE(why->find("elbow"), std::string::npos) << *why;
+}
+
+}  // namespace
+}  // namespace contactfusion::predictor

@@ -1,0 +1,72 @@
+#include "contactfusion/io/robot_config_yaml.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "contactfusion/common/error.hpp"
+#include "contactfusion/scene/kinematics.hpp"
+#include "test_utils.hpp"
+
+namespace contactfusion::predictor {
+namespace {
+
+const std::string kBuiltin = std::string(CONTACTFUSION_SOURCE_DIR) + "/config/robots/builtin.yaml";
+
+TEST(RobotConfigYamlTest, BuiltinRobotComposesArmAndHandWithSensors) {
+  const scene::Robot robot = LoadRobot(kBuiltin);
+  const auto& m = robot.model;
+  EXPECT_EQ(m.num_positions(), 14);  // 7 arm + spread + 3 proximal + 3 distal
+  ASSERT_TRUE(robot.force_torque);
+  EXPECT_EQ(m.links()[robot.force_torque->first].name, "ft_sensor");
+  ASSERT_EQ(robot.tactile_pads.size(), 3u);
+  EXPECT_EQ(robot.tactile_pads[0].rows * robot.tactile_pads[0].cols, 84);
+  ASSERT_TRUE(robot.depth_camera);
+  EXPECT_EQ(robot.depth_camera->width, 320);
+  ASSERT_EQ(robot.compliant_joints.size(), 3u);
+  EXPECT_DOUBLE_EQ(robot.compliant_joints[0].second, 0.5);
+  // The palm sits on the F/T sensor frame; the pads face the palm's axis (inwards).
+  scene::KinematicsData d(m);
+  scene::ForwardKinematics(m, robot.X_WB, Eigen::VectorXd::Zero(m.num_positions()), &d);
+  EXPECT_TRUE(d.X_WL[*m.FindLink("palm")].isApprox(d.X_WL[*m.FindLink("ft_sensor")]));
+  const auto& pad = robot.tactile_pads[0];
+  const Eigen::Vector3d normal_W = (d.X_WL[pad.link] * pad.X_LP).linear().col(2);
+  const Eigen::Vector3d palm_axis_W = d.X_WL[*m.FindLink("palm")].linear().col(2);
+  EXPECT_NEAR(normal_W.dot(palm_axis_W), 0.0, 1e-6);  // sideways, not along the palm axis
+  // The 6 × 14 array at 3.4 mm fits on the distal phalanx (24 × 56 mm).
+  const Eigen::Vector3d corner = pad.X_LP * pad.TaxelInPad(5, 13);
+  EXPECT_LT(std::abs(corner.y()), 0.012);
+  EXPECT_LT(corner.z(), 0.056);
+  EXPECT_GT((pad.X_LP * pad.TaxelInPad(0, 0)).z(), 0.0);
+}
+
+TEST(RobotConfigYamlTest, BadConfigsNameKeyAndLink) {
+  EXPECT_THROWS_MESSAGE(LoadRobot(test::WriteTempFile("r1.yaml", "robot:\n  urdfs: []\n")), LoadError,
+                        "r1.yaml: invalid robot configuration:\n  urdfs: got none, expected at least one URDF");
+  EXPECT_THROWS_MESSAGE(LoadRobot(test::WriteTempFile("r2.yaml", "robot:\n  urdf: x.urdf\n")), LoadError,
+                        "r2.yaml:2: robot.urdf: unknown key");
+  const std::string arm = std::string(CONTACTFUSION_SOURCE_DIR) + "/config/robots/builtin/arm.urdf";
+  const std::string hand = std::string(CONTACTFUSION_SOURCE_DIR) + "/config/robots/builtin/hand.urdf";
+  EXPECT_THROWS_MESSAGE(
+      LoadRobot(test::WriteTempFile("r3.yaml", "robot:\n  urdfs:\n    - file: " + arm + "\n    - file: " + hand +
+                                         "\n      attach_to: flange\n")),
+      LoadError, "r3.yaml: urdfs\\[1\\].attach_to: composition: parent link 'flange' is not in robot");
+  EXPECT_THROWS_MESSAGE(LoadRobot(test::WriteTempFile("r4.yaml", "robot:\n  urdfs:\n    - file: " + arm +
+                                                           "\n  force_torque: {link: wrist}\n")),
+                        LoadError, "r4.yaml: force_torque.link: link 'wrist' is not in the robot");
+  EXPECT_THROWS_MESSAGE(LoadRobot(test::WriteTempFile("r5.yaml", "robot:\n  urdfs:\n    - file: missing.urdf\n")), LoadError,
+                        "missing.urdf: cannot open the URDF file");
+  EXPECT_THROWS_MESSAGE(LoadRobot(test::WriteTempFile("r6.yaml", "robot:\n  urdfs:\n    - file: " + arm +
+                                                           "\n  tactile_pads:\n    - {link: torso, rows: 0, pitch: [1]}\n")),
+                        LoadError, "r6.yaml:5: robot.tactile_pads\\[0\\].pitch: got a sequence, expected a number");
+}
+
+TEST(RobotConfigYamlTest, UrdfPathIsARobotToo) {
+  CF_ROBOT_MODEL(path, "kuka_iiwa/model.urdf");
+  const scene::Robot robot = LoadRobot(path);
+  EXPECT_EQ(robot.model.num_positions(), 7);
+  EXPECT_FALSE(robot.force_torque);
+}
+
+}  // namespace
+}  // namespace contactfusion::predictor

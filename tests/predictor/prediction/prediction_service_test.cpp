@@ -1,0 +1,287 @@
+#include "contactfusion/prediction/prediction_service.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <sstream>
+
+#include "contactfusion/common/error.hpp"
+#include "contactfusion/cli/fuse_command.hpp"
+#include "contactfusion/io/fuse_records.hpp"
+#include "contactfusion/io/service_config_yaml.hpp"
+#include "test_utils.hpp"
+
+namespace contactfusion::predictor {
+namespace {
+
+const std::string kSource = CONTACTFUSION_SOURCE_DIR;
+
+// A service YAML beside a copy of nothing: paths point into the repository.
+std::string ServiceYaml(const std::string& extra) {
+  return test::WriteTempFile("service.yaml", "robot: " + kSource + "/config/robots/builtin.yaml\nobjects: " + kSource +
+                                                 "/config/scenes/builtin_objects.yaml\ngenerators: " + kSource +
+                                                 "/config/generators.yaml\nfusion: " + kSource +
+                                                 "/config/service_fusion.yaml\n" + extra);
+}
+
+// Drives the service: the robot in its ready pose, F/T tared, then a 4 N push on the outside of
+// finger 1's distal phalanx for 20 ms at 1 kHz.
+struct Drive {
+  PredictionService service;
+  JsonlBatchRecorder recorder;
+  Eigen::Vector3d contact_W;
+  std::vector<CycleOutput> cycles;
+
+  explicit Drive(const std::string& yaml, std::ostream* record = nullptr)
+      : service(LoadServiceSetup(yaml)), recorder(record) {
+    const std::vector<std::string> names{"joint2", "joint4", "joint6", "joint7"};
+    const std::vector<double> q{0.75, 1.45, 0.4, 0.6};
+    generators::HandModel hand(service.mirror().robot(), 0.005);
+    std::int64_t t = 1'000'000;
+    EXPECT_FALSE(service.OnJointState(Timestamp(t), names, q));
+    if (record != nullptr) service.Record(&recorder);
+    const scene::KinematicsData& d = service.mirror().kinematics();
+    const Eigen::Isometry3d X_WS = hand.SensorPose(d);
+    const Eigen::Vector3d g = X_WS.linear().transpose() * (hand.total_mass() * Eigen::Vector3d(0, 0, -9.81));
+    const Eigen::Vector3d gt = hand.CenterOfMassInSensor(d).cross(g);
+    const int tip = *service.mirror().model().FindLink("finger1_distal");
+    contact_W = d.X_WL[tip] * Eigen::Vector3d(0.009, 0, 0.03);
+    const Eigen::Vector3d f_W = d.X_WL[tip].linear() * Eigen::Vector3d(-4, 0, 0);
+    service.Tare();
+    for (int i = 0; i < 30; ++i) {
+      t += 1'000'000;
+      EXPECT_FALSE(service.OnJointState(Timestamp(t - 500'000), names, q));
+      generators::WrenchReading r;
+      r.stamp = Timestamp(t);
+      r.force_S = g;
+      r.torque_S = gt;
+      if (i >= 10) {  // contact from the 10th reading on
+        const Eigen::Vector3d f_S = X_WS.linear().transpose() * f_W;
+        r.force_S += f_S;
+        r.torque_S += (X_WS.inverse() * contact_W).cross(f_S);
+      }
+      EXPECT_FALSE(service.OnWrench(r));
+      for (auto& c : service.TakeCycles()) cycles.push_back(std::move(c));
+    }
+  }
+};
+
+TEST(PredictionServiceTest, DetectsAttributesAndReportsTheContact) {
+  Drive run(ServiceYaml("simulator: sampled\n"));
+  ASSERT_EQ(run.cycles.size(), 30u);  // one per F/T reading: only the F/T gates
+  EXPECT_TRUE(run.cycles[5].contacts.empty());
+  const CycleOutput& last = run.cycles.back();
+  ASSERT_FALSE(last.contacts.empty());
+  const AttributedContact& c = last.contacts[0];
+  EXPECT_LT((c.contact.centroid_W - run.contact_W).norm(), 0.015);
+  EXPECT_EQ(run.service.mirror().model().links()[c.link].name, "finger1_distal");
+  int made = 0;
+  for (const auto& cycle : run.cycles)
+    for (const auto& e : cycle.events) made += e.kind == ContactEvent::Kind::kMade;
+  EXPECT_GE(made, 1);
+  // Nothing in the mirror is near that finger: the contact is a surprise.
+  bool unexpected = false;
+  for (const auto& s : last.surprises) unexpected |= s.kind == SurpriseEvent::Kind::kUnexpected;
+  EXPECT_TRUE(unexpected);
+  // Health: every source plugged, the F/T active and gating.
+  bool ft_ok = false;
+  for (const auto& s : run.service.Health()) ft_ok |= s.name == "ft" && s.active && s.gating && s.batches == 30;
+  EXPECT_TRUE(ft_ok);
+}
+
+TEST(PredictionServiceTest, DeterministicAndItsRecordingReplaysThroughFuse) {
+  const std::string yaml = ServiceYaml("simulator: mean_pose\ninside_robot_margin: 0\nnull_seen_through: false\n");
+  std::ostringstream record_a, record_b;
+  Drive a(yaml, &record_a), b(yaml, &record_b);
+  EXPECT_EQ(record_a.str(), record_b.str());  // same input, same batches
+  ASSERT_FALSE(a.cycles.back().contacts.empty());
+  // Replay the recording with the service's condenser and no pre-declared sources.
+  const std::string input = test::WriteTempFile("recording.jsonl", record_a.str());
+  FuseOptions o;
+  o.input = input;
+  o.config = kSource + "/config/service_fusion.yaml";  // the service's condenser, no sources
+  o.strict = true;
+  std::istringstream none;
+  std::ostringstream out1, out2, err;
+  ASSERT_EQ(RunFuse(o, none, out1, err), 0) << err.str();
+  ASSERT_EQ(RunFuse(o, none, out2, err), 0);
+  EXPECT_EQ(out1.str(), out2.str());  // byte-identical
+  const auto doc = nlohmann::json::parse(out1.str());
+  ASSERT_EQ(doc["cycles"].size(), a.cycles.size());
+  const auto& replayed = doc["cycles"].back()["contacts"][0]["centroid"];
+  const Eigen::Vector3d service_centroid = a.cycles.back().contacts[0].contact.centroid_W;
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(replayed[i].get<double>(), service_centroid[i]);
+}
+
+TEST(PredictionServiceTest, BadInputIsRefusedWithAReason) {
+  PredictionService service(LoadServiceSetup(ServiceYaml("simulator: off\n")));
+  EXPECT_EQ(*service.OnJointState(Timestamp(1), {"elbow"}, {0.1}), "unknown joint 'elbow'");
+  generators::WrenchReading r;
+  r.force_S = Eigen::Vector3d(std::numeric_limits<double>::quiet_NaN(), 0, 0);
+  EXPECT_NE(service.OnWrench(r)->find("nan"), std::string::npos);
+  EXPECT_NE(service.OnObjectPose("ghost", {})->find("unknown object 'ghost'"), std::string::npos);
+  generators::TactileReading t;
+  EXPECT_NE(service.OnTactile(t)->find("pad_count"), std::string::npos);
+  EXPECT_THROWS_MESSAGE(PredictionService(LoadServiceSetup(ServiceYaml("simulator: maybe\n"))), LoadError, "simulator: got .maybe.");
+  for (const char* key : {"simulator_rate", "motion_rate", "null_refresh_rate"})
+    EXPECT_THROWS_MESSAGE(PredictionService(LoadServiceSetup(ServiceYaml(std::string(key) + ": 0\n"))), LoadError,
+                          std::string(key) + ": expected a rate > 0 Hz, got 0");
+}
+
+// Motion support predicts at motion_rate. Drive's joint states: one at 1 ms (before the
+// recording), then 30 recorded ones at 1.5, 2.5, …, 30.5 ms. At 1000 Hz all but the first
+// (0.5 ms after the one before) are due; at 100 Hz, 10.5, 20.5 and 30.5 ms (5 % early counts).
+TEST(PredictionServiceTest, MotionSupportPredictsAtItsRate) {
+  auto batches = [](const std::string& rate) {
+    std::ostringstream record;
+    Drive drive(ServiceYaml("simulator: off\nmotion_rate: " + rate + "\n"), &record);
+    int n = 0;
+    std::istringstream lines(record.str());
+    for (std::string line; std::getline(lines, line);) {
+      const auto j = nlohmann::json::parse(line);
+      if (j.value("source", "") == "motion" && !j.contains("event")) ++n;
+    }
+    return n;
+  };
+  EXPECT_EQ(batches("1000"), 29);
+  EXPECT_EQ(batches("100"), 3);
+}
+
+}  // namespace
+}  // namespace contactfusion::predictor
+
+namespace contactfusion::predictor {
+namespace {
+
+TEST(PredictionServiceTest, ShippedServiceConfigLoads) {
+  PredictionService service(LoadServiceSetup(std::string(CONTACTFUSION_SOURCE_DIR) + "/config/service.yaml"));
+  std::vector<std::string> names;
+  for (const auto& s : service.Health()) names.push_back(s.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"finger", "ft", "motion", "range", "simulator", "tactile"}));
+}
+
+}  // namespace
+}  // namespace contactfusion::predictor
+
+namespace contactfusion::predictor {
+namespace {
+
+// Nothing is tied to the built-in robot: the service on a KUKA iiwa with an Allegro hand
+// composed on its flange (the third-party models folder), F/T on the flange.
+TEST(PredictionServiceTest, RunsOnIiwaWithAllegroHand) {
+  CF_ROBOT_MODEL(iiwa, "kuka_iiwa/model.urdf");
+  CF_ROBOT_MODEL(allegro, "allegro_hand/allegro_hand_description_right.urdf");
+  const std::string robot = test::WriteTempFile(
+      "iiwa_allegro.yaml", "robot:\n  urdfs:\n    - file: " + iiwa + "\n    - file: " + allegro +
+                               "\n      attach_to: lbr_iiwa_link_7\n      offset: {xyz: [0, 0, 0.05], rpy: [0, 0, 0]}\n"
+                               "  force_torque: {link: lbr_iiwa_link_7, pose: {xyz: [0, 0, 0.045], rpy: [0, 0, 0]}}\n");
+  const std::string yaml = test::WriteTempFile(
+      "iiwa_service.yaml", "robot: " + robot + "\nfusion: " + std::string(CONTACTFUSION_SOURCE_DIR) +
+                               "/config/service_fusion.yaml\nsimulator: off\ninside_robot_margin: 0\n");
+  PredictionService service(LoadServiceSetup(yaml));
+  const std::vector<std::string> names{"lbr_iiwa_joint_2", "lbr_iiwa_joint_4", "joint_1.0", "joint_5.0"};
+  const std::vector<double> q{0.6, -1.2, 0.3, 0.3};
+  ASSERT_FALSE(service.OnJointState(Timestamp(1'000'000), names, q));
+  generators::HandModel hand(service.mirror().robot(), 0.005);
+  const scene::KinematicsData& d = service.mirror().kinematics();
+  // A push on the outside of the thumb tip's sphere (link_15.0_tip), along its outward normal.
+  const int tip = *service.mirror().model().FindLink("link_15.0_tip");
+  const auto& sphere = service.mirror().model().links()[tip].collisions.at(0);
+  const Eigen::Vector3d centre = d.X_WL[tip] * sphere.X_BS.translation();
+  const Eigen::Vector3d out = (centre - hand.SensorPose(d).translation()).normalized();
+  const Eigen::Vector3d contact = centre + sphere.geometry.radius * out;
+  const Eigen::Isometry3d X_WS = hand.SensorPose(d);
+  const Eigen::Vector3d f_S = X_WS.linear().transpose() * (-4.0 * out);
+  service.Tare();
+  std::vector<CycleOutput> cycles;
+  for (int i = 0; i < 20; ++i) {
+    generators::WrenchReading r;
+    r.stamp = Timestamp((2 + i) * 1'000'000LL);
+    const Eigen::Vector3d g = X_WS.linear().transpose() * (hand.total_mass() * Eigen::Vector3d(0, 0, -9.81));
+    r.force_S = g;
+    r.torque_S = hand.CenterOfMassInSensor(d).cross(g);
+    if (i > 0) {
+      r.force_S += f_S;
+      r.torque_S += (X_WS.inverse() * contact).cross(f_S);
+    }
+    ASSERT_FALSE(service.OnWrench(r));
+    for (auto& c : service.TakeCycles()) cycles.push_back(std::move(c));
+  }
+  ASSERT_EQ(cycles.size(), 20u);
+  ASSERT_FALSE(cycles.back().contacts.empty());
+  const AttributedContact& c = cycles.back().contacts[0];
+  EXPECT_LT((c.contact.centroid_W - contact).norm(), 0.02);
+  const std::string link = service.mirror().model().links()[c.link].name;
+  EXPECT_TRUE(link.rfind("link_15", 0) == 0 || link.rfind("link_14", 0) == 0) << link;  // the thumb
+}
+
+}  // namespace
+}  // namespace contactfusion::predictor
+
+namespace contactfusion::predictor {
+namespace {
+
+TEST(PredictionServiceTest, PlugAndUnplugAtRunTime) {
+  PredictionService service(LoadServiceSetup(ServiceYaml("simulator: off\n")));
+  EXPECT_FALSE(service.Unplug("finger", Timestamp(10)));
+  EXPECT_EQ(*service.Unplug("finger", Timestamp(11)), "unknown_source");
+  fusion::SourceSettings s;
+  s.type = fusion::HypothesisType::kRegular;
+  s.gating = false;
+  EXPECT_FALSE(service.Plug("finger", s, Timestamp(12)));
+  EXPECT_EQ(*service.Plug("finger", s, Timestamp(13)), "already_plugged");
+}
+
+// Touches of a mirror object at three distinct places refine its pose in the mirror.
+TEST(PredictionServiceTest, TouchesRefineTheObjectPose) {
+  PredictionService service(LoadServiceSetup(ServiceYaml("simulator: mean_pose\n")));
+  const std::vector<std::string> names{"joint2", "joint4", "joint6", "joint7"};
+  const std::vector<double> q{0.75, 1.45, 0.4, 0.6};
+  ASSERT_FALSE(service.OnJointState(Timestamp(1'000'000), names, q));
+  const scene::KinematicsData& d = service.mirror().kinematics();
+  generators::HandModel hand(service.mirror().robot(), 0.005);
+  const Eigen::Isometry3d X_WS = hand.SensorPose(d);
+  const Eigen::Vector3d g = X_WS.linear().transpose() * (hand.total_mass() * Eigen::Vector3d(0, 0, -9.81));
+  const int tip = *service.mirror().model().FindLink("finger1_distal");
+  // The box, believed (σ = 2 cm) to sit against the outside of finger 1's distal phalanx.
+  const int box = *service.mirror().FindObject("box");
+  scene::PoseEstimate e;
+  e.X_WO = d.X_WL[tip];
+  e.X_WO.translation() = d.X_WL[tip] * Eigen::Vector3d(0.009 + 0.04, 0, -0.07);
+  e.covariance.diagonal() << 4e-4, 4e-4, 4e-4, 1.2e-3, 1.2e-3, 1.2e-3;
+  ASSERT_FALSE(service.OnObjectPose("box", e));
+  service.Tare();
+  std::int64_t t = 1'000'000;
+  for (int i = 0; i < 5; ++i) {  // free of contact: the first reading is the tare
+    generators::WrenchReading r;
+    r.stamp = Timestamp(t += 1'000'000);
+    r.force_S = g;
+    r.torque_S = hand.CenterOfMassInSensor(d).cross(g);
+    ASSERT_FALSE(service.OnWrench(r));
+  }
+  service.TakeCycles();
+  bool refined = false;
+  // Three touches at places along the phalanx 18 mm apart, each 20 ms and followed by 30 ms
+  // without contact: a touch counts once it is over (its evidence has expired).
+  for (double z : {0.012, 0.03, 0.048}) {
+    const Eigen::Vector3d p_W = d.X_WL[tip] * Eigen::Vector3d(0.009, 0, z);
+    const Eigen::Vector3d f_S = X_WS.linear().transpose() * (d.X_WL[tip].linear() * Eigen::Vector3d(-4, 0, 0));
+    for (int i = 0; i < 50; ++i) {
+      generators::WrenchReading r;
+      r.stamp = Timestamp(t += 1'000'000);
+      r.force_S = g + (i < 20 ? f_S : Eigen::Vector3d::Zero());
+      r.torque_S = hand.CenterOfMassInSensor(d).cross(g) +
+                   (i < 20 ? Eigen::Vector3d((X_WS.inverse() * p_W).cross(f_S)) : Eigen::Vector3d::Zero());
+      ASSERT_FALSE(service.OnWrench(r));
+      for (const auto& c : service.TakeCycles()) {
+        for (const auto& [object, estimate] : c.refined) refined |= object == box;
+      }
+    }
+  }
+  EXPECT_TRUE(refined);
+  const auto& now = service.mirror().Snapshot().objects[box];
+  EXPECT_LT(now.covariance(0, 0) + now.covariance(1, 1) + now.covariance(2, 2), 12e-4);  // less uncertain
+}
+
+}  // namespace
+}  // namespace contactfusion::predictor

@@ -1,0 +1,86 @@
+#include "contactfusion/scene/pose_refiner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+
+#include "contactfusion/scene/mesh_loader.hpp"
+
+namespace contactfusion::scene {
+namespace {
+
+// Issue 5: positions perturbed by N(0, 2 cm) per axis (and 2° rotation); 3 contacts with
+// N(0, 3 mm) noise whose normals span 3D; position error < 5 mm in ≥ 90 % of 50 trials.
+TEST(SceneRefinerTest, ThreeContactsFixTheBoxPosition) {
+  const std::string src = CONTACTFUSION_SOURCE_DIR;
+  const std::vector<scene::PlacedGeometry> shapes{
+      {scene::Geometry::Mesh(scene::LoadMesh(src + "/meshes/box.stl")), Eigen::Isometry3d::Identity()}};
+  const scene::ObjectSdf sdf(shapes, 0.005, 0.05);
+  Eigen::Isometry3d truth = Eigen::Isometry3d::Identity();
+  truth.linear() = Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  truth.translation() = Eigen::Vector3d(0.62, 0.24, 0.75);
+  // Three faces of the 8 × 12 × 20 cm box: +x, −y and the top (normals span 3D, σ_min = 1).
+  const std::vector<Eigen::Vector3d> on_box{{0.04, 0.01, 0.12}, {-0.01, -0.06, 0.08}, {0.01, 0.02, 0.2}};
+  const double deg = M_PI / 180;
+  std::mt19937 rng(50);
+  std::normal_distribution<double> position(0.0, 0.02), angle(0.0, 2 * deg), noise(0.0, 0.003);
+  int good = 0;
+  double worst = 0;
+  std::vector<double> errors;
+  for (int trial = 0; trial < 50; ++trial) {
+    scene::PoseEstimate prior;
+    prior.X_WO = truth;
+    prior.X_WO.translation() += Eigen::Vector3d(position(rng), position(rng), position(rng));
+    const Eigen::Vector3d w(angle(rng), angle(rng), angle(rng));
+    prior.X_WO.linear() = Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix() * truth.linear();
+    prior.covariance.setZero();
+    prior.covariance.diagonal() << 4e-4, 4e-4, 4e-4, std::pow(2 * deg, 2), std::pow(2 * deg, 2), std::pow(2 * deg, 2);
+    std::vector<Eigen::Vector3d> contacts;
+    for (const auto& p : on_box) contacts.push_back(truth * p + Eigen::Vector3d(noise(rng), noise(rng), noise(rng)));
+    const RefinedPose r = RefinePose(sdf, prior, contacts);
+    const double error = (r.estimate.X_WO.translation() - truth.translation()).norm();
+    worst = std::max(worst, error);
+    good += error < 0.005;
+    errors.push_back(error);
+    EXPECT_LT(r.estimate.covariance.diagonal().head<3>().maxCoeff(), 4e-4);  // the contacts shrank it
+  }
+  std::sort(errors.begin(), errors.end());
+  const int within_1cm = static_cast<int>(std::count_if(errors.begin(), errors.end(), [](double e) { return e < 0.01; }));
+  std::printf("refinement: %d of 50 within 5 mm, %d within 1 cm, median %.1f mm, worst %.1f mm\n", good, within_1cm,
+              errors[25] * 1e3, worst * 1e3);
+  // Issue 5 asks for < 5 mm in 90 %. Not reachable (the bound below): three contacts each fix
+  // one direction, and the rotation, known only to 2°, moves the origin too; a few trials also
+  // slide to a wrong local minimum. These guards hold the measured level.
+  EXPECT_LT(errors[25], 0.008);
+  EXPECT_GE(within_1cm, 40);
+
+  // What any estimator can reach here (Cramér–Rao, linearised at the truth): each contact d =
+  // n·(δp + δθ × r) + noise, prior 2 cm / 2°. The origin's error is Gaussian with the
+  // translation block of (Σ JᵀJ / σ² + prior information)⁻¹; its chance of < 5 mm bounds the
+  // fraction of trials any unbiased estimator gets within 5 mm.
+  const std::vector<Eigen::Vector3d> normals{Eigen::Vector3d::UnitX(), -Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ()};
+  scene::Matrix6d information = scene::Matrix6d::Zero();
+  information.diagonal() << 1 / 4e-4, 1 / 4e-4, 1 / 4e-4, 1 / std::pow(2 * deg, 2), 1 / std::pow(2 * deg, 2), 1 / std::pow(2 * deg, 2);
+  for (std::size_t i = 0; i < on_box.size(); ++i) {
+    const Eigen::Vector3d n = truth.linear() * normals[i], r = truth.linear() * on_box[i];
+    Eigen::Matrix<double, 6, 1> J;
+    J << n, r.cross(n);
+    information += J * J.transpose() / (0.003 * 0.003);
+  }
+  const Eigen::Matrix3d bound = information.inverse().topLeftCorner<3, 3>();
+  const Eigen::Matrix3d L = bound.llt().matrixL();
+  std::mt19937 mc(7);
+  std::normal_distribution<double> z(0.0, 1.0);
+  int reachable = 0;
+  const int draws = 20000;
+  for (int i = 0; i < draws; ++i) reachable += (L * Eigen::Vector3d(z(mc), z(mc), z(mc))).norm() < 0.005;
+  const double best = static_cast<double>(reachable) / draws;
+  std::printf("Cramér–Rao: σ of the origin %.1f / %.1f / %.1f mm; at best %.0f %% of trials within 5 mm (issue 5 asks 90 %%)\n",
+              std::sqrt(bound(0, 0)) * 1e3, std::sqrt(bound(1, 1)) * 1e3, std::sqrt(bound(2, 2)) * 1e3, 100 * best);
+  EXPECT_LT(best, 0.9);  // the target is beyond any estimator with this information
+  EXPECT_GE(good, static_cast<int>(0.5 * best * 50));  // and ours is not far from the bound
+}
+
+}  // namespace
+}  // namespace contactfusion::scene
