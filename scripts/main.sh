@@ -5,4 +5,4 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
-./build/predictor/contactfusion validate --jobs 2 "$@"
+./build/bin/contactfusion validate --jobs 2 "$@"
