@@ -14,7 +14,7 @@ namespace {
 std::string SecondsText(Duration d) {
   if (d == Duration::max()) return "inf";
   std::ostringstream os;
-  os << static_cast<double>(d.count()) * 1e-9 << " s";
+  os << ToSeconds(d) << " s";
   return os.str();
 }
 

@@ -23,25 +23,16 @@ KinematicsData::KinematicsData(const RobotModel& model)
       joint_value(model.joints().size(), 0.0),
       X_WL(model.links().size(), Eigen::Isometry3d::Identity()) {}
 
-std::string JointStateError::Message() const {
-  switch (kind) {
-    case Kind::kUnknownJoint: return "unknown joint '" + joint + "'";
-    case Kind::kNotFinite: return "joint '" + joint + "': value is not finite";
-    case Kind::kSizeMismatch: return "names and values differ in length";
-    case Kind::kMimicJoint: return "joint '" + joint + "' is fixed or mimics another joint: it has no position";
-  }
-  return "?";
-}
-
-std::optional<JointStateError> SetJointPositions(const RobotModel& model, const std::vector<std::string>& names,
+std::optional<Refusal> SetJointPositions(const RobotModel& model, const std::vector<std::string>& names,
                                                  const std::vector<double>& values, Eigen::VectorXd* q) {
-  if (names.size() != values.size()) return JointStateError{JointStateError::Kind::kSizeMismatch, {}};
+  if (names.size() != values.size()) return Refusal{RefusalKind::kWrongSize, "names and values differ in length"};
   // Validate everything first, so a refused state leaves q unchanged; then write.
   for (std::size_t i = 0; i < names.size(); ++i) {
     const std::optional<int> j = model.FindJoint(names[i]);
-    if (!j) return JointStateError{JointStateError::Kind::kUnknownJoint, names[i]};
-    if (model.joints()[*j].q_index < 0) return JointStateError{JointStateError::Kind::kMimicJoint, names[i]};
-    if (!std::isfinite(values[i])) return JointStateError{JointStateError::Kind::kNotFinite, names[i]};
+    if (!j) return Refusal{RefusalKind::kUnknownName, "unknown joint '" + names[i] + "'"};
+    if (model.joints()[*j].q_index < 0)
+      return Refusal{RefusalKind::kInvalid, "joint '" + names[i] + "' is fixed or mimics another joint: it has no position"};
+    if (!std::isfinite(values[i])) return Refusal{RefusalKind::kNotFinite, "joint '" + names[i] + "': value is not finite"};
   }
   for (std::size_t i = 0; i < names.size(); ++i) (*q)[model.joints()[*model.FindJoint(names[i])].q_index] = values[i];
   return std::nullopt;

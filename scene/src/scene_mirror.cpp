@@ -9,16 +9,16 @@
 
 namespace contactfusion::scene {
 
-std::optional<std::string> CheckCovariance(const Matrix6d& c) {
-  if (!c.allFinite()) return std::string("covariance has non-finite entries");
+std::optional<Refusal> CheckCovariance(const Matrix6d& c) {
+  if (!c.allFinite()) return Refusal{RefusalKind::kNotFinite, "covariance has non-finite entries"};
   const double scale = std::max(1e-300, c.cwiseAbs().maxCoeff());
-  if ((c - c.transpose()).cwiseAbs().maxCoeff() > 1e-9 * scale) return std::string("covariance is not symmetric");
+  if ((c - c.transpose()).cwiseAbs().maxCoeff() > 1e-9 * scale) return Refusal{RefusalKind::kInvalid, "covariance is not symmetric"};
   Eigen::SelfAdjointEigenSolver<Matrix6d> eig(c);
   const double smallest = eig.eigenvalues().minCoeff();
   if (smallest < -1e-12 * scale) {
     std::ostringstream os;
     os << "covariance is not positive semi-definite (smallest eigenvalue " << smallest << ")";
-    return os.str();
+    return Refusal{RefusalKind::kInvalid, os.str()};
   }
   return std::nullopt;
 }
@@ -47,16 +47,16 @@ std::optional<int> SceneMirror::FindObject(const std::string& name) const {
   return std::nullopt;
 }
 
-std::optional<MirrorError> SceneMirror::SetJointPositions(const std::vector<std::string>& names,
+std::optional<Refusal> SceneMirror::SetJointPositions(const std::vector<std::string>& names,
                                                           const std::vector<double>& values, Timestamp stamp) {
   q_scratch_ = kinematics_.q;
-  if (auto e = scene::SetJointPositions(robot_.model, names, values, &q_scratch_)) return MirrorError{e->Message()};
+  if (auto e = scene::SetJointPositions(robot_.model, names, values, &q_scratch_)) return e;
   return SetConfiguration(q_scratch_, stamp);
 }
 
-std::optional<MirrorError> SceneMirror::SetConfiguration(const Eigen::VectorXd& q, Timestamp stamp) {
-  if (q.size() != robot_.model.num_positions()) return MirrorError{"configuration has the wrong size"};
-  if (!q.allFinite()) return MirrorError{"configuration is not finite"};
+std::optional<Refusal> SceneMirror::SetConfiguration(const Eigen::VectorXd& q, Timestamp stamp) {
+  if (q.size() != robot_.model.num_positions()) return Refusal{RefusalKind::kWrongSize, "configuration has the wrong size"};
+  if (!q.allFinite()) return Refusal{RefusalKind::kNotFinite, "configuration is not finite"};
   ForwardKinematics(robot_.model, robot_.X_WB, q, &kinematics_);
   joint_stamp_ = stamp;
   collision_->SetRobotPoses(kinematics_);
@@ -65,14 +65,14 @@ std::optional<MirrorError> SceneMirror::SetConfiguration(const Eigen::VectorXd& 
   return std::nullopt;
 }
 
-std::optional<MirrorError> SceneMirror::SetObjectEstimate(int object, const PoseEstimate& estimate) {
+std::optional<Refusal> SceneMirror::SetObjectEstimate(int object, const PoseEstimate& estimate) {
   if (object < 0 || object >= static_cast<int>(objects_.size()))
-    return MirrorError{"unknown object index " + std::to_string(object)};
-  if (!estimate.X_WO.matrix().allFinite()) return MirrorError{"object '" + objects_[object].name + "': pose is not finite"};
+    return Refusal{RefusalKind::kUnknownName, "unknown object index " + std::to_string(object)};
+  if (!estimate.X_WO.matrix().allFinite()) return Refusal{RefusalKind::kNotFinite, "object '" + objects_[object].name + "': pose is not finite"};
   const Eigen::Matrix3d R = estimate.X_WO.linear();
   if ((R * R.transpose() - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-6 || R.determinant() < 0)
-    return MirrorError{"object '" + objects_[object].name + "': rotation is not orthonormal"};
-  if (auto why = CheckCovariance(estimate.covariance)) return MirrorError{"object '" + objects_[object].name + "': " + *why};
+    return Refusal{RefusalKind::kInvalid, "object '" + objects_[object].name + "': rotation is not orthonormal"};
+  if (auto why = CheckCovariance(estimate.covariance)) return Refusal{why->kind, "object '" + objects_[object].name + "': " + why->detail};
   estimates_[object] = estimate;
   collision_->SetObjectPose(object, estimate.X_WO);
   rays_->SetObjectPose(object, estimate.X_WO);

@@ -10,6 +10,6 @@ int main(int argc, char** argv) {
   predictor::PredictionService service(predictor::LoadServiceSetup(argv[1]));
   const auto why = service.OnJointState(Timestamp(1'000'000), {"joint2"}, {0.5});
   std::printf("downstream: service loaded, %zu sources, joint state %s\n", service.Health().size(),
-              why ? why->c_str() : "taken");
+              why ? why->detail.c_str() : "taken");
   return why ? 1 : 0;
 }

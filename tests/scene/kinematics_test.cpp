@@ -82,15 +82,16 @@ TEST(KinematicsTest, RejectsUnknownJointNaNAndMimic) {
   const Eigen::VectorXd before = q;
   auto e = SetJointPositions(panda, {"panda_joint1", "elbow"}, {0.1, 0.2}, &q);
   ASSERT_TRUE(e);
-  EXPECT_EQ(e->Message(), "unknown joint 'elbow'");
+  EXPECT_EQ(e->detail, "unknown joint 'elbow'");
+  EXPECT_EQ(e->kind, RefusalKind::kUnknownName);
   e = SetJointPositions(panda, {"panda_joint2"}, {std::numeric_limits<double>::quiet_NaN()}, &q);
   ASSERT_TRUE(e);
-  EXPECT_EQ(e->Message(), "joint 'panda_joint2': value is not finite");
+  EXPECT_EQ(e->detail, "joint 'panda_joint2': value is not finite");
   e = SetJointPositions(panda, {"panda_finger_joint2"}, {0.01}, &q);
   ASSERT_TRUE(e);
-  EXPECT_EQ(e->kind, JointStateError::Kind::kMimicJoint);
+  EXPECT_EQ(e->kind, RefusalKind::kInvalid);
   e = SetJointPositions(panda, {"panda_joint1"}, {}, &q);
-  EXPECT_EQ(e->kind, JointStateError::Kind::kSizeMismatch);
+  EXPECT_EQ(e->kind, RefusalKind::kWrongSize);
   EXPECT_EQ(q, before);  // nothing written on refusal
   EXPECT_FALSE(SetJointPositions(panda, {"panda_joint3"}, {-0.7}, &q));
   EXPECT_EQ(q[panda.joints()[*panda.FindJoint("panda_joint3")].q_index], -0.7);

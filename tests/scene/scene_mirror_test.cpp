@@ -40,7 +40,7 @@ TEST(SceneMirrorTest, RefusesBadJointStatesAndChangesNothing) {
   const auto before = mirror.Snapshot();
   auto e = mirror.SetJointPositions({"elbow"}, {1.0}, Timestamp(1));
   ASSERT_TRUE(e);
-  EXPECT_EQ(e->message, "unknown joint 'elbow'");
+  EXPECT_EQ(e->detail, "unknown joint 'elbow'");
   e = mirror.SetJointPositions({"joint1"}, {std::numeric_limits<double>::quiet_NaN()}, Timestamp(1));
   ASSERT_TRUE(e);
   EXPECT_EQ(mirror.Snapshot().version, before.version);
@@ -76,10 +76,10 @@ TEST(SceneMirrorTest, ObjectEstimatesAreCheckedAndSampled) {
   // Not symmetric, not PSD, not finite: refused, the estimate is kept.
   PoseEstimate bad = e;
   bad.covariance(0, 1) = 1e-4;
-  EXPECT_NE(mirror.SetObjectEstimate(box, bad)->message.find("not symmetric"), std::string::npos);
+  EXPECT_NE(mirror.SetObjectEstimate(box, bad)->detail.find("not symmetric"), std::string::npos);
   bad = e;
   bad.covariance(2, 2) = -1e-3;
-  EXPECT_NE(mirror.SetObjectEstimate(box, bad)->message.find("not positive semi-definite"), std::string::npos);
+  EXPECT_NE(mirror.SetObjectEstimate(box, bad)->detail.find("not positive semi-definite"), std::string::npos);
   bad = e;
   bad.covariance(3, 3) = std::numeric_limits<double>::infinity();
   EXPECT_TRUE(mirror.SetObjectEstimate(box, bad));

@@ -56,7 +56,7 @@ int RunInspect(const InspectOptions& options, std::ostream& out, std::ostream& e
     std::vector<double> values;
     ParseJointAssignments(options.joints, &names, &values);
     Eigen::VectorXd q = Eigen::VectorXd::Zero(m.num_positions());
-    if (auto e = scene::SetJointPositions(m, names, values, &q)) throw LoadError("--joints: " + e->Message());
+    if (auto e = scene::SetJointPositions(m, names, values, &q)) throw LoadError("--joints: " + e->detail);
     scene::KinematicsData data(m);
     scene::ForwardKinematics(m, robot.X_WB, q, &data);
 

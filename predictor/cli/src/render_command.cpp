@@ -52,7 +52,7 @@ int RunRender(const RenderOptions& options, std::ostream& out, std::ostream& err
     std::vector<double> values;
     ParseJointAssignments(options.joints.empty() && builtin ? std::string(kReadyPose) : options.joints, &names, &values);
     Eigen::VectorXd q = Eigen::VectorXd::Zero(robot.model.num_positions());
-    if (auto e = scene::SetJointPositions(robot.model, names, values, &q)) throw LoadError("--joints: " + e->Message());
+    if (auto e = scene::SetJointPositions(robot.model, names, values, &q)) throw LoadError("--joints: " + e->detail);
     scene::KinematicsData data(robot.model);
     scene::ForwardKinematics(robot.model, robot.X_WB, q, &data);
 

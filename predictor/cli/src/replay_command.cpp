@@ -63,9 +63,9 @@ int RunReplay(const ReplayOptions& options, std::istream& stdin_stream, std::ost
       const std::string where = name + ":" + std::to_string(line_number);
       const std::optional<Reading> reading = ParseReading(line, where, dir);
       if (!reading) continue;
-      const std::optional<std::string> why = Deliver(*reading, service.get());
+      const std::optional<Refusal> why = Deliver(*reading, service.get());
       const std::string type = ReadingTypeName(reading->kind);
-      if (why) ++refused[type + ": " + *why];
+      if (why) ++refused[type + ": " + why->detail];
       for (const CycleOutput& c : service->TakeCycles()) {
         Json cycle;
         cycle["stamp_ns"] = c.stamp.ns();

@@ -18,12 +18,12 @@ void FingerPoseGenerator::Reset(const scene::KinematicsData& data) {
   has_reference_ = true;
 }
 
-std::optional<std::string> FingerPoseGenerator::Generate(Timestamp stamp, const scene::KinematicsData& data,
+std::optional<Refusal> FingerPoseGenerator::Generate(Timestamp stamp, const scene::KinematicsData& data,
                                                          fusion::HypothesisBatch* batch) {
   batch->hypotheses.clear();
   batch->stamp = stamp;
   batch->type = fusion::HypothesisType::kRegular;
-  if (!data.q.allFinite()) return std::string("nan: joint positions are not finite");
+  if (!data.q.allFinite()) return Refusal{RefusalKind::kNotFinite, "nan: joint positions are not finite"};
   if (!has_reference_) Reset(data);
   for (const Finger& f : fingers_) {
     const double deflection = data.q[f.q_index] - f.reference;

@@ -34,15 +34,15 @@ Wrench ForceTorqueGenerator::Compensate(const WrenchReading& reading, const scen
   return {reading.force_S - bias_.force - g.force, reading.torque_S - bias_.torque - g.torque};
 }
 
-std::optional<std::string> ForceTorqueGenerator::Generate(const WrenchReading& reading, const scene::KinematicsData& data,
+std::optional<Refusal> ForceTorqueGenerator::Generate(const WrenchReading& reading, const scene::KinematicsData& data,
                                                           fusion::HypothesisBatch* batch) {
   batch->hypotheses.clear();
   batch->stamp = reading.stamp;
   batch->type = fusion::HypothesisType::kRegular;
-  if (!reading.force_S.allFinite() || !reading.torque_S.allFinite()) return std::string("nan: wrench is not finite");
+  if (!reading.force_S.allFinite() || !reading.torque_S.allFinite()) return Refusal{RefusalKind::kNotFinite, "nan: wrench is not finite"};
   if (!recent_.empty() && reading.stamp <= recent_.back().first) recent_.clear();  // time went back: restart
   recent_.emplace_back(reading.stamp, Compensate(reading, data));
-  const auto window = static_cast<std::int64_t>(config_.filter_window * 1e9);
+  const std::int64_t window = DurationFromSeconds(config_.filter_window).count();
   std::size_t drop = 0;
   while (recent_.size() - drop > 1 && reading.stamp.ns() - recent_[drop].first.ns() >= std::max<std::int64_t>(window, 1))
     ++drop;

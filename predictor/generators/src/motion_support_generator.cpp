@@ -9,17 +9,17 @@ MotionSupportGenerator::MotionSupportGenerator(HandModel* hand, const MotionSupp
                                                const fusion::VoxelGrid& grid)
     : hand_(hand), config_(config), builder_(grid), now_(hand->robot().model), ahead_(hand->robot().model) {}
 
-std::optional<std::string> MotionSupportGenerator::AddJointState(Timestamp stamp, const Eigen::VectorXd& q) {
-  if (q.size() != hand_->robot().model.num_positions()) return std::string("size: configuration has the wrong size");
-  if (!q.allFinite()) return std::string("nan: configuration is not finite");
-  if (count_ > 0 && stamp <= history_[count_ - 1].stamp) return std::string("stale_stamp: joint state not newer");
+std::optional<Refusal> MotionSupportGenerator::AddJointState(Timestamp stamp, const Eigen::VectorXd& q) {
+  if (q.size() != hand_->robot().model.num_positions()) return Refusal{RefusalKind::kWrongSize, "size: configuration has the wrong size"};
+  if (!q.allFinite()) return Refusal{RefusalKind::kNotFinite, "nan: configuration is not finite"};
+  if (count_ > 0 && stamp <= history_[count_ - 1].stamp) return Refusal{RefusalKind::kStaleStamp, "stale_stamp: joint state not newer"};
   if (count_ == history_.size()) history_.push_back({stamp, q});
   else {
     history_[count_].stamp = stamp;
     history_[count_].q = q;  // a same-sized vector: its storage is reused
   }
   ++count_;
-  const auto window = static_cast<std::int64_t>(config_.window * 1e9);
+  const std::int64_t window = DurationFromSeconds(config_.window).count();
   std::size_t drop = 0;  // the oldest states beyond the window (at least two are kept)
   while (count_ - drop > 2 && stamp.ns() - history_[drop].stamp.ns() > window) ++drop;
   if (drop > 0) {
@@ -30,10 +30,10 @@ std::optional<std::string> MotionSupportGenerator::AddJointState(Timestamp stamp
   return std::nullopt;
 }
 
-std::optional<std::string> MotionSupportGenerator::AddJointState(Timestamp stamp, const std::vector<std::string>& names,
+std::optional<Refusal> MotionSupportGenerator::AddJointState(Timestamp stamp, const std::vector<std::string>& names,
                                                                  const std::vector<double>& values) {
   Eigen::VectorXd q = count_ == 0 ? Eigen::VectorXd::Zero(hand_->robot().model.num_positions()) : history_[count_ - 1].q;
-  if (auto e = scene::SetJointPositions(hand_->robot().model, names, values, &q)) return e->Message();
+  if (auto e = scene::SetJointPositions(hand_->robot().model, names, values, &q)) return e;
   return AddJointState(stamp, q);
 }
 
@@ -48,7 +48,7 @@ const Eigen::VectorXd& MotionSupportGenerator::Velocity() const {
   sum_tq_.setZero(n);
   for (std::size_t i = 0; i < count_; ++i) {
     const Eigen::VectorXd& q = history_[i].q;
-    const double t = static_cast<double>(history_[i].stamp.ns() - t0) * 1e-9;
+    const double t = ToSeconds(Duration(history_[i].stamp.ns() - t0));
     st += t;
     stt += t * t;
     sum_q_ += q;
@@ -71,7 +71,7 @@ void MotionSupportGenerator::Generate(fusion::HypothesisBatch* batch) {
   // Fitted position now (the regression line at t = 0), and Eq. (8) at the horizon.
   const std::int64_t t0 = history_[count_ - 1].stamp.ns();
   double st = 0;
-  for (std::size_t i = 0; i < count_; ++i) st += static_cast<double>(history_[i].stamp.ns() - t0) * 1e-9;
+  for (std::size_t i = 0; i < count_; ++i) st += ToSeconds(Duration(history_[i].stamp.ns() - t0));
   const double m = static_cast<double>(count_);
   q_now_ = sum_q_ / m - v * (st / m);  // sum_q_ was filled by Velocity()
   q_ahead_ = q_now_ + config_.horizon * v;

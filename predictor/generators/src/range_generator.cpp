@@ -96,7 +96,7 @@ Eigen::Isometry3d IcpPointToPoint(const std::vector<Eigen::Vector3d>& source, co
   return X;
 }
 
-std::optional<std::string> RangeGenerator::Generate(const DepthImage& image, const scene::KinematicsData& data,
+std::optional<Refusal> RangeGenerator::Generate(const DepthImage& image, const scene::KinematicsData& data,
                                                     fusion::HypothesisBatch* batch,
                                                     const std::optional<Eigen::Vector3d>& hand_velocity_W) {
   batch->hypotheses.clear();
@@ -106,9 +106,9 @@ std::optional<std::string> RangeGenerator::Generate(const DepthImage& image, con
   const scene::DepthCamera& cam = *robot_->depth_camera;
   if (image.width != cam.width || image.height != cam.height ||
       image.depth.size() != static_cast<std::size_t>(image.width) * image.height)
-    return "image_size: got " + std::to_string(image.width) + "x" + std::to_string(image.height) + " with " +
+    return Refusal{RefusalKind::kWrongSize, "image_size: got " + std::to_string(image.width) + "x" + std::to_string(image.height) + " with " +
            std::to_string(image.depth.size()) + " values, expected " + std::to_string(cam.width) + "x" +
-           std::to_string(cam.height);
+           std::to_string(cam.height)};
   const Eigen::Isometry3d X_WC = cam.link < 0 ? cam.X_LC : Eigen::Isometry3d(data.X_WL[cam.link] * cam.X_LC);
   MarkNearRobot(data);
   builder_.Clear();

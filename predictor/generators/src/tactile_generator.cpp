@@ -10,21 +10,21 @@ namespace contactfusion::generators {
 TactileGenerator::TactileGenerator(const scene::Robot& robot, const TactileConfig& config, const fusion::VoxelGrid& grid)
     : robot_(&robot), config_(config), builder_(grid) {}
 
-std::optional<std::string> TactileGenerator::Generate(const TactileReading& reading, const scene::KinematicsData& data,
+std::optional<Refusal> TactileGenerator::Generate(const TactileReading& reading, const scene::KinematicsData& data,
                                                       fusion::HypothesisBatch* batch) {
   batch->hypotheses.clear();
   batch->stamp = reading.stamp;
   batch->type = fusion::HypothesisType::kRegular;
   const auto& pads = robot_->tactile_pads;
   if (reading.pads.size() != pads.size())
-    return "pad_count: got " + std::to_string(reading.pads.size()) + " pads, expected " + std::to_string(pads.size());
+    return Refusal{RefusalKind::kWrongSize, "pad_count: got " + std::to_string(reading.pads.size()) + " pads, expected " + std::to_string(pads.size())};
   for (std::size_t i = 0; i < pads.size(); ++i) {
     const std::size_t expected = static_cast<std::size_t>(pads[i].rows * pads[i].cols);
     if (reading.pads[i].size() != expected)
-      return "taxel_count: pad '" + pads[i].name + "' got " + std::to_string(reading.pads[i].size()) + " taxels, expected " +
-             std::to_string(expected);
+      return Refusal{RefusalKind::kWrongSize, "taxel_count: pad '" + pads[i].name + "' got " + std::to_string(reading.pads[i].size()) + " taxels, expected " +
+             std::to_string(expected)};
     for (double v : reading.pads[i])
-      if (!std::isfinite(v)) return "nan: pad '" + pads[i].name + "' has a non-finite value";
+      if (!std::isfinite(v)) return Refusal{RefusalKind::kNotFinite, "nan: pad '" + pads[i].name + "' has a non-finite value"};
   }
   builder_.Clear();
   for (std::size_t i = 0; i < pads.size(); ++i) {

@@ -142,7 +142,7 @@ std::string FormatBatchRecord(const std::string& source, const fusion::Hypothesi
 
 std::string FormatPlugRecord(const std::string& source, const fusion::SourceSettings& s, Timestamp stamp) {
   auto seconds = [](Duration d) {
-    return d == Duration::max() ? std::string("\".inf\"") : std::to_string(static_cast<double>(d.count()) * 1e-9);
+    return d == Duration::max() ? std::string("\".inf\"") : std::to_string(ToSeconds(d));
   };
   return std::string("{\"event\": \"plug\", \"source\": \"") + source + "\", \"stamp_ns\": " + std::to_string(stamp.ns()) +
          ", \"settings\": {\"type\": \"" + std::string(fusion::TypeName(*s.type)) + "\", \"ttl\": " + seconds(s.ttl) +

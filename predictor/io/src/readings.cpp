@@ -197,14 +197,14 @@ std::string FormatReading(const Reading& r, const std::string& depth_file) {
   return j.dump();
 }
 
-std::optional<std::string> Deliver(const Reading& r, PredictionService* service) {
+std::optional<Refusal> Deliver(const Reading& r, PredictionService* service) {
   static const std::vector<std::string> kNoNames;
   switch (r.kind) {
     case Reading::Kind::kJointState:
       return service->OnJointState(r.stamp, r.joint_names ? *r.joint_names : kNoNames, r.joint_positions);
     case Reading::Kind::kWrench: return service->OnWrench(r.wrench);
     case Reading::Kind::kTactile: return service->OnTactile(r.tactile);
-    case Reading::Kind::kDepth: return r.depth ? service->OnDepth(*r.depth) : std::optional<std::string>("no image");
+    case Reading::Kind::kDepth: return r.depth ? service->OnDepth(*r.depth) : std::optional<Refusal>(Refusal{RefusalKind::kInvalid, "no image"});
     case Reading::Kind::kObjectPose: return service->OnObjectPose(r.object, r.object_pose);
     case Reading::Kind::kTare: service->Tare(); return std::nullopt;
     case Reading::Kind::kReset: service->Reset(); return std::nullopt;

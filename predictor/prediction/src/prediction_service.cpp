@@ -17,8 +17,8 @@ double Since(std::chrono::steady_clock::time_point start) {
 fusion::SourceSettings Source(fusion::HypothesisType type, double ttl_s, double silence_s, bool single, bool gating) {
   fusion::SourceSettings s;
   s.type = type;
-  s.ttl = Duration(static_cast<std::int64_t>(ttl_s * 1e9));
-  s.silence_timeout = Duration(static_cast<std::int64_t>(silence_s * 1e9));
+  s.ttl = DurationFromSeconds(ttl_s);
+  s.silence_timeout = DurationFromSeconds(silence_s);
   s.single_contact = single;
   s.gating = gating;
   return s;
@@ -28,7 +28,7 @@ fusion::SourceSettings Source(fusion::HypothesisType type, double ttl_s, double 
 // readings at that very rate with jitter are all taken), or time went back by more than a
 // second (a new recording); then schedules its next stamp.
 bool Due(std::optional<Timestamp>* next, Timestamp stamp, double rate) {
-  const auto period = static_cast<std::int64_t>(1e9 / rate);
+  const std::int64_t period = DurationFromSeconds(1.0 / rate).count();
   if (*next && stamp.ns() + period / 20 < (*next)->ns() && stamp.ns() >= (*next)->ns() - 1000000000) return false;
   *next = Timestamp(stamp.ns() + period);
   return true;
@@ -194,16 +194,21 @@ void PredictionService::RefineFromTouches(CycleOutput* cycle) {
   }
 }
 
-std::optional<std::string> PredictionService::OnJointState(Timestamp stamp, const std::vector<std::string>& names,
+std::optional<Refusal> PredictionService::Counted(std::optional<Refusal> refusal) {
+  if (refusal) refusals_.Count(refusal->kind);
+  return refusal;
+}
+
+std::optional<Refusal> PredictionService::OnJointState(Timestamp stamp, const std::vector<std::string>& names,
                                                            const std::vector<double>& positions) {
   times_ = {};
   auto start = std::chrono::steady_clock::now();
-  if (auto e = mirror_->SetJointPositions(names, positions, stamp)) return e->message;
+  if (auto e = mirror_->SetJointPositions(names, positions, stamp)) return Counted(std::move(e));
   robot_spheres_->Update(mirror_->kinematics());
   if (inside_robot_ && Due(&next_null_refresh_, stamp, config_.null_refresh_rate)) inside_robot_->Moved();
   times_.joint_state_us = Since(start);
   if (motion_) {
-    if (auto e = motion_->AddJointState(stamp, mirror_->kinematics().q)) return e;  // the velocity, also for the simulator
+    if (auto e = motion_->AddJointState(stamp, mirror_->kinematics().q)) return Counted(std::move(e));  // the velocity, also for the simulator
     if (Fused("motion") && Due(&next_motion_, stamp, config_.motion_rate)) {
       start = std::chrono::steady_clock::now();
       motion_->Generate(&batch_);
@@ -219,8 +224,8 @@ std::optional<std::string> PredictionService::OnJointState(Timestamp stamp, cons
   return std::nullopt;
 }
 
-std::optional<std::string> PredictionService::OnWrench(const generators::WrenchReading& reading) {
-  if (!ft_) return std::string("no F/T sensor in the robot config");
+std::optional<Refusal> PredictionService::OnWrench(const generators::WrenchReading& reading) {
+  if (!ft_) return Counted(Refusal{RefusalKind::kNotConfigured, "no F/T sensor in the robot config"});
   if (tare_next_) {
     ft_->Tare(reading, mirror_->kinematics());
     tare_next_ = false;
@@ -233,23 +238,23 @@ std::optional<std::string> PredictionService::OnWrench(const generators::WrenchR
     Add("simulator", &support_);
   }
   const auto start = std::chrono::steady_clock::now();
-  if (auto e = ft_->Generate(reading, mirror_->kinematics(), &batch_)) return e;
+  if (auto e = ft_->Generate(reading, mirror_->kinematics(), &batch_)) return Counted(std::move(e));
   times_.force_torque_us = Since(start);
   Add("ft", &batch_);  // the F/T gates: this fires the cycle
   return std::nullopt;
 }
 
-std::optional<std::string> PredictionService::OnTactile(const generators::TactileReading& reading) {
-  if (!tactile_) return std::string("no tactile pads in the robot config");
-  if (auto e = tactile_->Generate(reading, mirror_->kinematics(), &batch_)) return e;
+std::optional<Refusal> PredictionService::OnTactile(const generators::TactileReading& reading) {
+  if (!tactile_) return Counted(Refusal{RefusalKind::kNotConfigured, "no tactile pads in the robot config"});
+  if (auto e = tactile_->Generate(reading, mirror_->kinematics(), &batch_)) return Counted(std::move(e));
   Add("tactile", &batch_);
   return std::nullopt;
 }
 
-std::optional<std::string> PredictionService::OnDepth(const generators::DepthImage& image) {
-  if (!range_) return std::string("no depth camera in the robot config");
+std::optional<Refusal> PredictionService::OnDepth(const generators::DepthImage& image) {
+  if (!range_) return Counted(Refusal{RefusalKind::kNotConfigured, "no depth camera in the robot config"});
   if (!Fused("range")) return std::nullopt;  // read but not fused: skip the 3 ms of work
-  if (auto e = range_->Generate(image, mirror_->kinematics(), &batch_)) return e;
+  if (auto e = range_->Generate(image, mirror_->kinematics(), &batch_)) return Counted(std::move(e));
   if (seen_through_) {
     const scene::DepthCamera& cam = *mirror_->robot().depth_camera;
     const Eigen::Isometry3d X_WC = cam.link < 0 ? cam.X_LC : Eigen::Isometry3d(mirror_->kinematics().X_WL[cam.link] * cam.X_LC);
@@ -268,10 +273,10 @@ std::optional<std::string> PredictionService::OnDepth(const generators::DepthIma
   return std::nullopt;
 }
 
-std::optional<std::string> PredictionService::OnObjectPose(const std::string& object, const scene::PoseEstimate& estimate) {
+std::optional<Refusal> PredictionService::OnObjectPose(const std::string& object, const scene::PoseEstimate& estimate) {
   const auto index = mirror_->FindObject(object);
-  if (!index) return "unknown object '" + object + "'";
-  if (auto e = mirror_->SetObjectEstimate(*index, estimate)) return e->message;
+  if (!index) return Counted(Refusal{RefusalKind::kUnknownName, "unknown object '" + object + "'"});
+  if (auto e = mirror_->SetObjectEstimate(*index, estimate)) return Counted(std::move(e));
   touch_prior_.erase(*index);  // a new prior: the touches refine this one
   refined_with_.erase(*index);
   return std::nullopt;
@@ -283,24 +288,27 @@ void PredictionService::Tare() {
 }
 
 namespace {
-std::optional<std::string> FirstReason(const fusion::UpdateResult& r) {
+// The integrator's reason for refusing a plug or unplug, as a refusal.
+std::optional<Refusal> FirstReason(const fusion::UpdateResult& r) {
   for (fusion::RejectReason reason : fusion::kAllRejectReasons)
-    if (r.rejected[reason] > 0) return std::string(fusion::ReasonName(reason));
+    if (r.rejected[reason] > 0)
+      return Refusal{reason == fusion::RejectReason::kUnknownSource ? RefusalKind::kUnknownName : RefusalKind::kInvalid,
+                     std::string(fusion::ReasonName(reason))};
   return std::nullopt;
 }
 }  // namespace
 
-std::optional<std::string> PredictionService::Plug(const std::string& source, const fusion::SourceSettings& settings,
+std::optional<Refusal> PredictionService::Plug(const std::string& source, const fusion::SourceSettings& settings,
                                                    Timestamp stamp) {
   const fusion::UpdateResult r = integrator_->Plug(source, settings, stamp);
-  if (!r.accepted) return FirstReason(r);
+  if (!r.accepted) return Counted(FirstReason(r));
   if (r.cycle) OnCycle(r.cycle_stamp);
   return std::nullopt;
 }
 
-std::optional<std::string> PredictionService::Unplug(const std::string& source, Timestamp stamp) {
+std::optional<Refusal> PredictionService::Unplug(const std::string& source, Timestamp stamp) {
   const fusion::UpdateResult r = integrator_->Unplug(source, stamp);
-  if (!r.accepted) return FirstReason(r);
+  if (!r.accepted) return Counted(FirstReason(r));
   if (r.cycle) OnCycle(r.cycle_stamp);
   return std::nullopt;
 }

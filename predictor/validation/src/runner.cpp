@@ -31,8 +31,7 @@ using Clock = std::chrono::steady_clock;
 double Seconds(Clock::time_point a) { return std::chrono::duration<double>(Clock::now() - a).count(); }
 constexpr int kBackOffs = 2;         // times a start in contact is moved back
 constexpr double kBackOff = 0.03;    // m each time
-Timestamp At(double t) { return Timestamp(static_cast<std::int64_t>(std::llround(t * 1e9))); }
-double ToSeconds(Timestamp t) { return static_cast<double>(t.ns()) * 1e-9; }
+Timestamp At(double t) { return TimestampFromSeconds(t); }
 
 /// One touch as simulated: what happened and everything the sensors delivered.
 struct Recording {

@@ -187,7 +187,7 @@ TEST_F(ForceTorqueGeneratorTest, NanWrenchIsRejectedAndNothingEmitted) {
   batch.hypotheses.push_back({});
   const auto why = gen.Generate(r, data_, &batch);
   ASSERT_TRUE(why);
-  EXPECT_NE(why->find("nan"), std::string::npos);
+  EXPECT_NE(why->detail.find("nan"), std::string::npos);
   EXPECT_TRUE(batch.hypotheses.empty());
 }
 

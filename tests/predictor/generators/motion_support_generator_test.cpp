@@ -71,7 +71,8 @@ TEST(MotionSupportGeneratorTest, NoMotionNoSupportAndBadStatesRefused) {
   EXPECT_TRUE(gen.AddJointState(Timestamp(1000000001), bad));
   const auto unknown = gen.AddJointState(Timestamp(1000000002), {"elbow"}, {0.1});
   ASSERT_TRUE(unknown);
-  EXPECT_EQ(*unknown, "unknown joint 'elbow'");
+  EXPECT_EQ(unknown->detail, "unknown joint 'elbow'");
+  EXPECT_EQ(unknown->kind, RefusalKind::kUnknownName);
   EXPECT_FALSE(gen.AddJointState(Timestamp(1000000003), {"joint1"}, {0.1}));
 }
 

@@ -182,7 +182,7 @@ TEST_F(RangeGeneratorTest, ImageSizeMismatchIsRejected) {
   fusion::HypothesisBatch batch;
   const auto why = gen.Generate(image, data_, &batch);
   ASSERT_TRUE(why);
-  EXPECT_NE(why->find("image_size: got 160x120"), std::string::npos) << *why;
+  EXPECT_NE(why->detail.find("image_size: got 160x120"), std::string::npos) << why->detail;
   EXPECT_TRUE(batch.hypotheses.empty());
 }
 

@@ -94,14 +94,14 @@ TEST_F(TactileGeneratorTest, BadReadingsAreRejectedWithNothingEmitted) {
   fusion::HypothesisBatch batch;
   auto why = gen.Generate(r, data_, &batch);
   ASSERT_TRUE(why);
-  EXPECT_NE(why->find("taxel_count: pad 'pad2' got 83 taxels, expected 84"), std::string::npos) << *why;
+  EXPECT_NE(why->detail.find("taxel_count: pad 'pad2' got 83 taxels, expected 84"), std::string::npos) << why->detail;
   EXPECT_TRUE(batch.hypotheses.empty());
   r = Reading({});
   r.pads.pop_back();
-  EXPECT_NE(gen.Generate(r, data_, &batch)->find("pad_count"), std::string::npos);
+  EXPECT_NE(gen.Generate(r, data_, &batch)->detail.find("pad_count"), std::string::npos);
   r = Reading({});
   r.pads[0][0] = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_NE(gen.Generate(r, data_, &batch)->find("nan"), std::string::npos);
+  EXPECT_NE(gen.Generate(r, data_, &batch)->detail.find("nan"), std::string::npos);
   EXPECT_TRUE(batch.hypotheses.empty());
 }
 

@@ -107,9 +107,11 @@ TEST(ReadingsTest, DeliverHandsTheReadingToTheService) {
   const auto at = std::find(names.begin(), names.end(), "joint2") - names.begin();
   EXPECT_NEAR(service.mirror().kinematics().q[at], 0.5, 1e-12);
   Reading bad = Parse(R"({"type": "joint_state", "stamp_ns": 2000000, "name": ["elbow"], "position": [0.5]})");
-  const std::optional<std::string> why = Deliver(bad, &service);
+  const std::optional<Refusal> why = Deliver(bad, &service);
   ASSERT_TRUE(why);
-  EXPECT_NE(why->find("elbow"), std::string::npos) << *why;
+  EXPECT_NE(why->detail.find("elbow"), std::string::npos) << why->detail;
+  EXPECT_EQ(why->kind, RefusalKind::kUnknownName);
+  EXPECT_EQ(service.refusals()[RefusalKind::kUnknownName], 1u);  // the service counts it by kind
 }
 
 }  // namespace

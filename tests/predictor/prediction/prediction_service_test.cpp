@@ -115,13 +115,17 @@ TEST(PredictionServiceTest, DeterministicAndItsRecordingReplaysThroughFuse) {
 
 TEST(PredictionServiceTest, BadInputIsRefusedWithAReason) {
   PredictionService service(LoadServiceSetup(ServiceYaml("simulator: off\n")));
-  EXPECT_EQ(*service.OnJointState(Timestamp(1), {"elbow"}, {0.1}), "unknown joint 'elbow'");
+  EXPECT_EQ(service.OnJointState(Timestamp(1), {"elbow"}, {0.1})->detail, "unknown joint 'elbow'");
   generators::WrenchReading r;
   r.force_S = Eigen::Vector3d(std::numeric_limits<double>::quiet_NaN(), 0, 0);
-  EXPECT_NE(service.OnWrench(r)->find("nan"), std::string::npos);
-  EXPECT_NE(service.OnObjectPose("ghost", {})->find("unknown object 'ghost'"), std::string::npos);
+  EXPECT_NE(service.OnWrench(r)->detail.find("nan"), std::string::npos);
+  EXPECT_NE(service.OnObjectPose("ghost", {})->detail.find("unknown object 'ghost'"), std::string::npos);
   generators::TactileReading t;
-  EXPECT_NE(service.OnTactile(t)->find("pad_count"), std::string::npos);
+  EXPECT_NE(service.OnTactile(t)->detail.find("pad_count"), std::string::npos);
+  // Counted by kind: the unknown joint and object, the NaN wrench, the wrong pad count.
+  EXPECT_EQ(service.refusals()[RefusalKind::kUnknownName], 2u);
+  EXPECT_EQ(service.refusals()[RefusalKind::kNotFinite], 1u);
+  EXPECT_EQ(service.refusals()[RefusalKind::kWrongSize], 1u);
   EXPECT_THROWS_MESSAGE(PredictionService(LoadServiceSetup(ServiceYaml("simulator: maybe\n"))), LoadError, "simulator: got .maybe.");
   for (const char* key : {"simulator_rate", "motion_rate", "null_refresh_rate"})
     EXPECT_THROWS_MESSAGE(PredictionService(LoadServiceSetup(ServiceYaml(std::string(key) + ": 0\n"))), LoadError,
@@ -224,12 +228,12 @@ namespace {
 TEST(PredictionServiceTest, PlugAndUnplugAtRunTime) {
   PredictionService service(LoadServiceSetup(ServiceYaml("simulator: off\n")));
   EXPECT_FALSE(service.Unplug("finger", Timestamp(10)));
-  EXPECT_EQ(*service.Unplug("finger", Timestamp(11)), "unknown_source");
+  EXPECT_EQ(service.Unplug("finger", Timestamp(11))->detail, "unknown_source");
   fusion::SourceSettings s;
   s.type = fusion::HypothesisType::kRegular;
   s.gating = false;
   EXPECT_FALSE(service.Plug("finger", s, Timestamp(12)));
-  EXPECT_EQ(*service.Plug("finger", s, Timestamp(13)), "already_plugged");
+  EXPECT_EQ(service.Plug("finger", s, Timestamp(13))->detail, "already_plugged");
 }
 
 // Touches of a mirror object at three distinct places refine its pose in the mirror.

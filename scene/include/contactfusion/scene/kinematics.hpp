@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "contactfusion/common/refusal.hpp"
 #include "contactfusion/scene/robot_model.hpp"
 
 namespace contactfusion::scene {
@@ -21,17 +22,10 @@ struct KinematicsData {
   Eigen::Isometry3d X_WB{Eigen::Isometry3d::Identity()};  ///< base (root link) pose
 };
 
-/// Why a joint state was refused.
-struct JointStateError {
-  enum class Kind { kUnknownJoint, kNotFinite, kSizeMismatch, kMimicJoint };
-  Kind kind;
-  std::string joint;  ///< the offending name, when there is one
-  std::string Message() const;
-};
-
 /// Writes named joint positions into q (others keep their value). Never throws.
-/// @return the first problem found, with q unchanged; std::nullopt on success.
-std::optional<JointStateError> SetJointPositions(const RobotModel& model, const std::vector<std::string>& names,
+/// @return the first problem found (unknown_name, invalid for a joint without its own position,
+///         not_finite, wrong_size), with q unchanged; std::nullopt on success.
+std::optional<Refusal> SetJointPositions(const RobotModel& model, const std::vector<std::string>& names,
                                                  const std::vector<double>& values, Eigen::VectorXd* q);
 
 /// Computes every link pose for configuration `q` and base pose X_WB. O(links).

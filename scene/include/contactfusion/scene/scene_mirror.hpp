@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "contactfusion/common/refusal.hpp"
 #include "contactfusion/common/timestamp.hpp"
 #include "contactfusion/scene/collision_world.hpp"
 #include "contactfusion/scene/kinematics.hpp"
@@ -42,11 +43,6 @@ double PositionSigma(const PoseEstimate& estimate);
 /// `out` (its storage is reused). Valid for singular (PSD) covariances too.
 void SamplePoses(const PoseEstimate& estimate, int count, std::uint64_t seed, std::vector<Eigen::Isometry3d>* out);
 
-/// Why an update was refused (nothing changed).
-struct MirrorError {
-  std::string message;
-};
-
 /// What readers see: a copy taken under the mirror's lock, never half-updated.
 struct MirrorSnapshot {
   std::uint64_t version{0};          ///< increments with every accepted update
@@ -68,13 +64,13 @@ class SceneMirror {
   std::optional<int> FindObject(const std::string& name) const;
 
   /// Joint positions by name; unknown names or non-finite values are refused with a reason.
-  std::optional<MirrorError> SetJointPositions(const std::vector<std::string>& names,
+  std::optional<Refusal> SetJointPositions(const std::vector<std::string>& names,
                                                const std::vector<double>& values, Timestamp stamp);
   /// The same for a whole configuration vector. @pre q.size() == num_positions.
-  std::optional<MirrorError> SetConfiguration(const Eigen::VectorXd& q, Timestamp stamp);
+  std::optional<Refusal> SetConfiguration(const Eigen::VectorXd& q, Timestamp stamp);
   /// A new pose estimate. Refused: unknown object, non-finite values, a covariance that is
   /// not symmetric positive semi-definite.
-  std::optional<MirrorError> SetObjectEstimate(int object, const PoseEstimate& estimate);
+  std::optional<Refusal> SetObjectEstimate(int object, const PoseEstimate& estimate);
 
   /// `count` poses drawn from the object's estimate with a seeded generator (same seed,
   /// same poses).
@@ -107,6 +103,6 @@ class SceneMirror {
 };
 
 /// Why `covariance` is not a valid 6×6 covariance (symmetric PSD, finite), or nullopt.
-std::optional<std::string> CheckCovariance(const Matrix6d& covariance);
+std::optional<Refusal> CheckCovariance(const Matrix6d& covariance);
 
 }  // namespace contactfusion::scene

@@ -4,6 +4,7 @@
 /// replay is bit-identical.
 
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 
@@ -31,6 +32,13 @@ class Timestamp {
  private:
   std::int64_t ns_ = 0;
 };
+
+/// The one conversion between seconds (double) and nanoseconds: rounded to the nearest
+/// nanosecond everywhere. @pre |seconds| < 9.2e9 and finite (callers validate first).
+inline Duration DurationFromSeconds(double seconds) { return Duration(std::llround(seconds * 1e9)); }
+inline Timestamp TimestampFromSeconds(double seconds) { return Timestamp(std::llround(seconds * 1e9)); }
+constexpr double ToSeconds(Duration d) { return static_cast<double>(d.count()) * 1e-9; }
+constexpr double ToSeconds(Timestamp t) { return static_cast<double>(t.ns()) * 1e-9; }
 
 /// True iff at least `d` has elapsed from `from` to `to` (`to − from ≥ d`), without overflow.
 /// An infinite duration (Duration::max()) never elapses.

@@ -147,7 +147,7 @@ class YamlReadArchive {
     } else if (!(std::fabs(seconds) < 9.2e9)) {
       Error(n, path, "got " + Show(n) + ", expected a duration in seconds (|d| < 9.2e9) or .inf");
     } else {
-      *v = Duration(static_cast<std::int64_t>(std::llround(seconds * 1e9)));
+      *v = DurationFromSeconds(seconds);
     }
   }
   template <class T>
@@ -253,7 +253,7 @@ class YamlWriteArchive {
     if (d == Duration::max()) return YAML::Node(".inf");
     std::ostringstream os;
     os.precision(17);
-    os << static_cast<double>(d.count()) * 1e-9;
+    os << ToSeconds(d);
     return YAML::Node(os.str());
   }
   template <class T>

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "contactfusion/common/refusal.hpp"
 #include "contactfusion/common/timestamp.hpp"
 #include "contactfusion/fusion/types.hpp"
 #include "contactfusion/generators/batch_builder.hpp"
@@ -31,7 +32,7 @@ class FingerPoseGenerator {
   void Reset(const scene::KinematicsData& data);
   /// Hypotheses for the deflected joints of `data`; Σ p = 1 per deflected finger.
   /// @return a reason for non-finite joint values, with nothing emitted.
-  std::optional<std::string> Generate(Timestamp stamp, const scene::KinematicsData& data, fusion::HypothesisBatch* batch);
+  std::optional<Refusal> Generate(Timestamp stamp, const scene::KinematicsData& data, fusion::HypothesisBatch* batch);
 
  private:
   struct Finger {

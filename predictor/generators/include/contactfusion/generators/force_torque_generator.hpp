@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "contactfusion/common/enum_names.hpp"
+#include "contactfusion/common/refusal.hpp"
 #include "contactfusion/common/timestamp.hpp"
 #include "contactfusion/fusion/types.hpp"
 #include "contactfusion/generators/batch_builder.hpp"
@@ -75,7 +76,7 @@ class ForceTorqueGenerator {
   /// detected; else
   /// Σ p = 1 over voxels, each hypothesis carrying the compensated force (world frame).
   /// @return a reason, and nothing in `batch`, for a reading that cannot be used (NaN).
-  std::optional<std::string> Generate(const WrenchReading& reading, const scene::KinematicsData& data,
+  std::optional<Refusal> Generate(const WrenchReading& reading, const scene::KinematicsData& data,
                                       fusion::HypothesisBatch* batch);
 
  private:

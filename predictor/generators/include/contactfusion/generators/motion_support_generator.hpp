@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "contactfusion/common/refusal.hpp"
 #include "contactfusion/common/timestamp.hpp"
 #include "contactfusion/fusion/types.hpp"
 #include "contactfusion/generators/batch_builder.hpp"
@@ -31,10 +32,10 @@ class MotionSupportGenerator {
 
   /// Records a joint state (configuration vector). Refused: wrong size, non-finite, or not
   /// newer than the previous one.
-  std::optional<std::string> AddJointState(Timestamp stamp, const Eigen::VectorXd& q);
+  std::optional<Refusal> AddJointState(Timestamp stamp, const Eigen::VectorXd& q);
   /// The same by joint names (the others keep their last value). Refused: unknown or
   /// position-less joints, non-finite values.
-  std::optional<std::string> AddJointState(Timestamp stamp, const std::vector<std::string>& names,
+  std::optional<Refusal> AddJointState(Timestamp stamp, const std::vector<std::string>& names,
                                            const std::vector<double>& values);
   /// Support at the predicted pose for the newest state (empty with fewer than 3 states in
   /// the window or no motion).

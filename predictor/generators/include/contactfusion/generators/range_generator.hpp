@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "contactfusion/common/refusal.hpp"
 #include "contactfusion/common/timestamp.hpp"
 #include "contactfusion/fusion/types.hpp"
 #include "contactfusion/generators/batch_builder.hpp"
@@ -58,7 +59,7 @@ class RangeGenerator {
 
   /// @return a reason (image size differs from the camera's, no camera), nothing emitted.
   /// `hand_velocity_W` (m/s), when known, lets the object-motion cue compare directions.
-  std::optional<std::string> Generate(const DepthImage& image, const scene::KinematicsData& data,
+  std::optional<Refusal> Generate(const DepthImage& image, const scene::KinematicsData& data,
                                       fusion::HypothesisBatch* batch,
                                       const std::optional<Eigen::Vector3d>& hand_velocity_W = std::nullopt);
 

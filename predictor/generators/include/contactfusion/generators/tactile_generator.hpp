@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "contactfusion/common/refusal.hpp"
 #include "contactfusion/common/timestamp.hpp"
 #include "contactfusion/fusion/types.hpp"
 #include "contactfusion/generators/batch_builder.hpp"
@@ -32,7 +33,7 @@ class TactileGenerator {
   TactileGenerator(const scene::Robot& robot, const TactileConfig& config, const fusion::VoxelGrid& grid);
 
   /// @return a reason (wrong pad or taxel count, non-finite value), with nothing emitted.
-  std::optional<std::string> Generate(const TactileReading& reading, const scene::KinematicsData& data,
+  std::optional<Refusal> Generate(const TactileReading& reading, const scene::KinematicsData& data,
                                       fusion::HypothesisBatch* batch);
 
  private:

@@ -53,7 +53,7 @@ std::optional<Reading> ParseReading(const std::string& line, const std::string& 
 /// depth_file`, which the caller writes (float32 metres, row-major); ParseReading reads it back.
 std::string FormatReading(const Reading& reading, const std::string& depth_file = "");
 
-/// Hands `reading` to the service; the service's reason when it refuses it.
-std::optional<std::string> Deliver(const Reading& reading, PredictionService* service);
+/// Hands `reading` to the service; the service's refusal when it refuses it.
+std::optional<Refusal> Deliver(const Reading& reading, PredictionService* service);
 
 }  // namespace contactfusion::predictor

@@ -123,20 +123,21 @@ class PredictionService {
   explicit PredictionService(ServiceSetup setup);
   ~PredictionService();
 
-  /// Each input returns a reason when it is refused (nothing changes then).
-  std::optional<std::string> OnJointState(Timestamp stamp, const std::vector<std::string>& names,
+  /// Each input returns a refusal when it is refused (nothing changes then), also counted by
+  /// kind in refusals().
+  std::optional<Refusal> OnJointState(Timestamp stamp, const std::vector<std::string>& names,
                                           const std::vector<double>& positions);
-  std::optional<std::string> OnWrench(const generators::WrenchReading& reading);
-  std::optional<std::string> OnTactile(const generators::TactileReading& reading);
-  std::optional<std::string> OnDepth(const generators::DepthImage& image);
-  std::optional<std::string> OnObjectPose(const std::string& object, const scene::PoseEstimate& estimate);
+  std::optional<Refusal> OnWrench(const generators::WrenchReading& reading);
+  std::optional<Refusal> OnTactile(const generators::TactileReading& reading);
+  std::optional<Refusal> OnDepth(const generators::DepthImage& image);
+  std::optional<Refusal> OnObjectPose(const std::string& object, const scene::PoseEstimate& estimate);
   /// Takes the next wrench as the F/T bias; captures the finger references.
   void Tare();
   void Reset();
-  /// Plugs or unplugs a source at run time (e.g. a sensor driver restarting); the reason on
-  /// refusal (unknown or already plugged source, bad settings).
-  std::optional<std::string> Plug(const std::string& source, const fusion::SourceSettings& settings, Timestamp stamp);
-  std::optional<std::string> Unplug(const std::string& source, Timestamp stamp);
+  /// Plugs or unplugs a source at run time (e.g. a sensor driver restarting); on refusal the
+  /// integrator's reason (unknown_source, already_plugged, invalid_settings) as the detail.
+  std::optional<Refusal> Plug(const std::string& source, const fusion::SourceSettings& settings, Timestamp stamp);
+  std::optional<Refusal> Unplug(const std::string& source, Timestamp stamp);
 
   /// The cycles completed since the last call, into `out` (replaced). The service keeps the
   /// vector handed in as storage for the next cycles, so a caller that passes the same vector
@@ -145,6 +146,8 @@ class PredictionService {
   /// The same, into a new vector (allocates; for tools and tests).
   std::vector<CycleOutput> TakeCycles();
   std::vector<fusion::SourceStatus> Health() const { return integrator_->Sources(); }
+  /// Every input refused since construction, by kind.
+  const RefusalCounts& refusals() const { return refusals_; }
   const scene::SceneMirror& mirror() const { return *mirror_; }
   const StageTimes& stage_times() const { return times_; }
   const fusion::HypothesisSpace& space() const { return integrator_->space(); }
@@ -156,6 +159,7 @@ class PredictionService {
 
  private:
   void Build(ServiceSetup setup);
+  std::optional<Refusal> Counted(std::optional<Refusal> refusal);
   bool Fused(const std::string& source) const;
   void Add(const std::string& source, fusion::HypothesisBatch* batch);
   void OnCycle(Timestamp stamp);
@@ -197,6 +201,7 @@ class PredictionService {
   std::map<int, scene::PoseEstimate> touch_prior_;  // the estimate before any touch refined it
 
   StageTimes times_;
+  RefusalCounts refusals_;
   BatchRecorder* record_{nullptr};
 };
 
