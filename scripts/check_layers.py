@@ -78,7 +78,27 @@ def check_references(root):
     return problems
 
 
+def self_test():
+    """A throw-away git tree where fusion/ includes scene/: the check must report it."""
+    import tempfile
+    with tempfile.TemporaryDirectory() as d:
+        root = pathlib.Path(d)
+        (root / "fusion/src").mkdir(parents=True)
+        (root / "fusion/src/bad.cpp").write_text('#include "contactfusion/scene/robot_model.hpp"\n')
+        (root / "scene/src").mkdir(parents=True)
+        (root / "scene/src/ok.cpp").write_text('#include "contactfusion/common/error.hpp"\n')
+        subprocess.run(["git", "init", "-q", str(root)], check=True)
+        problems = check_layers(root)
+    if len(problems) == 1 and "fusion/src/bad.cpp: the fusion layer includes" in problems[0]:
+        print("self-test: ok")
+        return 0
+    print("self-test: expected one problem in fusion/src/bad.cpp, got", problems)
+    return 1
+
+
 def main():
+    if sys.argv[1:] == ["--self-test"]:
+        return self_test()
     root = pathlib.Path(sys.argv[1]).resolve()
     if "--outside-references" in sys.argv[2:]:
         problems, ok = check_references(root), "references: ok"

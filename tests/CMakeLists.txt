@@ -72,6 +72,7 @@ if(CONTACTFUSION_BUILD_TESTS)
     predictor/io/fuse_config_test.cpp
     predictor/io/fuse_records_test.cpp
     predictor/io/readings_test.cpp
+    predictor/io/service_config_yaml_test.cpp
     predictor/io/robot_config_yaml_test.cpp
     predictor/io/generators_config_yaml_test.cpp
     predictor/io/config_round_trip_test.cpp)
@@ -86,6 +87,8 @@ if(CONTACTFUSION_BUILD_TESTS)
   target_link_libraries(validation_tests PRIVATE contactfusion_validation ZLIB::ZLIB)
 
   contactfusion_add_test_binary(cli_tests
+    predictor/cli/data_dir_test.cpp
+    predictor/cli/progress_bar_test.cpp
     predictor/cli/fuse_command_test.cpp
     predictor/cli/render_command_test.cpp
     predictor/cli/replay_command_test.cpp)
@@ -103,6 +106,10 @@ if(CONTACTFUSION_BUILD_TESTS)
   add_test(NAME layout.include_layers
     COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_layers.py ${PROJECT_SOURCE_DIR})
   set_tests_properties(layout.include_layers PROPERTIES PASS_REGULAR_EXPRESSION "layers: ok")
+  # The check itself: a tree with an include of a higher layer fails it.
+  add_test(NAME layout.include_layers_catches_a_violation
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_layers.py --self-test)
+  set_tests_properties(layout.include_layers_catches_a_violation PROPERTIES PASS_REGULAR_EXPRESSION "self-test: ok")
   # No header, comment or doc of the project points outside the repository.
   add_test(NAME layout.stands_alone
     COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_layers.py ${PROJECT_SOURCE_DIR} --outside-references)
