@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Writes config/examples/two_contacts.jsonl: 10 ms of recorded hypothesis batches for
-`contactfusion fuse` (see README, "Fuse input format").
+`contactfusion fuse` (format: predictor/io/README.md).
 
 A hand touches an object at A with its first fingertip and at B with its second. The wrist
 F/T generator (1 kHz, single-contact) sees one resultant and spreads its unit mass along a
@@ -22,6 +22,17 @@ def record(obj):
 
 def r4(x):
     return round(x, 4)
+
+# The sources, plugged at the start with their settings (those config/integrator.yaml
+# declares), so the file fuses on its own: `contactfusion fuse config/examples/two_contacts.jsonl`.
+SOURCES = {
+    "base": {"type": "null", "ttl": ".inf", "silence_timeout": ".inf"},
+    "ft": {"type": "regular", "ttl": 0.01, "silence_timeout": 0.005, "single_contact": True},
+    "motion": {"type": "support", "ttl": 0.01, "silence_timeout": 0.05},
+    "tactile": {"type": "regular", "ttl": 0.02, "silence_timeout": 0.05, "gating": False},
+}
+for name, settings in SOURCES.items():
+    record({"event": "plug", "source": name, "stamp_ns": 0, "settings": settings})
 
 # The base sits on the table around the origin: one Null batch, kept forever.
 record({"source": "base", "type": "null", "stamp_ns": 0, "hypotheses": [

@@ -118,8 +118,7 @@ if(CONTACTFUSION_BUILD_TESTS)
   # The command line as a user runs it, on the shipped example.
   set(cf $<TARGET_FILE:contactfusion>)
   add_test(NAME cli.fuse_example
-    COMMAND contactfusion fuse ${PROJECT_SOURCE_DIR}/config/examples/two_contacts.jsonl
-            --config ${PROJECT_SOURCE_DIR}/config/integrator.yaml --strict)
+    COMMAND contactfusion fuse ${PROJECT_SOURCE_DIR}/config/examples/two_contacts.jsonl --strict)
   set_tests_properties(cli.fuse_example PROPERTIES PASS_REGULAR_EXPRESSION "\"centroid\"")
   add_test(NAME cli.fuse_malformed_exits_2
     COMMAND sh -c "\"$1\" fuse \"$2\"; test $? -eq 2" sh ${cf}

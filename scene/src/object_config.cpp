@@ -1,5 +1,6 @@
 #include "contactfusion/scene/object_config.hpp"
 
+#include <cmath>
 #include <filesystem>
 
 #include "contactfusion/common/error.hpp"
@@ -21,6 +22,12 @@ std::vector<SceneObject> BuildObjects(const SceneObjectsConfig& config, const st
     obj.name = c.name;
     obj.X_WO = c.pose.ToIsometry();
     obj.environment = c.environment;
+    CF_THROW_UNLESS(c.position_sigma >= 0 && std::isfinite(c.position_sigma), where,
+                    ".position_sigma: expected a standard deviation >= 0 (m), got ", c.position_sigma);
+    CF_THROW_UNLESS(c.rotation_sigma >= 0 && std::isfinite(c.rotation_sigma), where,
+                    ".rotation_sigma: expected a standard deviation >= 0 (rad), got ", c.rotation_sigma);
+    obj.covariance.diagonal() << Eigen::Vector3d::Constant(c.position_sigma * c.position_sigma),
+        Eigen::Vector3d::Constant(c.rotation_sigma * c.rotation_sigma);
     PlacedGeometry shape;
     if (!c.mesh.empty()) {
       const std::filesystem::path p(c.mesh);

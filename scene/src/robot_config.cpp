@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "contactfusion/common/error.hpp"
+#include "contactfusion/scene/mesh_loader.hpp"
 #include "contactfusion/scene/urdf_loader.hpp"
 
 namespace contactfusion::scene {
@@ -66,8 +67,16 @@ ConfigProblems Validate(const RobotConfig& c) {
   }
   if (c.depth_camera) {
     const auto& d = *c.depth_camera;
-    if (d.width < 1 || d.height < 1) p.push_back({"depth_camera.width", std::to_string(d.width) + "x" + std::to_string(d.height), "a positive image size"});
-    if (!(d.fx > 0 && d.fy > 0)) p.push_back({"depth_camera.fx", Text(d.fx) + ", " + Text(d.fy), "focal lengths > 0 px"});
+    // Each intrinsic by name, "missing" when left out (a camera never borrows another's values).
+    auto need = [&](const char* key, double v, bool ok, const char* what) {
+      if (!ok) p.push_back({std::string("depth_camera.") + key, v == 0 || v == -1 ? std::string("missing") : Text(v), what});
+    };
+    need("width", d.width, d.width >= 1, "the image width in pixels (>= 1)");
+    need("height", d.height, d.height >= 1, "the image height in pixels (>= 1)");
+    need("fx", d.fx, d.fx > 0, "the focal length in pixels (> 0)");
+    need("fy", d.fy, d.fy > 0, "the focal length in pixels (> 0)");
+    need("cx", d.cx, d.cx >= 0 && (d.width < 1 || d.cx <= d.width), "the principal point in pixels, within the width");
+    need("cy", d.cy, d.cy >= 0 && (d.height < 1 || d.cy <= d.height), "the principal point in pixels, within the height");
   }
   for (std::size_t i = 0; i < c.compliant_joints.size(); ++i)
     if (!(c.compliant_joints[i].stiffness > 0))
@@ -87,7 +96,17 @@ Robot BuildRobot(const RobotConfig& config, const std::string& config_dir, const
   Robot robot;
   for (std::size_t i = 0; i < config.urdfs.size(); ++i) {
     const UrdfPartConfig& part = config.urdfs[i];
-    RobotModel model = LoadUrdf(Resolve(part.file, config_dir), options);
+    // A URDF may be named like a mesh: package://NAME/rest through the package paths (how
+    // ROS users have e.g. franka_description), file://, or a path relative to the config.
+    std::string file;
+    try {
+      file = part.file.rfind("package://", 0) == 0 || part.file.rfind("file://", 0) == 0
+                 ? ResolveMeshUri(part.file, MeshSearch{config_dir, options.package_paths, true})
+                 : Resolve(part.file, config_dir);
+    } catch (const LoadError& e) {
+      throw LoadError(source + ": urdfs[" + std::to_string(i) + "].file: " + std::string(e.what()).replace(0, 4, "URDF"));
+    }
+    RobotModel model = LoadUrdf(file, options);
     if (i == 0) {
       robot.model = std::move(model);
       continue;

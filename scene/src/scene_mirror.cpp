@@ -33,6 +33,7 @@ SceneMirror::SceneMirror(Robot robot, std::vector<SceneObject> objects)
     rays_->AddObject(o.name, o.shapes, o.X_WO);
     PoseEstimate e;
     e.X_WO = o.X_WO;
+    e.covariance = o.covariance;
     estimates_.push_back(e);
   }
   ForwardKinematics(robot_.model, robot_.X_WB, Eigen::VectorXd::Zero(robot_.model.num_positions()), &kinematics_);

@@ -18,8 +18,7 @@ prefix=$work/prefix
 cd "$work"
 "$prefix/bin/contactfusion" validate --help > validate_help.txt
 grep -q -- "--scenario" validate_help.txt
-"$prefix/bin/contactfusion" fuse "$prefix/share/contactfusion/config/examples/two_contacts.jsonl" \
-  --config "$prefix/share/contactfusion/config/integrator.yaml" --strict > fuse.json
+"$prefix/bin/contactfusion" fuse "$prefix/share/contactfusion/config/examples/two_contacts.jsonl" --strict > fuse.json
 grep -q '"centroid"' fuse.json
 "$prefix/bin/contactfusion" replay "$prefix/share/contactfusion/config/examples/readings.jsonl" > replay.json
 grep -q '"link":"finger1_distal"' replay.json

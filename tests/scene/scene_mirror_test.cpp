@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include "contactfusion/common/error.hpp"
+#include "test_utils.hpp"
+
 #include <limits>
 
 #include "contactfusion/io/robot_config_yaml.hpp"
@@ -97,6 +100,20 @@ TEST(SceneMirrorTest, MovingAnObjectMovesItInBothWorlds) {
   ASSERT_TRUE(hit.hit);
   EXPECT_NEAR(hit.p_W.x(), 0.82, 1e-3);
   EXPECT_NEAR(mirror.collision().DistanceToObject({0.9, 0, 0.85}, cyl), 0.08, 1e-3);
+}
+
+// An object's pose uncertainty given in the scene YAML is the mirror's starting covariance.
+TEST(SceneMirrorTest, ObjectPoseSigmaFromTheSceneFile) {
+  const std::string yaml = test::WriteTempFile(
+      "objects.yaml", "objects:\n  - {name: can, cylinder: [0.03, 0.1], pose: {xyz: [0.6, 0, 0.8], rpy: [0, 0, 0]},"
+                      " position_sigma: 0.02, rotation_sigma: 0.035}\n");
+  SceneMirror mirror(predictor::LoadRobot(kSource + "/config/robots/builtin.yaml"), predictor::LoadObjects(yaml));
+  const PoseEstimate& e = mirror.Snapshot().objects[0];
+  EXPECT_DOUBLE_EQ(e.covariance(0, 0), 4e-4);
+  EXPECT_DOUBLE_EQ(e.covariance(5, 5), 0.035 * 0.035);
+  EXPECT_DOUBLE_EQ(e.covariance(0, 1), 0.0);
+  const std::string bad = test::WriteTempFile("bad.yaml", "objects:\n  - {name: can, sphere: 0.03, position_sigma: -1}\n");
+  EXPECT_THROWS_MESSAGE(predictor::LoadObjects(bad), contactfusion::LoadError, "objects\\[0\\] \\('can'\\)\\.position_sigma: expected a standard deviation >= 0");
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <iostream>
 
 #include "contactfusion/common/error.hpp"
@@ -163,7 +164,8 @@ int RunFuse(const FuseOptions& options, std::istream& stdin_stream, std::ostream
 
   std::string line;
   std::uint64_t line_number = 0;
-  std::uint64_t records = 0;
+  std::uint64_t records = 0, accepted = 0;
+  std::set<std::string> unknown_sources;  // each named once on standard error
   try {
     while (std::getline(*in, line)) {
       ++line_number;
@@ -197,6 +199,11 @@ int RunFuse(const FuseOptions& options, std::istream& stdin_stream, std::ostream
           break;
         }
       }
+      if (result.accepted) ++accepted;
+      if (result.rejected[RejectReason::kUnknownSource] > 0 && unknown_sources.insert(record->source).second)
+        err << "contactfusion fuse: " << where << ": source '" << record->source
+            << "' is not plugged: plug it with a plug event, or declare it under integrator.sources in --config"
+               " (config/integrator.yaml declares ft, tactile, motion and base)\n";
       if (!on_result(result, where)) return 2;
     }
     if (in->bad()) {
@@ -238,6 +245,10 @@ int RunFuse(const FuseOptions& options, std::istream& stdin_stream, std::ostream
   }
   err << "contactfusion fuse: " << Plural(records, "record") << ", " << Plural(integrator.cycle_count(), "cycle")
       << ", " << Plural(integrator.rejected_total().InvalidTotal(), "invalid input") << '\n';
+  if (records > 0 && accepted == 0) {  // nothing fused: loud, whatever was written
+    err << "contactfusion fuse: every record was rejected; nothing was fused\n";
+    return 3;
+  }
   return 0;
 }
 

@@ -13,7 +13,6 @@ namespace {
 
 const std::string kSource = CONTACTFUSION_SOURCE_DIR;
 const std::string kExample = kSource + "/config/examples/two_contacts.jsonl";
-const std::string kConfig = kSource + "/config/integrator.yaml";
 
 struct FuseRun {
   int code;
@@ -28,10 +27,10 @@ FuseRun Fuse(FuseOptions options, const std::string& stdin_text = "") {
   return {code, out.str(), err.str()};
 }
 
+// The shipped example plugs its sources itself: it fuses without a --config.
 FuseOptions Example() {
   FuseOptions o;
   o.input = kExample;
-  o.config = kConfig;
   return o;
 }
 
@@ -95,6 +94,22 @@ TEST(FuseCommandTest, VoxelsListTypesAndHideSupportOnly) {
     }
   }
   EXPECT_EQ(null_count, 36);  // the 6 × 6 base patch
+}
+
+// Batches of a source nobody plugged: named on standard error, and when nothing at all was
+// fused the run exits 3 (its output still written), never a silent 0.
+TEST(FuseCommandTest, EveryRecordRejectedIsLoud) {
+  FuseOptions o;
+  o.input = "-";
+  const std::string in =
+      R"({"source": "ft", "type": "regular", "stamp_ns": 1, "hypotheses": [{"p": [0, 0, 0], "l": 0.7}]})" "\n"
+      R"({"source": "ft", "type": "regular", "stamp_ns": 2, "hypotheses": [{"p": [0, 0, 0], "l": 0.7}]})" "\n";
+  const FuseRun r = Fuse(o, in);
+  EXPECT_EQ(r.code, 3);
+  EXPECT_NE(r.err.find("<stdin>:1: source 'ft' is not plugged"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("<stdin>:2: source 'ft'"), std::string::npos) << "named once: " << r.err;
+  EXPECT_NE(r.err.find("every record was rejected"), std::string::npos) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["rejected_total"]["unknown_source"], 2);
 }
 
 TEST(FuseCommandTest, ReadsStandardInput) {

@@ -68,5 +68,24 @@ TEST(RobotConfigYamlTest, UrdfPathIsARobotToo) {
   EXPECT_FALSE(robot.force_torque);
 }
 
+// A camera with some intrinsics left out is an error naming each missing key: it never takes
+// another camera's values. A camera fixed in the world has no link.
+TEST(RobotConfigYamlTest, CameraIntrinsicsAreRequiredAndACameraMayBeFixedInTheWorld) {
+  const std::string arm = std::string(CONTACTFUSION_SOURCE_DIR) + "/config/robots/builtin/arm.urdf";
+  const std::string partial = test::WriteTempFile(
+      "partial.yaml", "robot:\n  urdfs: [{file: " + arm + "}]\n  depth_camera: {link: head_camera, width: 640, height: 480, fx: 525}\n");
+  EXPECT_THROWS_MESSAGE(LoadRobot(partial), LoadError, "depth_camera.fy: got missing(.|\n)*depth_camera.cx: got missing(.|\n)*depth_camera.cy: got missing");
+  const std::string outside = test::WriteTempFile(
+      "outside.yaml", "robot:\n  urdfs: [{file: " + arm + "}]\n  depth_camera: {width: 64, height: 48, fx: 50, fy: 50, cx: 80, cy: 24}\n");
+  EXPECT_THROWS_MESSAGE(LoadRobot(outside), LoadError, "depth_camera.cx: got 80, expected the principal point in pixels, within the width");
+  const std::string world = test::WriteTempFile(
+      "world.yaml", "robot:\n  urdfs: [{file: " + arm + "}]\n  depth_camera: {pose: {xyz: [1.5, 0, 1.2], rpy: [0, 0.5, 3.14]},"
+                    " width: 64, height: 48, fx: 50, fy: 50, cx: 31.5, cy: 23.5}\n");
+  const scene::Robot robot = LoadRobot(world);
+  ASSERT_TRUE(robot.depth_camera);
+  EXPECT_EQ(robot.depth_camera->link, -1);  // fixed in the world: X_LC is its world pose
+  EXPECT_NEAR(robot.depth_camera->X_LC.translation().x(), 1.5, 1e-12);
+}
+
 }  // namespace
 }  // namespace contactfusion::predictor

@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// Objects and environment around the robot as users describe them (a mesh file or a
-/// primitive, and a pose). YAML reading: predictor/scene_config_yaml.hpp.
+/// primitive, and a pose). YAML reading: predictor/io/scene_config_yaml.hpp.
 
 #include <string>
 #include <vector>
@@ -21,6 +21,11 @@ struct ObjectConfig {
   double sphere{0.0};                               ///< radius (m)
   PoseConfig pose;                                  ///< pose of the object frame in the world
   bool environment{false};                          ///< e.g. the table: never a contact target
+  /// The uncertainty of `pose` as the robot knows it (σ per axis, world frame): position (m)
+  /// and rotation (rad). 0: exactly known. The mirror starts from this covariance until a
+  /// pose message replaces it.
+  double position_sigma{0.0};
+  double rotation_sigma{0.0};
 
   template <class Archive>
   void Serialize(Archive* a) {
@@ -32,6 +37,8 @@ struct ObjectConfig {
     a->Visit("sphere", &sphere);
     a->Visit("pose", &pose);
     a->Visit("environment", &environment);
+    a->Visit("position_sigma", &position_sigma);
+    a->Visit("rotation_sigma", &rotation_sigma);
   }
 };
 
@@ -50,6 +57,8 @@ struct SceneObject {
   std::vector<PlacedGeometry> shapes;  ///< in the object frame
   Eigen::Isometry3d X_WO{Eigen::Isometry3d::Identity()};
   bool environment{false};
+  /// Covariance of X_WO over [δp, δθ] (world frame; m², rad²), diagonal from the config's σs.
+  Eigen::Matrix<double, 6, 6> covariance{Eigen::Matrix<double, 6, 6>::Zero()};
 };
 
 /// Loads meshes and checks each object. @throws LoadError naming `source`, the object and

@@ -84,15 +84,16 @@ struct TactilePadConfig {
   }
 };
 
-/// A depth camera: optical frame C (z forward, x right, y down) on `link`, or in the world
-/// when `link` is empty; pinhole intrinsics in pixels.
+/// A depth camera: optical frame C (z forward, x right, y down) on `link`, or fixed in the
+/// world when `link` is empty (then `pose` is the camera's pose in the world); pinhole
+/// intrinsics in pixels. Every intrinsic is required: no camera's values stand in for another's.
 struct DepthCameraConfig {
   std::string link;
   PoseConfig pose;
-  int width{320};
-  int height{240};
-  double fx{262.5}, fy{262.5};
-  double cx{159.5}, cy{119.5};
+  int width{0};
+  int height{0};
+  double fx{0}, fy{0};
+  double cx{-1}, cy{-1};
 
   template <class Archive>
   void Serialize(Archive* a) {

@@ -24,7 +24,9 @@ struct FuseOptions {
 /// Runs the command. Reads `stdin_stream` when options.input is "-". Writes the document
 /// to `out` (or the output file, atomically) and messages to `err`.
 /// @return 0 on success; 2 for bad input (malformed record, bad config, strict
-///         rejection) with nothing written; 1 when an output cannot be written.
+///         rejection) with nothing written; 1 when an output cannot be written; 3 when
+///         every record was rejected (e.g. batches of sources nobody plugged): the output
+///         is written, but nothing was fused.
 int RunFuse(const FuseOptions& options, std::istream& stdin_stream, std::ostream& out, std::ostream& err);
 
 }  // namespace contactfusion::predictor
