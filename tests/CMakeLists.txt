@@ -128,6 +128,11 @@ if(CONTACTFUSION_BUILD_TESTS)
   add_test(NAME cli.replay_example
     COMMAND contactfusion replay ${PROJECT_SOURCE_DIR}/config/examples/readings.jsonl)
   set_tests_properties(cli.replay_example PROPERTIES PASS_REGULAR_EXPRESSION "\"link\":\"finger1_distal\"")
+  # replay streams: cycles come out of a pipe while its input is still open.
+  add_test(NAME cli.replay_streams_in_a_pipe
+    COMMAND sh -c "( head -n 30 \"$2\"; sleep 9 ) | timeout 7 \"$1\" replay - > \"$3\"; grep -q stamp_ns \"$3\" && echo streamed"
+            sh ${cf} ${PROJECT_SOURCE_DIR}/config/examples/readings.jsonl ${CMAKE_CURRENT_BINARY_DIR}/replay_pipe.json)
+  set_tests_properties(cli.replay_streams_in_a_pipe PROPERTIES PASS_REGULAR_EXPRESSION "streamed")
   add_test(NAME cli.inspect_builtin
     COMMAND contactfusion inspect ${PROJECT_SOURCE_DIR}/config/robots/builtin.yaml --joints joint2=0.5,joint4=1.2)
   set_tests_properties(cli.inspect_builtin PROPERTIES PASS_REGULAR_EXPRESSION "\"name\": \"finger3_distal\"")

@@ -1,5 +1,7 @@
 #include "contactfusion/scene/kinematics.hpp"
 
+#include <sstream>
+
 #include <cmath>
 
 namespace contactfusion::scene {
@@ -33,6 +35,12 @@ std::optional<Refusal> SetJointPositions(const RobotModel& model, const std::vec
     if (model.joints()[*j].q_index < 0)
       return Refusal{RefusalKind::kInvalid, "joint '" + names[i] + "' is fixed or mimics another joint: it has no position"};
     if (!std::isfinite(values[i])) return Refusal{RefusalKind::kNotFinite, "joint '" + names[i] + "': value is not finite"};
+    const Joint& joint = model.joints()[*j];
+    if (joint.limited && (values[i] < joint.lower - kJointLimitTolerance || values[i] > joint.upper + kJointLimitTolerance)) {
+      std::ostringstream os;
+      os << "joint '" << names[i] << "': " << values[i] << " is beyond its limits [" << joint.lower << ", " << joint.upper << "]";
+      return Refusal{RefusalKind::kOutOfRange, os.str()};
+    }
   }
   for (std::size_t i = 0; i < names.size(); ++i) (*q)[model.joints()[*model.FindJoint(names[i])].q_index] = values[i];
   return std::nullopt;

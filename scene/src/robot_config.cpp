@@ -1,5 +1,6 @@
 #include "contactfusion/scene/robot_config.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <sstream>
 
@@ -123,8 +124,15 @@ Robot BuildRobot(const RobotConfig& config, const std::string& config_dir, const
   robot.X_WB = config.base_pose.ToIsometry();
   const RobotModel& m = robot.model;
   if (config.force_torque) {
-    robot.force_torque = std::make_pair(RequireLink(m, config.force_torque->link, source + ": force_torque.link"),
-                                        config.force_torque->pose.ToIsometry());
+    const ForceTorqueConfig& ft = *config.force_torque;
+    robot.force_torque = std::make_pair(RequireLink(m, ft.link, source + ": force_torque.link"), ft.pose.ToIsometry());
+    robot.wrench_convention = ft.wrench;
+    CF_THROW_UNLESS(!ft.hand_com || ft.hand_mass, source, ": force_torque.hand_com: expected hand_mass too");
+    CF_THROW_UNLESS(!ft.hand_mass || (*ft.hand_mass >= 0 && std::isfinite(*ft.hand_mass)), source,
+                    ": force_torque.hand_mass: expected a mass >= 0 (kg), got ", ft.hand_mass.value_or(0));
+    CF_THROW_UNLESS(!ft.hand_com || ft.hand_com->allFinite(), source, ": force_torque.hand_com: expected finite numbers");
+    robot.hand_mass = ft.hand_mass;
+    robot.hand_com_S = ft.hand_com;
   }
   for (std::size_t i = 0; i < config.tactile_pads.size(); ++i) {
     const auto& t = config.tactile_pads[i];
@@ -159,6 +167,16 @@ Robot BuildRobot(const RobotConfig& config, const std::string& config_dir, const
                     "' is fixed or a mimic");
     robot.compliant_joints.emplace_back(*j, c.stiffness);
   }
+  for (const auto& [from, to] : config.joint_map) {
+    const auto j = m.FindJoint(to);
+    CF_THROW_UNLESS(j.has_value() && m.joints()[*j].q_index >= 0, source, ": joint_map.", from, ": '", to,
+                    "' is not a movable joint of the robot");
+  }
+  for (std::size_t i = 0; i < config.ignore_joints.size(); ++i)
+    CF_THROW_UNLESS(!m.FindJoint(config.ignore_joints[i]), source, ": ignore_joints[", i, "]: '", config.ignore_joints[i],
+                    "' is a joint of the robot: it cannot be ignored");
+  robot.joint_map = config.joint_map;
+  robot.ignore_joints = config.ignore_joints;
   return robot;
 }
 

@@ -51,7 +51,21 @@ std::optional<int> SceneMirror::FindObject(const std::string& name) const {
 std::optional<Refusal> SceneMirror::SetJointPositions(const std::vector<std::string>& names,
                                                           const std::vector<double>& values, Timestamp stamp) {
   q_scratch_ = kinematics_.q;
-  if (auto e = scene::SetJointPositions(robot_.model, names, values, &q_scratch_)) return e;
+  if (robot_.joint_map.empty() && robot_.ignore_joints.empty()) {
+    if (auto e = scene::SetJointPositions(robot_.model, names, values, &q_scratch_)) return e;
+    return SetConfiguration(q_scratch_, stamp);
+  }
+  // The driver's names: renamed by joint_map, the ignored ones skipped (storage reused).
+  if (names.size() != values.size()) return Refusal{RefusalKind::kWrongSize, "names and values differ in length"};
+  names_scratch_.clear();
+  values_scratch_.clear();
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (std::find(robot_.ignore_joints.begin(), robot_.ignore_joints.end(), names[i]) != robot_.ignore_joints.end()) continue;
+    const auto it = robot_.joint_map.find(names[i]);
+    names_scratch_.push_back(it == robot_.joint_map.end() ? names[i] : it->second);
+    values_scratch_.push_back(values[i]);
+  }
+  if (auto e = scene::SetJointPositions(robot_.model, names_scratch_, values_scratch_, &q_scratch_)) return e;
   return SetConfiguration(q_scratch_, stamp);
 }
 

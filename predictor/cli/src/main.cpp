@@ -55,6 +55,7 @@ int main(int argc, char** argv) {
   replay_cmd->add_option("--config", replay.config, "service YAML (default: config/service.yaml)");
   replay_cmd->add_option("--output", replay.output, "write the JSON document here instead of standard output");
   replay_cmd->add_option("--record", replay.record, "also write the fused batches as fuse JSON Lines");
+  replay_cmd->add_flag("--strict", replay.strict, "a sensor of the robot config that never sent a reading is an error (exit 3)");
 
   contactfusion::predictor::ValidateOptions validate;
   CLI::App* validate_cmd = app.add_subcommand("validate", "Run the validation experiment (paper Table I) on a simulated robot");

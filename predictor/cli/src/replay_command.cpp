@@ -21,6 +21,41 @@ using Json = nlohmann::ordered_json;
 
 Json V(const Eigen::Vector3d& v) { return Json::array({v.x(), v.y(), v.z()}); }
 
+// One cycle as replay writes it: contacts (frames: world unless named), events, surprises.
+Json CycleJson(const PredictionService& service, const CycleOutput& c) {
+  const auto& model = service.mirror().model();
+  Json cycle;
+  cycle["stamp_ns"] = c.stamp.ns();
+  Json contacts = Json::array();
+  for (const auto& a : c.contacts) {
+    Json o;
+    o["id"] = a.id;
+    o["link"] = a.link >= 0 ? Json(model.links()[a.link].name) : Json(nullptr);
+    o["object"] = a.object >= 0 ? Json(service.mirror().objects()[a.object].name) : Json(nullptr);
+    o["centroid"] = V(a.contact.centroid_W);
+    o["point_in_link"] = V(a.p_L);
+    o["normal"] = V(a.n_W);
+    o["sigma_m"] = a.contact.sigma_m;
+    o["peak_likelihood"] = a.contact.peak_likelihood;
+    o["total_likelihood"] = a.contact.total_likelihood;
+    o["force"] = a.contact.f_W ? V(*a.contact.f_W) : Json(nullptr);
+    Json sources = Json::array();
+    for (fusion::SourceId id : a.contact.sources) sources.push_back(std::string(service.SourceName(id)));
+    o["sources"] = std::move(sources);
+    contacts.push_back(std::move(o));
+  }
+  cycle["contacts"] = std::move(contacts);
+  Json events = Json::array();
+  for (const auto& e : c.events) events.push_back({{"kind", e.kind == ContactEvent::Kind::kMade ? "made" : "broken"}, {"id", e.id}});
+  cycle["events"] = std::move(events);
+  Json surprises = Json::array();
+  for (const auto& s : c.surprises)
+    surprises.push_back({{"kind", s.kind == SurpriseEvent::Kind::kUnexpected ? "unexpected" : "missing"},
+                         {"position", V(s.p_W)}, {"magnitude", s.magnitude}});
+  cycle["surprises"] = std::move(surprises);
+  return cycle;
+}
+
 }  // namespace
 
 int RunReplay(const ReplayOptions& options, std::istream& stdin_stream, std::ostream& out, std::ostream& err) {
@@ -51,12 +86,24 @@ int RunReplay(const ReplayOptions& options, std::istream& stdin_stream, std::ost
     recorder = std::make_unique<JsonlBatchRecorder>(&record);
     service->Record(recorder.get());
   }
-  const auto& model = service->mirror().model();
-  std::string text = "{\"cycles\": [";
+  // Each cycle is written as soon as it completes, so `replay -` works in a pipe; a file given
+  // with --output is written the same way.
+  std::ofstream out_file;
+  std::ostream* o = &out;
+  if (!options.output.empty()) {
+    out_file.open(options.output);
+    if (!out_file.good()) {
+      err << "contactfusion replay: " << options.output << ": cannot write the output\n";
+      return 1;
+    }
+    o = &out_file;
+  }
+  *o << "{\"cycles\": [";
   std::size_t cycles = 0;
   std::map<std::string, std::uint64_t> refused;
   std::string line;
   std::uint64_t line_number = 0;
+  std::vector<CycleOutput> taken;
   try {
     while (std::getline(*in, line)) {
       ++line_number;
@@ -65,57 +112,46 @@ int RunReplay(const ReplayOptions& options, std::istream& stdin_stream, std::ost
       if (!reading) continue;
       const std::optional<Refusal> why = Deliver(*reading, service.get());
       const std::string type = ReadingTypeName(reading->kind);
-      if (why) ++refused[type + ": " + why->detail];
-      for (const CycleOutput& c : service->TakeCycles()) {
-        Json cycle;
-        cycle["stamp_ns"] = c.stamp.ns();
-        Json contacts = Json::array();
-        for (const auto& a : c.contacts) {
-          Json o;
-          o["id"] = a.id;
-          o["link"] = a.link >= 0 ? Json(model.links()[a.link].name) : Json(nullptr);
-          o["object"] = a.object >= 0 ? Json(service->mirror().objects()[a.object].name) : Json(nullptr);
-          o["centroid"] = V(a.contact.centroid_W);
-          o["point_in_link"] = V(a.p_L);
-          o["normal"] = V(a.n_W);
-          o["sigma_m"] = a.contact.sigma_m;
-          o["peak_likelihood"] = a.contact.peak_likelihood;
-          o["total_likelihood"] = a.contact.total_likelihood;
-          o["force"] = a.contact.f_W ? V(*a.contact.f_W) : Json(nullptr);
-          contacts.push_back(std::move(o));
-        }
-        cycle["contacts"] = std::move(contacts);
-        Json events = Json::array();
-        for (const auto& e : c.events)
-          events.push_back({{"kind", e.kind == ContactEvent::Kind::kMade ? "made" : "broken"}, {"id", e.id}});
-        cycle["events"] = std::move(events);
-        Json surprises = Json::array();
-        for (const auto& s : c.surprises)
-          surprises.push_back({{"kind", s.kind == SurpriseEvent::Kind::kUnexpected ? "unexpected" : "missing"},
-                               {"position", V(s.p_W)}, {"magnitude", s.magnitude}});
-        cycle["surprises"] = std::move(surprises);
-        text += (cycles++ ? ",\n  " : "\n  ") + cycle.dump();
+      if (why && ++refused[type + ": " + why->detail] == 1)  // each reason once, where it first happened
+        err << "contactfusion replay: " << where << ": " << type << " refused (" << NameOfEnum(why->kind) << "): " << why->detail << '\n';
+      service->TakeCycles(&taken);
+      for (const CycleOutput& c : taken) {
+        *o << (cycles++ ? ",\n  " : "\n  ") << CycleJson(*service, c).dump();
+        o->flush();
       }
     }
   } catch (const InputError& e) {
     err << "contactfusion replay: " << e.what() << '\n';
     return 2;
   }
-  text += cycles ? "\n],\n" : "],\n";
+  *o << (cycles ? "\n],\n" : "],\n");
   Json health = Json::array();
-  for (const auto& s : service->Health())
-    health.push_back({{"source", s.name}, {"active", s.active}, {"batches", s.batches},
+  std::string never_sent;
+  for (const auto& s : service->Health()) {
+    // A source that never delivered is not active, whatever its silence timeout says.
+    const bool sent = s.batches > 0;
+    health.push_back({{"source", s.name}, {"active", s.active && sent}, {"batches", s.batches},
                       {"last_stamp_ns", s.last_stamp ? Json(s.last_stamp->ns()) : Json(nullptr)}});
-  Json refused_json = Json::object();
-  for (const auto& [k, v] : refused) refused_json[k] = v;
-  text += "\"health\": " + health.dump() + ",\n\"refused\": " + refused_json.dump() + "}\n";
-  if (options.output.empty()) {
-    out << text;
-  } else {
-    std::ofstream f(options.output);
-    f << text;
+    if (!sent && s.name != "simulator" && s.name != "motion") never_sent += (never_sent.empty() ? "" : ", ") + s.name;
   }
+  Json refused_json = Json::object();
+  std::uint64_t refused_total = 0;
+  for (const auto& [k, v] : refused) {
+    refused_json[k] = v;
+    refused_total += v;
+  }
+  *o << "\"health\": " << health.dump() << ",\n\"refused\": " << refused_json.dump() << "}\n";
+  o->flush();
   err << "contactfusion replay: " << line_number << " lines, " << cycles << " cycles\n";
+  if (!never_sent.empty())
+    err << "contactfusion replay: warning: plugged but never sent a reading: " << never_sent
+        << " (the robot config describes the sensor; the input has none of its readings)\n";
+  if (refused_total > 0) {
+    err << "contactfusion replay: " << refused_total << " reading" << (refused_total == 1 ? " was" : "s were")
+        << " refused (listed under \"refused\"); exit 3\n";
+    return 3;
+  }
+  if (options.strict && !never_sent.empty()) return 3;
   return 0;
 }
 

@@ -18,6 +18,7 @@ HandModel::HandModel(const scene::Robot& robot, double sample_spacing) : robot_(
     samples_[l] = scene::SampleLinkSurface(m, l, sample_spacing);
     mass_ += m.links()[l].mass;
   }
+  if (robot.hand_mass) mass_ = *robot.hand_mass;  // the config overrides the URDF inertials
   std::size_t total = 0;
   for (int l : links_) total += samples_[l].size();
   CF_THROW_UNLESS(total > 0, "HandModel: the links beyond '", m.links()[sensor_link_].name, "' have no collision geometry");
@@ -34,6 +35,7 @@ void HandModel::Update(const scene::KinematicsData& data) {
 Eigen::Isometry3d HandModel::SensorPose(const scene::KinematicsData& data) const { return data.X_WL[sensor_link_] * X_LS_; }
 
 Eigen::Vector3d HandModel::CenterOfMassInSensor(const scene::KinematicsData& data) const {
+  if (robot_->hand_mass) return robot_->hand_com_S.value_or(Eigen::Vector3d::Zero());
   if (mass_ <= 0) return Eigen::Vector3d::Zero();
   Eigen::Vector3d c_W = Eigen::Vector3d::Zero();
   for (int l : links_) c_W += robot_->model.links()[l].mass * (data.X_WL[l] * robot_->model.links()[l].com_L);

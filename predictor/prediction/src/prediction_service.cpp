@@ -224,8 +224,14 @@ std::optional<Refusal> PredictionService::OnJointState(Timestamp stamp, const st
   return std::nullopt;
 }
 
-std::optional<Refusal> PredictionService::OnWrench(const generators::WrenchReading& reading) {
+std::optional<Refusal> PredictionService::OnWrench(const generators::WrenchReading& raw) {
   if (!ft_) return Counted(Refusal{RefusalKind::kNotConfigured, "no F/T sensor in the robot config"});
+  // The driver's sign convention, once, here: everything after sees the wrench on the hand.
+  generators::WrenchReading reading = raw;
+  if (mirror_->robot().wrench_convention == scene::WrenchConvention::kMeasuredBySensor) {
+    reading.force_S = -raw.force_S;
+    reading.torque_S = -raw.torque_S;
+  }
   if (tare_next_) {
     ft_->Tare(reading, mirror_->kinematics());
     tare_next_ = false;

@@ -101,7 +101,9 @@ TEST(ReplayCommandTest, ReplaysTheExampleToAnAttributedContact) {
   EXPECT_EQ(again.str(), out.str());
 }
 
-TEST(ReplayCommandTest, MalformedReadingStopsWithLineAndRefusalsAreCounted) {
+// A malformed line stops the run (exit 2); readings the service refuses are loud: each reason
+// named once on standard error, all counted under "refused", exit 3.
+TEST(ReplayCommandTest, MalformedReadingStopsWithLineAndRefusalsAreLoud) {
   ReplayOptions o;
   o.input = "-";
   std::istringstream bad("{\"type\": \"wrench\", \"stamp_ns\": 5, \"force\": [1, 2]}\n");
@@ -110,12 +112,43 @@ TEST(ReplayCommandTest, MalformedReadingStopsWithLineAndRefusalsAreCounted) {
   EXPECT_NE(err.str().find("<stdin>:1: force: expected an array of 3 numbers"), std::string::npos) << err.str();
   std::istringstream refused(
       "{\"type\": \"joint_state\", \"stamp_ns\": 5, \"name\": [\"elbow\"], \"position\": [1]}\n"
-      "{\"type\": \"object_pose\", \"stamp_ns\": 6, \"object\": \"ghost\", \"position\": [0, 0, 0], \"orientation\": [0, 0, 0, 1]}\n");
-  std::ostringstream out2;
-  ASSERT_EQ(RunReplay(o, refused, out2, err), 0);
+      "{\"type\": \"object_pose\", \"stamp_ns\": 6, \"object\": \"ghost\", \"position\": [0, 0, 0], \"orientation\": [0, 0, 0, 1]}\n"
+      "{\"type\": \"joint_state\", \"stamp_ns\": 7, \"name\": [\"elbow\"], \"position\": [1]}\n"
+      "{\"type\": \"joint_state\", \"stamp_ns\": 8, \"name\": [\"joint2\"], \"position\": [9]}\n");
+  std::ostringstream out2, err2;
+  ASSERT_EQ(RunReplay(o, refused, out2, err2), 3);
   const auto doc = nlohmann::json::parse(out2.str());
-  EXPECT_EQ(doc["refused"]["joint_state: unknown joint 'elbow'"], 1);
+  EXPECT_EQ(doc["refused"]["joint_state: unknown joint 'elbow'"], 2);
   EXPECT_EQ(doc["refused"]["object_pose: unknown object 'ghost'"], 1);
+  const std::string e = err2.str();
+  EXPECT_NE(e.find("<stdin>:1: joint_state refused (unknown_name): unknown joint 'elbow'"), std::string::npos) << e;
+  EXPECT_EQ(e.find("<stdin>:3:"), std::string::npos) << "each reason once: " << e;
+  EXPECT_NE(e.find("<stdin>:4: joint_state refused (out_of_range): joint 'joint2': 9 is beyond its limits"), std::string::npos) << e;
+}
+
+// A sensor the robot describes but the input never feeds is named (a warning, an error with
+// --strict) and not reported active; contacts name their sources. (Streaming through a pipe:
+// the cli.replay_streams_in_a_pipe test.)
+TEST(ReplayCommandTest, StreamsCyclesAndNamesSilentSensors) {
+  ReplayOptions o;
+  o.input = kExample;
+  std::istringstream none;
+  std::ostringstream out, err;
+  ASSERT_EQ(RunReplay(o, none, out, err), 0) << err.str();
+  const auto doc = nlohmann::json::parse(out.str());
+  bool range_inactive = false;
+  for (const auto& h : doc["health"])
+    if (h["source"] == "range") range_inactive = h["active"] == false && h["batches"] == 0;
+  EXPECT_TRUE(range_inactive);
+  EXPECT_NE(err.str().find("plugged but never sent a reading: range"), std::string::npos) << err.str();
+  // Contacts say which sources saw them.
+  bool with_sources = false;
+  for (const auto& c : doc["cycles"])
+    for (const auto& k : c["contacts"]) with_sources = with_sources || (!k["sources"].empty() && k["sources"][0].is_string());
+  EXPECT_TRUE(with_sources);
+  o.strict = true;
+  std::ostringstream out2, err2;
+  EXPECT_EQ(RunReplay(o, none, out2, err2), 3);
 }
 
 }  // namespace

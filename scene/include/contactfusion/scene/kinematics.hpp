@@ -23,8 +23,13 @@ struct KinematicsData {
 };
 
 /// Writes named joint positions into q (others keep their value). Never throws.
+/// A value beyond a limited joint's limits by more than kJointLimitTolerance is refused.
 /// @return the first problem found (unknown_name, invalid for a joint without its own position,
-///         not_finite, wrong_size), with q unchanged; std::nullopt on success.
+///         not_finite, out_of_range, wrong_size), with q unchanged; std::nullopt on success.
+/// How far (rad or m) a joint state may lie beyond a joint's limits before it is refused: an
+/// encoder at a hard stop reads slightly past it.
+inline constexpr double kJointLimitTolerance = 0.02;
+
 std::optional<Refusal> SetJointPositions(const RobotModel& model, const std::vector<std::string>& names,
                                                  const std::vector<double>& values, Eigen::VectorXd* q);
 

@@ -8,11 +8,14 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <array>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "contactfusion/common/config_problem.hpp"
+#include "contactfusion/common/enum_names.hpp"
 #include "contactfusion/scene/robot_model.hpp"
 
 namespace contactfusion::scene {
@@ -48,16 +51,32 @@ struct UrdfPartConfig {
   }
 };
 
-/// A wrist force-torque sensor: its frame S on `link` (X_LS). The wrench convention is
-/// the project's (README "Output contract"): what the environment exerts on the hand, in S, at S's origin.
+/// The sign of a force-torque driver's wrench. The project's convention is what the
+/// environment exerts on the hand, in S, at S's origin (`applied_to_hand`); many drivers
+/// report what the sensor measures, the opposite (`measured_by_sensor`).
+enum class WrenchConvention : std::uint8_t { kAppliedToHand, kMeasuredBySensor };
+constexpr std::array<EnumName<WrenchConvention>, 2> EnumNames(WrenchConvention*) {
+  return {{{WrenchConvention::kAppliedToHand, "applied_to_hand"}, {WrenchConvention::kMeasuredBySensor, "measured_by_sensor"}}};
+}
+
+/// A wrist force-torque sensor: its frame S on `link` (X_LS). The hand is every link beyond
+/// `link`; its weight, compensated before contact is looked for, comes from their URDF
+/// inertials unless `hand_mass` (and `hand_com`, in S) override them — many URDFs carry
+/// placeholder inertials (`contactfusion calibrate-ft` estimates both from still poses).
 struct ForceTorqueConfig {
   std::string link;
   PoseConfig pose;
+  WrenchConvention wrench{WrenchConvention::kAppliedToHand};
+  std::optional<double> hand_mass;           ///< kg
+  std::optional<Eigen::Vector3d> hand_com;   ///< centre of mass in S (m)
 
   template <class Archive>
   void Serialize(Archive* a) {
     a->Visit("link", &link);
     a->Visit("pose", &pose);
+    a->Visit("wrench", &wrench);
+    a->Visit("hand_mass", &hand_mass);
+    a->Visit("hand_com", &hand_com);
   }
 };
 
@@ -128,6 +147,11 @@ struct RobotConfig {
   std::vector<TactilePadConfig> tactile_pads;
   std::optional<DepthCameraConfig> depth_camera;
   std::vector<CompliantJointConfig> compliant_joints;
+  /// Joint names as the robot's driver sends them → the model's (e.g. fr3_joint1 → panda_joint1).
+  std::map<std::string, std::string> joint_map;
+  /// Joints the driver sends that the model does not have (e.g. a gripper's), skipped; any
+  /// other unknown name is refused.
+  std::vector<std::string> ignore_joints;
 
   template <class Archive>
   void Serialize(Archive* a) {
@@ -138,6 +162,8 @@ struct RobotConfig {
     a->Visit("tactile_pads", &tactile_pads);
     a->Visit("depth_camera", &depth_camera);
     a->Visit("compliant_joints", &compliant_joints);
+    a->Visit("joint_map", &joint_map);
+    a->Visit("ignore_joints", &ignore_joints);
   }
 };
 
@@ -167,9 +193,14 @@ struct Robot {
   RobotModel model;
   Eigen::Isometry3d X_WB{Eigen::Isometry3d::Identity()};
   std::optional<std::pair<int, Eigen::Isometry3d>> force_torque;  ///< link, X_LS
+  WrenchConvention wrench_convention{WrenchConvention::kAppliedToHand};
+  std::optional<double> hand_mass;          ///< kg, overriding the URDF inertials beyond the sensor
+  std::optional<Eigen::Vector3d> hand_com_S;  ///< m, in S, with hand_mass
   std::vector<TactilePad> tactile_pads;
   std::optional<DepthCamera> depth_camera;
   std::vector<std::pair<int, double>> compliant_joints;  ///< joint index, stiffness
+  std::map<std::string, std::string> joint_map;  ///< driver name → model joint name
+  std::vector<std::string> ignore_joints;        ///< driver names skipped
 };
 
 /// Loads and composes the URDFs and resolves the sensors. `config_dir` resolves relative

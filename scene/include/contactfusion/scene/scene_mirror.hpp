@@ -95,6 +95,8 @@ class SceneMirror {
   KinematicsData kinematics_;
   Timestamp joint_stamp_;
   Eigen::VectorXd q_scratch_;
+  std::vector<std::string> names_scratch_;  // joint_map / ignore_joints applied
+  std::vector<double> values_scratch_;
   std::vector<PoseEstimate> estimates_;
   std::unique_ptr<CollisionWorld> collision_;
   std::unique_ptr<RayCaster> rays_;

@@ -17,16 +17,18 @@ enum class RefusalKind : std::uint8_t {
   kNotFinite,      ///< a NaN or infinite value
   kWrongSize,      ///< an array of the wrong length (taxels, image, joint names vs values)
   kUnknownName,    ///< a joint, object or source the model does not have
+  kOutOfRange,     ///< a value beyond its physical range (a joint beyond its limits)
   kStaleStamp,     ///< not newer than the source's previous reading
   kNotConfigured,  ///< a reading of a sensor the robot config does not describe
   kInvalid,        ///< any other value out of its domain (a mimic joint, a covariance, settings)
 };
-inline constexpr std::size_t kRefusalKinds = 6;
+inline constexpr std::size_t kRefusalKinds = 7;
 
 constexpr std::array<EnumName<RefusalKind>, kRefusalKinds> EnumNames(RefusalKind*) {
   return {{{RefusalKind::kNotFinite, "not_finite"},
            {RefusalKind::kWrongSize, "wrong_size"},
            {RefusalKind::kUnknownName, "unknown_name"},
+           {RefusalKind::kOutOfRange, "out_of_range"},
            {RefusalKind::kStaleStamp, "stale_stamp"},
            {RefusalKind::kNotConfigured, "not_configured"},
            {RefusalKind::kInvalid, "invalid"}}};

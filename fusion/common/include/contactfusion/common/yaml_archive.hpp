@@ -41,6 +41,13 @@ struct HasSerialize<T, std::void_t<decltype(std::declval<T&>().Serialize(static_
 
 }  // namespace internal
 
+/// A value to read an optional into: zero for Eigen types (their default is uninitialised).
+template <class T>
+T DefaultValue() {
+  if constexpr (std::is_base_of_v<Eigen::MatrixBase<T>, T>) return T::Zero();
+  else return T{};
+}
+
 /// Where the value at a dotted key came from: a file line, or a command-line override.
 struct KeyOrigin {
   int line{0};  ///< 1-based; 0 when unknown (e.g. a --set override)
@@ -156,7 +163,7 @@ class YamlReadArchive {
       v->reset();
       return;
     }
-    T inner = v->value_or(T{});
+    T inner = v->has_value() ? **v : DefaultValue<T>();
     const std::size_t before = errors_->size();
     Read(n, path, &inner);
     if (errors_->size() == before) *v = inner;

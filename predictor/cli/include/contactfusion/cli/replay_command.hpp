@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// `contactfusion replay`: the prediction service offline over recorded raw readings
-/// (JSON Lines; README "Replay input format"), printing one JSON record per cycle.
+/// (JSON Lines; predictor/io/README.md), printing one JSON record per cycle.
 
 #include <iosfwd>
 #include <string>
@@ -13,10 +13,14 @@ struct ReplayOptions {
   std::string config;  ///< service YAML; default: config/service.yaml
   std::string output;  ///< default: standard output
   std::string record;  ///< also write the fused batches as `fuse` JSON Lines here
+  bool strict{false};  ///< a sensor that never sent a reading is an error (exit 3), not a warning
 };
 
-/// @return 0; 2 for a malformed reading (`FILE:LINE: field: expected`) or a bad config, with
-///         nothing written; readings the service refuses are counted and reported per cycle.
+/// Cycles are written as they complete (a pipe sees them at once).
+/// @return 0; 2 for a malformed reading (`FILE:LINE: field: expected`, the document left
+///         unterminated) or a bad config (nothing written); 3 when the service refused a
+///         reading (each reason named once on `err`, all counted under "refused"), or with
+///         `strict` when a sensor never sent; 1 when the output cannot be written.
 int RunReplay(const ReplayOptions& options, std::istream& stdin_stream, std::ostream& out, std::ostream& err);
 
 }  // namespace contactfusion::predictor

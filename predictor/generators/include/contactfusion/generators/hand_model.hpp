@@ -29,7 +29,10 @@ class HandModel {
   bool IsHandLink(int link) const { return link >= 0 && link < static_cast<int>(is_hand_.size()) && is_hand_[link]; }
   /// Surface samples of a hand link (its frame).
   const std::vector<scene::SurfacePoint>& samples(int link) const { return samples_.at(link); }
+  /// kg: the robot config's hand_mass, else the URDF inertials of the hand's links.
   double total_mass() const { return mass_; }
+  /// True when mass and centre of mass come from the robot config, not the URDF.
+  bool mass_from_config() const { return robot_->hand_mass.has_value(); }
 
   /// Moves the hand's sphere model and ray caster to `data`. Not thread-safe.
   void Update(const scene::KinematicsData& data);

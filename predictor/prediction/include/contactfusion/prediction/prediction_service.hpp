@@ -146,6 +146,8 @@ class PredictionService {
   /// The same, into a new vector (allocates; for tools and tests).
   std::vector<CycleOutput> TakeCycles();
   std::vector<fusion::SourceStatus> Health() const { return integrator_->Sources(); }
+  /// The name a source was plugged under ("ft", "range", ...); empty for an unknown id.
+  std::string_view SourceName(fusion::SourceId id) const { return integrator_->SourceName(id); }
   /// Every input refused since construction, by kind.
   const RefusalCounts& refusals() const { return refusals_; }
   const scene::SceneMirror& mirror() const { return *mirror_; }
