@@ -75,7 +75,8 @@ if(CONTACTFUSION_BUILD_TESTS)
     predictor/io/service_config_yaml_test.cpp
     predictor/io/robot_config_yaml_test.cpp
     predictor/io/generators_config_yaml_test.cpp
-    predictor/io/config_round_trip_test.cpp)
+    predictor/io/config_round_trip_test.cpp
+    predictor/io/shipped_robots_test.cpp)
   target_link_libraries(io_tests PRIVATE contactfusion_io contactfusion_validation)
 
   # zlib: report_test decodes Chromium's PNG screenshots.
