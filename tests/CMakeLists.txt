@@ -88,6 +88,7 @@ if(CONTACTFUSION_BUILD_TESTS)
   target_link_libraries(validation_tests PRIVATE contactfusion_validation ZLIB::ZLIB)
 
   contactfusion_add_test_binary(cli_tests
+    predictor/cli/calibrate_ft_command_test.cpp
     predictor/cli/data_dir_test.cpp
     predictor/cli/progress_bar_test.cpp
     predictor/cli/fuse_command_test.cpp

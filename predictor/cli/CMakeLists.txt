@@ -8,6 +8,7 @@ contactfusion_library(contactfusion_cli cli
   src/render_command.cpp
   src/replay_command.cpp
   src/validate_command.cpp
+  src/calibrate_ft_command.cpp
   src/progress_bar.cpp)
 target_link_libraries(contactfusion_cli PUBLIC contactfusion_validation)
 

@@ -9,5 +9,6 @@ contactfusion_library(contactfusion_generators generators
   src/motion_support_generator.cpp
   src/range_generator.cpp
   src/simulator_support_generator.cpp
+  src/hand_calibration.cpp
   src/generators_config.cpp)
 target_link_libraries(contactfusion_generators PUBLIC contactfusion_fusion contactfusion_scene)

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "contactfusion/common/error.hpp"
+#include "contactfusion/generators/hand_model.hpp"
 #include "contactfusion/io/joint_assignments.hpp"
 #include "contactfusion/io/robot_config_yaml.hpp"
 #include "contactfusion/scene/kinematics.hpp"
@@ -107,16 +108,37 @@ int RunInspect(const InspectOptions& options, std::ostream& out, std::ostream& e
                               {"triangles", s.geometry.mesh->triangles.size()}});
     doc["meshes"] = std::move(meshes);
     Json sensors = Json::object();
-    if (robot.force_torque) sensors["force_torque"] = {{"link", m.links()[robot.force_torque->first].name}};
+    auto pose = [](const Eigen::Isometry3d& X) { return Json{{"position", Vec(X.translation())}, {"rotation", Rows(X.linear())}}; };
+    if (robot.force_torque) {
+      // The hand as the F/T compensation sees it: its links, mass and centre of mass, and where
+      // those come from (URDF inertials are placeholders in many models).
+      const generators::HandModel hand(robot, 0.005);
+      Json links = Json::array();
+      for (int l : hand.links()) links.push_back(m.links()[l].name);
+      const Eigen::Isometry3d X_WS = hand.SensorPose(data);
+      sensors["force_torque"] = {{"link", m.links()[robot.force_torque->first].name},
+                                 {"pose_in_world", pose(X_WS)},
+                                 {"wrench", std::string(NameOfEnum(robot.wrench_convention))},
+                                 {"hand_links", std::move(links)},
+                                 {"hand_mass_kg", hand.total_mass()},
+                                 {"hand_com_in_sensor", Vec(hand.CenterOfMassInSensor(data))},
+                                 {"hand_mass_from", hand.mass_from_config() ? "robot config (hand_mass, hand_com)" : "URDF inertials"}};
+    }
     Json pads = Json::array();
     for (const auto& p : robot.tactile_pads)
       pads.push_back({{"name", p.name}, {"link", m.links()[p.link].name}, {"rows", p.rows}, {"cols", p.cols},
                       {"pitch", p.pitch},
-                      {"center", Vec(data.X_WL[p.link] * p.X_LP.translation())}});
+                      {"center", Vec(data.X_WL[p.link] * p.X_LP.translation())},
+                      {"pose_in_world", pose(data.X_WL[p.link] * p.X_LP)}});
     sensors["tactile_pads"] = std::move(pads);
-    if (robot.depth_camera)
-      sensors["depth_camera"] = {{"link", robot.depth_camera->link < 0 ? "world" : m.links()[robot.depth_camera->link].name},
-                                 {"width", robot.depth_camera->width}, {"height", robot.depth_camera->height}};
+    if (robot.depth_camera) {
+      const scene::DepthCamera& c = *robot.depth_camera;
+      const Eigen::Isometry3d X_WC = c.link < 0 ? c.X_LC : Eigen::Isometry3d(data.X_WL[c.link] * c.X_LC);
+      sensors["depth_camera"] = {{"link", c.link < 0 ? "world" : m.links()[c.link].name},
+                                 {"pose_in_world", pose(X_WC)},
+                                 {"width", c.width}, {"height", c.height},
+                                 {"fx", c.fx}, {"fy", c.fy}, {"cx", c.cx}, {"cy", c.cy}};
+    }
     doc["sensors"] = std::move(sensors);
     out << doc.dump(2) << '\n';
     return 0;

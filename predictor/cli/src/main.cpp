@@ -3,6 +3,7 @@
 
 #include <iostream>
 
+#include "contactfusion/cli/calibrate_ft_command.hpp"
 #include "contactfusion/cli/fuse_command.hpp"
 #include "contactfusion/cli/progress_bar.hpp"
 #include "contactfusion/cli/inspect_command.hpp"
@@ -67,6 +68,14 @@ int main(int argc, char** argv) {
   bool no_progress = false;
   validate_cmd->add_flag("--no-progress", no_progress, "no progress bar (drawn only when standard error is a terminal)");
 
+  contactfusion::predictor::CalibrateFtOptions calibrate;
+  CLI::App* calibrate_cmd = app.add_subcommand(
+      "calibrate-ft", "Estimate the hand's mass and centre of mass behind the F/T sensor from still poses");
+  calibrate_cmd->add_option("input", calibrate.input, "readings (JSON Lines: joint states and wrenches), or -")->required();
+  calibrate_cmd->add_option("--robot", calibrate.robot, "robot config or URDF with the F/T sensor")->required();
+  calibrate_cmd->add_option("--min-samples", calibrate.min_samples, "wrenches a pose must be held for (default 50)");
+  calibrate_cmd->add_option("--still-tolerance", calibrate.still_tolerance, "joint motion within a still pose, rad or m (default 0.002)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -77,6 +86,7 @@ int main(int argc, char** argv) {
   if (*fuse_cmd) return contactfusion::predictor::RunFuse(fuse, std::cin, std::cout, std::cerr);
   if (*inspect_cmd) return contactfusion::predictor::RunInspect(inspect, std::cout, std::cerr);
   if (*render_cmd) return contactfusion::predictor::RunRender(render, std::cout, std::cerr);
+  if (*calibrate_cmd) return contactfusion::predictor::RunCalibrateFt(calibrate, std::cin, std::cout, std::cerr);
   if (*replay_cmd) return contactfusion::predictor::RunReplay(replay, std::cin, std::cout, std::cerr);
   if (*validate_cmd) {
     validate.progress = !no_progress && contactfusion::predictor::StderrIsTerminal();
