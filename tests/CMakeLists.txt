@@ -64,6 +64,7 @@ if(CONTACTFUSION_BUILD_TESTS)
     predictor/prediction/null_regions_test.cpp
     predictor/prediction/contact_attribution_test.cpp
     predictor/prediction/surprise_detector_test.cpp
+    predictor/prediction/force_apportioning_test.cpp
     predictor/prediction/touch_episodes_test.cpp
     predictor/prediction/prediction_service_test.cpp)
   target_link_libraries(prediction_tests PRIVATE contactfusion_prediction contactfusion_io contactfusion_cli)

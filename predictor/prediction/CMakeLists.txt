@@ -4,6 +4,7 @@ contactfusion_library(contactfusion_prediction prediction
   src/null_regions.cpp
   src/contact_attribution.cpp
   src/surprise_detector.cpp
+  src/force_apportioning.cpp
   src/touch_episodes.cpp
   src/prediction_service.cpp)
 target_link_libraries(contactfusion_prediction PUBLIC contactfusion_generators)

@@ -157,6 +157,7 @@ void PredictionService::OnCycle(Timestamp stamp) {
   times_.condense_us = Since(start);
   start = std::chrono::steady_clock::now();
   attributor_->Attribute(stamp, contacts_, mirror_->kinematics(), &out.contacts, &out.events);
+  ApportionForces(integrator_->space(), &out.contacts, &force_scratch_);
   if (simulator_) {
     simulator_->Penetrations(mirror_->kinematics(), surprise_.margin(), &penetrations_);
     surprise_.Detect(stamp, out.contacts, last_support_, penetrations_, &out.surprises);

@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "contactfusion/common/timestamp.hpp"
@@ -27,6 +28,11 @@ struct AttributedContact {
   Eigen::Vector3d surface_W{Eigen::Vector3d::Zero()};
   int object{-1};                                 ///< −1: no mirror object within 3σ
   std::uint64_t id{0};                            ///< stable across cycles
+  /// This contact's share of the measured force (world frame, N): each force-measuring source's
+  /// force split over the contacts in proportion to its likelihood in them, so the contacts
+  /// that explain one wrench sum to it (force_apportioning.hpp). `contact.f_W` is the
+  /// fusion's likelihood-weighted mean instead, the whole force at every contact.
+  std::optional<Eigen::Vector3d> force_W;
 };
 
 struct ContactEvent {

@@ -24,6 +24,7 @@
 #include "contactfusion/generators/tactile_generator.hpp"
 #include "contactfusion/generators/simulator_support_generator.hpp"
 #include "contactfusion/prediction/contact_attribution.hpp"
+#include "contactfusion/prediction/force_apportioning.hpp"
 #include "contactfusion/prediction/null_regions.hpp"
 #include "contactfusion/prediction/surprise_detector.hpp"
 #include "contactfusion/prediction/touch_episodes.hpp"
@@ -186,6 +187,7 @@ class PredictionService {
   std::unique_ptr<ContactAttributor> attributor_;
   SurpriseDetector surprise_;
   fusion::CondenseScratch scratch_;
+  ForceScratch force_scratch_;
   std::vector<fusion::Contact> contacts_;
   fusion::HypothesisBatch batch_, last_support_, support_;
   std::vector<generators::SimulatorSupportGenerator::Penetration> penetrations_;  // reused each cycle
