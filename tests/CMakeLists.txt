@@ -139,6 +139,11 @@ if(CONTACTFUSION_BUILD_TESTS)
   add_test(NAME cli.inspect_builtin
     COMMAND contactfusion inspect ${PROJECT_SOURCE_DIR}/config/robots/builtin.yaml --joints joint2=0.5,joint4=1.2)
   set_tests_properties(cli.inspect_builtin PROPERTIES PASS_REGULAR_EXPRESSION "\"name\": \"finger3_distal\"")
+  # inspect tells what F/T compensation will use: the hand's mass and where it comes from.
+  add_test(NAME cli.inspect_prints_the_hand_and_camera
+    COMMAND contactfusion inspect ${PROJECT_SOURCE_DIR}/config/robots/builtin.yaml)
+  set_tests_properties(cli.inspect_prints_the_hand_and_camera PROPERTIES
+    PASS_REGULAR_EXPRESSION "\"hand_mass_from\": \"URDF inertials\"(.|\n)*\"fx\": 262.5")
   add_test(NAME cli.inspect_unknown_joint_exits_2
     COMMAND sh -c "\"$1\" inspect \"$2\" --joints elbow=1; test $? -eq 2" sh ${cf}
             ${PROJECT_SOURCE_DIR}/config/robots/builtin.yaml)

@@ -9,11 +9,6 @@
 namespace contactfusion::scene {
 namespace {
 
-Eigen::Matrix3d Skew(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d m;
-  m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-  return m;
-}
 
 // The pose for a deviation δ = [δp, δθ] from the prior mean: (p0 + δp, Exp(δθ) R0).
 Eigen::Isometry3d Apply(const Eigen::Isometry3d& X0, const Eigen::Matrix<double, 6, 1>& d) {

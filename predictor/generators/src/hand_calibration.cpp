@@ -4,14 +4,10 @@
 
 #include <cmath>
 
+#include "contactfusion/scene/geometry.hpp"
+
 namespace contactfusion::generators {
 namespace {
-
-Eigen::Matrix3d Skew(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d S;
-  S << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-  return S;
-}
 
 // The smallest singular value over the largest: how well the columns are determined.
 double Conditioning(const Eigen::MatrixXd& A) {
@@ -53,7 +49,7 @@ std::optional<HandInertiaEstimate> EstimateHandInertia(const std::vector<StillPo
   Eigen::VectorXd t(3 * n);
   for (Eigen::Index i = 0; i < n; ++i) {
     const auto& p = poses[static_cast<std::size_t>(i)];
-    B.block<3, 3>(3 * i, 0) = -Skew(e.mass * (p.R_WS.transpose() * gravity_W));
+    B.block<3, 3>(3 * i, 0) = -scene::Skew(e.mass * (p.R_WS.transpose() * gravity_W));
     B.block<3, 3>(3 * i, 3).setIdentity();
     t.segment<3>(3 * i) = p.torque_S;
   }

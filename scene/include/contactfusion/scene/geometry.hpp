@@ -54,4 +54,11 @@ struct PlacedGeometry {
 /// The body-frame box holding every shape (empty for no shapes).
 Eigen::AlignedBox3d Bounds(const std::vector<PlacedGeometry>& shapes);
 
+/// The cross-product matrix: Skew(a) b = a × b.
+inline Eigen::Matrix3d Skew(const Eigen::Vector3d& v) {
+  Eigen::Matrix3d m;
+  m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
+  return m;
+}
+
 }  // namespace contactfusion::scene
