@@ -30,8 +30,8 @@ Json CycleJson(const PredictionService& service, const CycleOutput& c) {
   for (const auto& a : c.contacts) {
     Json o;
     o["id"] = a.id;
-    o["link"] = a.link >= 0 ? Json(model.links()[a.link].name) : Json(nullptr);
-    o["object"] = a.object >= 0 ? Json(service.mirror().objects()[a.object].name) : Json(nullptr);
+    o["link"] = a.link ? Json(model.links()[static_cast<std::size_t>(a.link->value())].name) : Json(nullptr);
+    o["object"] = a.object ? Json(service.mirror().objects()[static_cast<std::size_t>(a.object->value())].name) : Json(nullptr);
     o["centroid"] = V(a.contact.centroid_W);
     o["point_in_link"] = V(a.p_L);
     o["normal"] = V(a.n_W);

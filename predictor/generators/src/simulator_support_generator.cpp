@@ -154,7 +154,7 @@ void SimulatorSupportGenerator::Penetrations(const scene::KinematicsData& data, 
       for (const auto& s : samples_[l]) {
         const Eigen::Vector3d p_W = data.X_WL[l] * s.p_L;
         const double d = sdf_[e]->Distance(X_OW * p_W);
-        if (d < -margin) out->push_back({p_W, static_cast<int>(l), objects_[e], -d});
+        if (d < -margin) out->push_back({p_W, scene::LinkIndex(static_cast<int>(l)), scene::ObjectIndex(objects_[e]), -d});
       }
     }
   }

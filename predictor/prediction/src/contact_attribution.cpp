@@ -29,14 +29,16 @@ void ContactAttributor::Attribute(Timestamp stamp, const std::vector<fusion::Con
     const fusion::Contact& c = contacts[k];
     AttributedContact& a = (*out)[k];
     a.contact = c;
-    a.link = -1;
+    a.link.reset();
     a.p_L.setZero();
     a.n_W = Eigen::Vector3d::UnitZ();
     a.surface_W = c.centroid_W;
-    a.object = -1;
-    const double distance = spheres_.SignedDistance(c.centroid_W, 0.1, &a.link);
-    if (a.link >= 0) {
-      a.p_L = data.X_WL[a.link].inverse() * c.centroid_W;
+    a.object.reset();
+    int nearest_link = -1;
+    const double distance = spheres_.SignedDistance(c.centroid_W, 0.1, &nearest_link);
+    if (nearest_link >= 0) {
+      a.link = scene::LinkIndex(nearest_link);
+      a.p_L = data.X_WL[static_cast<std::size_t>(nearest_link)].inverse() * c.centroid_W;
       // The outward normal: the gradient of the robot's distance field at the contact.
       const double h = 0.002;
       Eigen::Vector3d g;
@@ -65,7 +67,7 @@ void ContactAttributor::Attribute(Timestamp stamp, const std::vector<fusion::Con
       const double d = mirror_->collision().DistanceToObject(c.centroid_W, o, within);
       if (d <= within && d < best) {
         best = d;
-        a.object = o;
+        a.object = scene::ObjectIndex(o);
       }
     }
     // Identity: the nearest unmatched contact of last cycle on the same link.

@@ -32,11 +32,11 @@ bool SeenThroughRegion::Contains(const Eigen::Vector3d& p_W) const {
 void VolumeRegion::Refresh(const scene::KinematicsData* data) {
   ++version_;
   for (auto& [box, X_BW] : boxes_) {
-    const Eigen::Isometry3d X_WF = box.link >= 0 && data ? data->X_WL[box.link] : Eigen::Isometry3d::Identity();
+    const Eigen::Isometry3d X_WF = box.link && data ? data->X_WL[static_cast<std::size_t>(box.link->value())] : Eigen::Isometry3d::Identity();
     X_BW = (X_WF * box.X_FB).inverse();
   }
   for (auto& [sphere, c_W] : spheres_) {
-    const Eigen::Isometry3d X_WF = sphere.link >= 0 && data ? data->X_WL[sphere.link] : Eigen::Isometry3d::Identity();
+    const Eigen::Isometry3d X_WF = sphere.link && data ? data->X_WL[static_cast<std::size_t>(sphere.link->value())] : Eigen::Isometry3d::Identity();
     c_W = X_WF * sphere.centre_F;
   }
 }

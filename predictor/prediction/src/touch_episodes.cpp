@@ -18,10 +18,10 @@ bool TouchEpisodes::Observe(const std::vector<AttributedContact>& contacts, doub
   if (strongest > 0.0) {
     ++episode_cycles_;
     for (const AttributedContact& a : contacts) {
-      if (a.object < 0 || !Felt(a) || a.contact.total_likelihood < 0.5 * strongest) continue;
+      if (!a.object || !Felt(a) || a.contact.total_likelihood < 0.5 * strongest) continue;
       auto it = std::find_if(episode_.begin(), episode_.end(), [&](const EpisodeContact& e) { return e.id == a.id; });
       if (it == episode_.end()) {
-        episode_.push_back({a.id, a.object, Eigen::Vector3d::Zero(), 0});
+        episode_.push_back({a.id, a.object->value(), Eigen::Vector3d::Zero(), 0});
         it = episode_.end() - 1;
       }
       it->sum += a.surface_W;

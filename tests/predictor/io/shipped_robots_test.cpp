@@ -119,7 +119,8 @@ TEST(ShippedRobotsTest, PandaServiceReportsAPushOnTheFinger) {
                                             Eigen::Vector3d(0, -4, 0), false, &contact_W);
   const auto c = Replay(&service, readings);
   ASSERT_TRUE(c);
-  const std::string link = service.mirror().model().links()[c->link].name;
+  ASSERT_TRUE(c->link);
+  const std::string link = service.mirror().model().links()[static_cast<std::size_t>(c->link->value())].name;
   EXPECT_TRUE(link == "panda_leftfinger" || link == "panda_hand" || link == "panda_rightfinger") << link;
   EXPECT_LT((c->contact.centroid_W - contact_W).norm(), 0.03);
   // The shipped example of the README is exactly these readings.

@@ -16,11 +16,11 @@ TEST_F(ContactAttributionTest, LinkPointNormalObjectAndStableIds) {
   std::vector<ContactEvent> events;
   attributor.Attribute(Timestamp(10), {At(tip_)}, mirror_.kinematics(), &out, &events);
   ASSERT_EQ(out.size(), 1u);
-  EXPECT_EQ(out[0].link, tip_link_);
+  EXPECT_EQ(out[0].link, scene::LinkIndex(tip_link_));
   EXPECT_LT((out[0].p_L - Eigen::Vector3d(0, 0, 0.056)).norm(), 1e-9);
   const Eigen::Vector3d tip_axis = mirror_.kinematics().X_WL[tip_link_].linear().col(2);
   EXPECT_GT(out[0].n_W.dot(tip_axis), 0.7);  // the tip face points along the phalanx
-  EXPECT_EQ(out[0].object, cylinder_);
+  EXPECT_EQ(out[0].object, scene::ObjectIndex(cylinder_));
   ASSERT_EQ(events.size(), 1u);
   EXPECT_EQ(events[0].kind, ContactEvent::Kind::kMade);
   const auto id = out[0].id;
@@ -37,7 +37,7 @@ TEST_F(ContactAttributionTest, LinkPointNormalObjectAndStableIds) {
   EXPECT_NE(events[0].id, id);
   EXPECT_EQ(events[1].kind, ContactEvent::Kind::kBroken);
   EXPECT_EQ(events[1].id, id);
-  EXPECT_EQ(out[0].object, -1);  // nothing near the palm's side
+  EXPECT_FALSE(out[0].object);  // nothing near the palm's side
 }
 
 // A contact condensed 6 mm off the fingertip: its surface point is on the robot's surface,
@@ -52,14 +52,14 @@ TEST_F(ContactAttributionTest, SurfacePointIsTheCentroidMovedOntoTheRobot) {
   ASSERT_EQ(out.size(), 2u);
   scene::SphereModel spheres(mirror_.model());
   spheres.Update(mirror_.kinematics());
-  const AttributedContact& near = out[0].link >= 0 ? out[0] : out[1];
-  const AttributedContact& far = out[0].link >= 0 ? out[1] : out[0];
-  EXPECT_EQ(near.link, tip_link_);
+  const AttributedContact& near = out[0].link.has_value() ? out[0] : out[1];
+  const AttributedContact& far = out[0].link.has_value() ? out[1] : out[0];
+  EXPECT_EQ(near.link, scene::LinkIndex(tip_link_));
   EXPECT_NEAR(spheres.SignedDistance(near.surface_W), 0.0, 5e-4) << "on the robot's surface";
   const Eigen::Vector3d moved = off - near.surface_W;
   EXPECT_NEAR(moved.norm(), spheres.SignedDistance(off), 1e-9);
   EXPECT_GT(moved.normalized().dot(near.n_W), 0.999) << "along the normal";
-  EXPECT_EQ(far.link, -1);
+  EXPECT_FALSE(far.link);
   EXPECT_EQ(far.surface_W, far.contact.centroid_W);
 }
 

@@ -75,7 +75,7 @@ TEST(NullRegionsTest, VolumesInTheWorldAndOnALink) {
   base.half_extents = Eigen::Vector3d(0.2, 0.2, 0.05);
   region.Add(base);  // the torso's foot on the floor
   VolumeRegion::Sphere tool;
-  tool.link = *robot.model.FindLink("palm");
+  tool.link = scene::LinkIndex(*robot.model.FindLink("palm"));
   tool.centre_F = Eigen::Vector3d(0, 0, 0.2);
   tool.radius = 0.03;
   region.Add(tool);
@@ -84,14 +84,14 @@ TEST(NullRegionsTest, VolumesInTheWorldAndOnALink) {
   region.Update(d);
   EXPECT_TRUE(region.Contains({0.1, -0.1, 0.0}));
   EXPECT_FALSE(region.Contains({0.3, 0, 0.0}));
-  const Eigen::Vector3d tool_W = d.X_WL[tool.link] * tool.centre_F;
+  const Eigen::Vector3d tool_W = d.X_WL[static_cast<std::size_t>(tool.link->value())] * tool.centre_F;
   EXPECT_TRUE(region.Contains(tool_W));
   Eigen::VectorXd q = Eigen::VectorXd::Zero(robot.model.num_positions());
   q[1] = 1.0;
   scene::ForwardKinematics(robot.model, robot.X_WB, q, &d);
   region.Update(d);
   EXPECT_FALSE(region.Contains(tool_W));  // the volume moved with the link
-  EXPECT_TRUE(region.Contains(d.X_WL[tool.link] * tool.centre_F));
+  EXPECT_TRUE(region.Contains(d.X_WL[static_cast<std::size_t>(tool.link->value())] * tool.centre_F));
 }
 
 // Cost per voxel tested (issue 5: ≤ 50 ns), measured here and printed; guarded loosely

@@ -74,7 +74,7 @@ TEST(PredictionServiceTest, DetectsAttributesAndReportsTheContact) {
   ASSERT_FALSE(last.contacts.empty());
   const AttributedContact& c = last.contacts[0];
   EXPECT_LT((c.contact.centroid_W - run.contact_W).norm(), 0.015);
-  EXPECT_EQ(run.service.mirror().model().links()[c.link].name, "finger1_distal");
+  EXPECT_EQ(run.service.mirror().model().links()[static_cast<std::size_t>(c.link.value().value())].name, "finger1_distal");
   int made = 0;
   for (const auto& cycle : run.cycles)
     for (const auto& e : cycle.events) made += e.kind == ContactEvent::Kind::kMade;
@@ -215,7 +215,7 @@ TEST(PredictionServiceTest, RunsOnIiwaWithAllegroHand) {
   ASSERT_FALSE(cycles.back().contacts.empty());
   const AttributedContact& c = cycles.back().contacts[0];
   EXPECT_LT((c.contact.centroid_W - contact).norm(), 0.02);
-  const std::string link = service.mirror().model().links()[c.link].name;
+  const std::string link = service.mirror().model().links()[static_cast<std::size_t>(c.link.value().value())].name;
   EXPECT_TRUE(link.rfind("link_15", 0) == 0 || link.rfind("link_14", 0) == 0) << link;  // the thumb
 }
 
@@ -278,7 +278,7 @@ TEST(PredictionServiceTest, TouchesRefineTheObjectPose) {
                    (i < 20 ? Eigen::Vector3d((X_WS.inverse() * p_W).cross(f_S)) : Eigen::Vector3d::Zero());
       ASSERT_FALSE(service.OnWrench(r));
       for (const auto& c : service.TakeCycles()) {
-        for (const auto& [object, estimate] : c.refined) refined |= object == box;
+        for (const auto& [object, estimate] : c.refined) refined |= object.value() == box;
       }
     }
   }

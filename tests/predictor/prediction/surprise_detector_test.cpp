@@ -36,14 +36,14 @@ TEST_F(SurpriseDetectorTest, UnexpectedMissingAndNormal) {
   run({At(tip_)});
   ASSERT_EQ(events.size(), 1u);
   EXPECT_EQ(events[0].kind, SurpriseEvent::Kind::kUnexpected);
-  EXPECT_EQ(events[0].link, tip_link_);
+  EXPECT_EQ(events[0].link, scene::LinkIndex(tip_link_));
   // An object gone from the world but still in the mirror: the hand is 2 cm inside it and
   // nothing is sensed.
   PlaceCylinder(tip_ + Eigen::Vector3d(0, 0, 0.02));
   run({});
   ASSERT_EQ(events.size(), 1u);
   EXPECT_EQ(events[0].kind, SurpriseEvent::Kind::kMissing);
-  EXPECT_EQ(events[0].object, cylinder_);
+  EXPECT_EQ(events[0].object, scene::ObjectIndex(cylinder_));
   EXPECT_GT(events[0].magnitude, detector.margin());
 }
 

@@ -11,7 +11,7 @@ AttributedContact Contact(std::uint64_t id, int object, const Eigen::Vector3d& p
                           std::vector<fusion::SourceId> sources) {
   AttributedContact a;
   a.id = id;
-  a.object = object;
+  if (object >= 0) a.object = scene::ObjectIndex(object);
   a.contact.centroid_W = p + Eigen::Vector3d(0, 0, 0.004);  // 4 mm off the robot's surface
   a.surface_W = p;
   a.contact.total_likelihood = total;

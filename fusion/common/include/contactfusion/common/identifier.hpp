@@ -26,6 +26,23 @@ class Identifier {
   std::uint32_t value_ = 0;
 };
 
+/// A dense index into one kind of array (a model's links, a scene's objects), distinct from
+/// every other index type so a link index cannot address objects. "None" is an empty
+/// std::optional, never −1.
+template <class Tag>
+class TypeSafeIndex {
+ public:
+  /// @pre value >= 0.
+  constexpr explicit TypeSafeIndex(int value) : value_(value) {}
+  constexpr int value() const { return value_; }
+  friend constexpr bool operator==(TypeSafeIndex a, TypeSafeIndex b) { return a.value_ == b.value_; }
+  friend constexpr bool operator!=(TypeSafeIndex a, TypeSafeIndex b) { return a.value_ != b.value_; }
+  friend constexpr bool operator<(TypeSafeIndex a, TypeSafeIndex b) { return a.value_ < b.value_; }
+
+ private:
+  int value_;
+};
+
 }  // namespace contactfusion
 
 template <class Tag>

@@ -19,6 +19,7 @@
 #include "contactfusion/fusion/internal/flat_key_map.hpp"
 #include "contactfusion/fusion/types.hpp"
 #include "contactfusion/fusion/voxel_key.hpp"
+#include "contactfusion/scene/indices.hpp"
 #include "contactfusion/scene/object_sdf.hpp"
 #include "contactfusion/scene/scene_mirror.hpp"
 #include "contactfusion/scene/surface_samples.hpp"
@@ -69,8 +70,8 @@ class SimulatorSupportGenerator {
   /// A robot surface point that the mirror puts inside an object (at its mean pose).
   struct Penetration {
     Eigen::Vector3d p_W;
-    int link;
-    int object;
+    scene::LinkIndex link;
+    scene::ObjectIndex object;
     double depth;  ///< m, > 0
   };
   /// Robot surface samples deeper than `margin` inside an object at `data` (mean poses), into

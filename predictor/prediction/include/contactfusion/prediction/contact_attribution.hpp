@@ -13,6 +13,7 @@
 
 #include "contactfusion/common/timestamp.hpp"
 #include "contactfusion/fusion/condenser.hpp"
+#include "contactfusion/scene/indices.hpp"
 #include "contactfusion/scene/scene_mirror.hpp"
 #include "contactfusion/scene/sphere_model.hpp"
 
@@ -20,13 +21,13 @@ namespace contactfusion::predictor {
 
 struct AttributedContact {
   fusion::Contact contact;
-  int link{-1};
+  std::optional<scene::LinkIndex> link;          ///< the robot link it is on; none when no link is near
   Eigen::Vector3d p_L{Eigen::Vector3d::Zero()};  ///< centroid in the link frame (m)
   Eigen::Vector3d n_W{Eigen::Vector3d::UnitZ()};  ///< outward robot surface normal
   /// The robot surface point nearest the centroid (the centroid moved along n_W onto the
   /// mirror's surface): where on the robot the contact is; the centroid when no link is near.
   Eigen::Vector3d surface_W{Eigen::Vector3d::Zero()};
-  int object{-1};                                 ///< −1: no mirror object within 3σ
+  std::optional<scene::ObjectIndex> object;       ///< none: no mirror object within 3σ
   std::uint64_t id{0};                            ///< stable across cycles
   /// This contact's share of the measured force (world frame, N): each force-measuring source's
   /// force split over the contacts in proportion to its likelihood in them, so the contacts
@@ -40,8 +41,8 @@ struct ContactEvent {
   Kind kind;
   std::uint64_t id;
   Timestamp stamp;
-  int link;
-  int object;
+  std::optional<scene::LinkIndex> link;
+  std::optional<scene::ObjectIndex> object;
   Eigen::Vector3d p_W;
 };
 

@@ -7,10 +7,12 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <optional>
 #include <vector>
 
 #include "contactfusion/fusion/null_region.hpp"
 #include "contactfusion/generators/range_generator.hpp"
+#include "contactfusion/scene/indices.hpp"
 #include "contactfusion/scene/kinematics.hpp"
 #include "contactfusion/scene/robot_config.hpp"
 #include "contactfusion/scene/sphere_model.hpp"
@@ -59,12 +61,12 @@ class SeenThroughRegion final : public fusion::NullRegion {
 class VolumeRegion final : public fusion::NullRegion {
  public:
   struct Box {
-    int link{-1};  ///< −1: world frame
+    std::optional<scene::LinkIndex> link;  ///< none: world frame
     Eigen::Isometry3d X_FB{Eigen::Isometry3d::Identity()};  ///< box centre pose in its frame
     Eigen::Vector3d half_extents{Eigen::Vector3d::Zero()};
   };
   struct Sphere {
-    int link{-1};
+    std::optional<scene::LinkIndex> link;  ///< none: world frame
     Eigen::Vector3d centre_F{Eigen::Vector3d::Zero()};
     double radius{0};
   };

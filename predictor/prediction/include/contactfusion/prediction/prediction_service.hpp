@@ -90,7 +90,7 @@ struct CycleOutput {
   std::vector<SurpriseEvent> surprises;
   fusion::RejectionCounts rejected;  ///< since the previous cycle
   /// Objects whose pose estimate this cycle refined from their touches (applied to the mirror).
-  std::vector<std::pair<int, scene::PoseEstimate>> refined;
+  std::vector<std::pair<scene::ObjectIndex, scene::PoseEstimate>> refined;
 };
 
 /// @throws LoadError naming `name` and the key when a rate, source or simulator mode is invalid.

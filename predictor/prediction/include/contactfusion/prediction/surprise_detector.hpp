@@ -19,8 +19,8 @@ struct SurpriseEvent {
   enum class Kind { kUnexpected, kMissing };
   Kind kind;
   Eigen::Vector3d p_W;
-  int link;
-  int object;  ///< −1 when unknown
+  std::optional<scene::LinkIndex> link;
+  std::optional<scene::ObjectIndex> object;  ///< none when unknown
   Timestamp stamp;
   double magnitude;  ///< unexpected: total likelihood of the contact; missing: penetration depth (m)
 };
