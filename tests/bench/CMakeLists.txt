@@ -10,7 +10,7 @@ target_compile_options(contactfusion_scene_bench PRIVATE ${CONTACTFUSION_WARNING
 target_compile_definitions(contactfusion_scene_bench PRIVATE CONTACTFUSION_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(contactfusion_generators_bench generators_bench.cpp)
-target_link_libraries(contactfusion_generators_bench PRIVATE contactfusion_generators contactfusion_io benchmark::benchmark)
+target_link_libraries(contactfusion_generators_bench PRIVATE contactfusion_generators contactfusion_prediction contactfusion_io benchmark::benchmark)
 target_compile_options(contactfusion_generators_bench PRIVATE ${CONTACTFUSION_WARNINGS})
 target_compile_definitions(contactfusion_generators_bench PRIVATE CONTACTFUSION_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

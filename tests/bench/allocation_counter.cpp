@@ -9,6 +9,18 @@
 #include <cerrno>
 #include <cstddef>
 
+// Under AddressSanitizer (GCC's __SANITIZE_ADDRESS__, clang's __has_feature) the sanitizer owns
+// malloc: replacing it too crashes at start-up. The counter is then off (AllocationsCounted()).
+#if defined(__SANITIZE_ADDRESS__)
+#define CF_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define CF_ASAN 1
+#endif
+#endif
+
+
+#ifndef CF_ASAN
 extern "C" {
 void* __libc_malloc(std::size_t);
 void* __libc_calloc(std::size_t, std::size_t);
@@ -50,7 +62,17 @@ int posix_memalign(void** out, std::size_t alignment, std::size_t n) {
   return 0;
 }
 }  // extern "C"
+#else
+namespace {
+std::atomic<std::uint64_t> g_allocations{0};
+}  // namespace
+#endif  // CF_ASAN
 
 namespace contactfusion::bench {
 std::uint64_t AllocationCount() { return g_allocations.load(std::memory_order_relaxed); }
+#ifdef CF_ASAN
+bool AllocationsCounted() { return false; }
+#else
+bool AllocationsCounted() { return true; }
+#endif
 }  // namespace contactfusion::bench

@@ -6,4 +6,6 @@
 namespace contactfusion::bench {
 /// Number of heap allocations (malloc family, hence also operator new) since the process started.
 std::uint64_t AllocationCount();
+/// False where the counter cannot replace malloc (under AddressSanitizer, which owns it).
+bool AllocationsCounted();
 }  // namespace contactfusion::bench

@@ -17,6 +17,7 @@
 #include "contactfusion/generators/range_generator.hpp"
 #include "contactfusion/generators/tactile_generator.hpp"
 #include "contactfusion/io/robot_config_yaml.hpp"
+#include "contactfusion/prediction/null_regions.hpp"
 #include "contactfusion/io/scene_config_yaml.hpp"
 #include "contactfusion/generators/simulator_support_generator.hpp"
 #include "contactfusion/scene/scene_mirror.hpp"
@@ -165,6 +166,44 @@ void Simulator(benchmark::State& state, generators::SimulatorSupportConfig::Mode
 void BM_SimulatorMeanPose(benchmark::State& s) { Simulator(s, generators::SimulatorSupportConfig::Mode::kMeanPose); }
 void BM_SimulatorSampled(benchmark::State& s) { Simulator(s, generators::SimulatorSupportConfig::Mode::kSampled); }
 
+// Null regions (prediction): 20,000 workspace points per iteration against each predicate; the
+// axis-aligned box is the baseline (a predicate that costs nothing but the call).
+std::vector<Eigen::Vector3d> WorkspacePoints() {
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> x(0.3, 1.1), y(-0.5, 0.5), z(0.75, 1.4);
+  std::vector<Eigen::Vector3d> points(20000);
+  for (auto& p : points) p = {x(rng), y(rng), z(rng)};
+  return points;
+}
+void NullRegion(benchmark::State& state, const fusion::NullRegion& region) {
+  static const std::vector<Eigen::Vector3d> points = WorkspacePoints();
+  for (auto _ : state) {
+    int hits = 0;
+    for (const auto& p : points) hits += region.Contains(p);
+    benchmark::DoNotOptimize(hits);
+  }
+}
+void BM_NullBox20k(benchmark::State& s) { NullRegion(s, fusion::BoxNullRegion({0.5, -0.1, 0.8}, {0.7, 0.1, 1.0})); }
+void BM_NullInsideRobot20k(benchmark::State& s) {
+  Fixture& f = F();
+  scene::SphereModel spheres(f.robot.model);
+  spheres.Update(f.data);
+  NullRegion(s, predictor::InsideRobotRegion(&spheres, 0.005));
+}
+void BM_NullSeenThrough20k(benchmark::State& s) {
+  Fixture& f = F();
+  predictor::SeenThroughRegion seen(*f.robot.depth_camera, 0.005);
+  DepthImage image;
+  image.width = f.robot.depth_camera->width;
+  image.height = f.robot.depth_camera->height;
+  image.depth.assign(static_cast<std::size_t>(image.width * image.height), 1.2f);
+  seen.Update(image, f.data.X_WL[static_cast<std::size_t>(f.robot.depth_camera->link)] * f.robot.depth_camera->X_LC);
+  NullRegion(s, seen);
+}
+BENCHMARK(BM_NullBox20k)->Unit(benchmark::kMicrosecond)->MinTime(0.5);
+BENCHMARK(BM_NullInsideRobot20k)->Unit(benchmark::kMicrosecond)->MinTime(0.5);
+BENCHMARK(BM_NullSeenThrough20k)->Unit(benchmark::kMicrosecond)->MinTime(0.5);
+
 BENCHMARK(BM_ForceTorqueLineOfAction)->Unit(benchmark::kMicrosecond)->MinTime(0.5);
 BENCHMARK(BM_ForceTorquePaperLines)->Unit(benchmark::kMicrosecond)->MinTime(0.5);
 BENCHMARK(BM_Tactile)->Unit(benchmark::kMicrosecond)->MinTime(0.5);
@@ -189,6 +228,10 @@ int main(int argc, char** argv) {
   if (s.p50.count("BM_SimulatorSampled") && s.p50.count("BM_SimulatorMeanPose"))
     std::printf("  ratio simulator sampled (K = 16) / mean_pose = %.2fx (targets: mean_pose 0.5 ms, sampled 2 ms)\n",
                 s.p50["BM_SimulatorSampled"] / s.p50["BM_SimulatorMeanPose"]);
+  for (const char* n : {"BM_NullInsideRobot20k", "BM_NullSeenThrough20k"})
+    if (s.mean_us.count(n) && s.mean_us.count("BM_NullBox20k"))
+      std::printf("  %s: %.1f ns per voxel tested, %.1fx the box baseline (target 50 ns)\n", n, s.mean_us[n] * 1000 / 20000,
+                  s.mean_us[n] / s.mean_us["BM_NullBox20k"]);
   benchmark::Shutdown();
   return 0;
 }

@@ -108,7 +108,7 @@ TEST(SceneMirrorTest, ObjectPoseSigmaFromTheSceneFile) {
       "objects.yaml", "objects:\n  - {name: can, cylinder: [0.03, 0.1], pose: {xyz: [0.6, 0, 0.8], rpy: [0, 0, 0]},"
                       " position_sigma: 0.02, rotation_sigma: 0.035}\n");
   SceneMirror mirror(predictor::LoadRobot(kSource + "/config/robots/builtin.yaml"), predictor::LoadObjects(yaml));
-  const PoseEstimate& e = mirror.Snapshot().objects[0];
+  const PoseEstimate e = mirror.Snapshot().objects[0];  // a copy: the snapshot is a temporary
   EXPECT_DOUBLE_EQ(e.covariance(0, 0), 4e-4);
   EXPECT_DOUBLE_EQ(e.covariance(5, 5), 0.035 * 0.035);
   EXPECT_DOUBLE_EQ(e.covariance(0, 1), 0.0);

@@ -94,9 +94,9 @@ TEST(NullRegionsTest, VolumesInTheWorldAndOnALink) {
   EXPECT_TRUE(region.Contains(d.X_WL[static_cast<std::size_t>(tool.link->value())] * tool.centre_F));
 }
 
-// Cost per voxel tested (issue 5: ≤ 50 ns), measured here and printed; guarded loosely
-// because CI machines are shared.
-TEST(NullRegionsTest, CostPerVoxel) {
+// Both robot regions answer over a whole workspace of points (their cost per voxel is measured
+// by contactfusion_generators_bench, BM_Null*: timings belong in benchmarks, not tests).
+TEST(NullRegionsTest, AnswerOverTheWorkspace) {
   const scene::Robot& robot = Robot();
   scene::SphereModel spheres(robot.model);
   scene::KinematicsData d(robot.model);
@@ -113,20 +113,18 @@ TEST(NullRegionsTest, CostPerVoxel) {
   std::uniform_real_distribution<double> x(0.3, 1.1), y(-0.5, 0.5), z(0.75, 1.4);
   std::vector<Eigen::Vector3d> points(20000);
   for (auto& p : points) p = {x(rng), y(rng), z(rng)};
-  auto time = [&](const fusion::NullRegion& r) {
-    int hits = 0;
-    const auto a = std::chrono::steady_clock::now();
-    for (int rep = 0; rep < 5; ++rep)
-      for (const auto& p : points) hits += r.Contains(p);
-    const double ns = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - a).count() / (5.0 * points.size());
-    return std::make_pair(ns, hits);
+  auto hits = [&](const fusion::NullRegion& r) {
+    int n = 0;
+    for (const auto& p : points) n += r.Contains(p);
+    return n;
   };
-  const auto [inside_ns, inside_hits] = time(inside);
-  const auto [seen_ns, seen_hits] = time(seen);
-  std::printf("null regions: inside robot %.1f ns/voxel (%d hits), seen through %.1f ns/voxel (%d hits)\n", inside_ns,
-              inside_hits, seen_ns, seen_hits);
-  EXPECT_LT(seen_ns, 200.0);
-  EXPECT_LT(inside_ns, 1000.0);
+  // A wall of depth 1.2 m: the camera sees through the space in front of it, not behind it.
+  const int seen_hits = hits(seen);
+  EXPECT_GT(seen_hits, 0);
+  EXPECT_LT(seen_hits, static_cast<int>(points.size()));
+  // The arm at rest is outside this box of points; the palm's own centre is inside it.
+  EXPECT_LT(hits(inside), static_cast<int>(points.size()) / 2);
+  EXPECT_TRUE(inside.Contains(d.X_WL[static_cast<std::size_t>(*robot.model.FindLink("palm"))] * Eigen::Vector3d(0, 0, 0.02)));
 }
 
 }  // namespace

@@ -283,7 +283,7 @@ TEST(PredictionServiceTest, TouchesRefineTheObjectPose) {
     }
   }
   EXPECT_TRUE(refined);
-  const auto& now = service.mirror().Snapshot().objects[box];
+  const scene::PoseEstimate now = service.mirror().Snapshot().objects[box];  // a copy: the snapshot is a temporary
   EXPECT_LT(now.covariance(0, 0) + now.covariance(1, 1) + now.covariance(2, 2), 12e-4);  // less uncertain
 }
 

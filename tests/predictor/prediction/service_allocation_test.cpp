@@ -15,6 +15,7 @@ namespace contactfusion::predictor {
 namespace {
 
 TEST(ServiceAllocationTest, SteadyCycleInContactDoesNotAllocate) {
+  if (!bench::AllocationsCounted()) GTEST_SKIP() << "AddressSanitizer owns malloc here: allocations cannot be counted";
   PredictionService service(LoadServiceSetup(std::string(CONTACTFUSION_SOURCE_DIR) + "/config/service.yaml"));
   testing::ServiceInContact scenario(&service);
   std::vector<CycleOutput> taken;
