@@ -94,7 +94,8 @@ if(CONTACTFUSION_BUILD_TESTS)
     predictor/cli/progress_bar_test.cpp
     predictor/cli/fuse_command_test.cpp
     predictor/cli/render_command_test.cpp
-    predictor/cli/replay_command_test.cpp)
+    predictor/cli/replay_command_test.cpp
+    predictor/cli/validate_command_test.cpp)
   target_link_libraries(cli_tests PRIVATE contactfusion_cli)
 
   # Own binary: it replaces malloc to count allocations.

@@ -1,5 +1,6 @@
 #include "contactfusion/cli/validate_command.hpp"
 
+#include <charconv>
 #include <filesystem>
 #include <iomanip>
 #include <sstream>
@@ -12,23 +13,27 @@
 #include "contactfusion/validation/runner.hpp"
 
 namespace contactfusion::predictor {
-namespace {
 
 std::vector<int> ParseSeeds(const ValidateOptions& o) {
   if (o.seeds.empty()) return {o.seed};
-  const auto dash = o.seeds.find('-');
+  // Each side whole digits and in range: "1-2x" or "1e3" is an error, not 1-2 or 1.
+  auto number = [](std::string_view t, int* v) {
+    const auto r = std::from_chars(t.data(), t.data() + t.size(), *v);
+    return !t.empty() && t.front() != '-' && r.ec == std::errc() && r.ptr == t.data() + t.size();
+  };
+  const std::string_view text(o.seeds);
+  const auto dash = text.find('-');
   int a = 0, b = 0;
-  try {
-    a = std::stoi(o.seeds.substr(0, dash));
-    b = dash == std::string::npos ? a : std::stoi(o.seeds.substr(dash + 1));
-  } catch (const std::exception&) {
-    internal::ThrowLoadError("--seeds: got '", o.seeds, "', expected A-B (e.g. 1-5)");
-  }
-  CF_THROW_UNLESS(a <= b && b - a < 100, "--seeds: got '", o.seeds, "', expected A-B with A <= B (at most 100 seeds)");
+  const bool ok = number(text.substr(0, dash), &a) && (dash == std::string_view::npos ? (b = a, true) : number(text.substr(dash + 1), &b));
+  CF_THROW_UNLESS(ok, "--seeds: got '", o.seeds, "', expected A-B of whole numbers 0 to 2147483647 (e.g. 1-5)");
+  CF_THROW_UNLESS(a <= b && static_cast<long long>(b) - a < 100, "--seeds: got '", o.seeds,
+                  "', expected A-B with A <= B (at most 100 seeds)");
   std::vector<int> seeds;
-  for (int s = a; s <= b; ++s) seeds.push_back(s);
+  for (long long s = a; s <= b; ++s) seeds.push_back(static_cast<int>(s));  // long long: b may be INT_MAX
   return seeds;
 }
+
+namespace {
 
 // The rows compared on the touches both detect (predictor/validation/README.md "Rows"): each row against
 // the first fused row ("All"), so a row that detects only easy touches cannot look better.

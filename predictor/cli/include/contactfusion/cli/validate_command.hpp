@@ -6,6 +6,7 @@
 
 #include <iosfwd>
 #include <string>
+#include <vector>
 
 namespace contactfusion::predictor {
 
@@ -17,6 +18,10 @@ struct ValidateOptions {
   std::string report;    ///< output folder (default: validation-report)
   bool progress{true};  ///< a progress bar on standard error (the command line: only on a terminal)
 };
+
+/// The seeds of `options` (--seeds A-B, else --seed). @throws LoadError for anything but two
+/// whole numbers A <= B, at most 100 seeds apart.
+std::vector<int> ParseSeeds(const ValidateOptions& options);
 
 /// @return 0; 2 for a bad scenario or option (the message names the file and key).
 int RunValidate(const ValidateOptions& options, std::ostream& out, std::ostream& err);

@@ -1,0 +1,35 @@
+#include "contactfusion/cli/validate_command.hpp"
+
+#include <gtest/gtest.h>
+
+#include <climits>
+
+#include "contactfusion/common/error.hpp"
+#include "test_utils.hpp"
+
+namespace contactfusion::predictor {
+namespace {
+
+std::vector<int> Seeds(const std::string& text) {
+  ValidateOptions o;
+  o.seeds = text;
+  return ParseSeeds(o);
+}
+
+TEST(ValidateCommandTest, SeedsAreWholeNumbersAndAtMostOneHundred) {
+  EXPECT_EQ(Seeds("1-5"), (std::vector<int>{1, 2, 3, 4, 5}));
+  EXPECT_EQ(Seeds("7"), (std::vector<int>{7}));
+  // The largest seed ends the loop (an int counter used to overflow and never stop).
+  EXPECT_EQ(Seeds("2147483647-2147483647"), (std::vector<int>{INT_MAX}));
+  EXPECT_EQ(Seeds("2147483646-2147483647").size(), 2u);
+  for (const char* bad : {"1-2x", "1e3", "x", "-3", "1-", "-", "2147483648", "1.5-2"})
+    EXPECT_THROWS_MESSAGE(Seeds(bad), LoadError, "--seeds: got '.*', expected A-B of whole numbers");
+  EXPECT_THROWS_MESSAGE(Seeds("5-1"), LoadError, "expected A-B with A <= B");
+  EXPECT_THROWS_MESSAGE(Seeds("1-101"), LoadError, "at most 100 seeds");
+  ValidateOptions single;
+  single.seed = 3;
+  EXPECT_EQ(ParseSeeds(single), (std::vector<int>{3}));
+}
+
+}  // namespace
+}  // namespace contactfusion::predictor
