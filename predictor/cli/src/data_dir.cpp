@@ -29,4 +29,13 @@ std::string DataDir() {
 
 std::string DataFile(const std::string& relative) { return (fs::path(DataDir()) / relative).string(); }
 
+std::string OutputThatIsTheInput(const std::string& input, const std::vector<std::string>& outputs) {
+  if (input.empty() || input == "-") return {};
+  for (const std::string& out : outputs) {
+    std::error_code ec;
+    if (!out.empty() && out != "-" && fs::equivalent(input, out, ec) && !ec) return out;
+  }
+  return {};
+}
+
 }  // namespace contactfusion::predictor

@@ -9,6 +9,7 @@
 #include <set>
 #include <iostream>
 
+#include "contactfusion/cli/data_dir.hpp"
 #include "contactfusion/common/error.hpp"
 #include "contactfusion/fusion/condenser.hpp"
 #include "contactfusion/fusion/integrator.hpp"
@@ -126,6 +127,11 @@ int RunFuse(const FuseOptions& options, std::istream& stdin_stream, std::ostream
     return 2;
   }
 
+  if (const std::string same = OutputThatIsTheInput(options.input, {options.output, options.octomap, options.ply});
+      !same.empty()) {
+    err << "contactfusion fuse: " << same << ": is the input; refusing to write over it\n";
+    return 2;
+  }
   std::ifstream file;
   std::istream* in = &stdin_stream;
   const std::string name = options.input == "-" ? std::string("<stdin>") : options.input;

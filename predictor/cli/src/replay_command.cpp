@@ -67,6 +67,10 @@ int RunReplay(const ReplayOptions& options, std::istream& stdin_stream, std::ost
     err << "contactfusion replay: " << e.what() << '\n';
     return 2;
   }
+  if (const std::string same = OutputThatIsTheInput(options.input, {options.output, options.record}); !same.empty()) {
+    err << "contactfusion replay: " << same << ": is the input; refusing to write over it\n";
+    return 2;
+  }
   std::ifstream file;
   std::istream* in = &stdin_stream;
   const std::string name = options.input == "-" ? "<stdin>" : options.input;

@@ -112,6 +112,18 @@ TEST(FuseCommandTest, EveryRecordRejectedIsLoud) {
   EXPECT_EQ(nlohmann::json::parse(r.out)["rejected_total"]["unknown_source"], 2);
 }
 
+TEST(FuseCommandTest, RefusesToWriteOverItsInput) {
+  const std::string input = Temp("FuseCommandTest.own.jsonl");
+  std::ofstream(input) << Slurp(kExample);
+  FuseOptions o;
+  o.input = input;
+  o.output = input;
+  const FuseRun r = Fuse(o);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("is the input; refusing to write over it"), std::string::npos) << r.err;
+  EXPECT_EQ(Slurp(input), Slurp(kExample));
+}
+
 TEST(FuseCommandTest, ReadsStandardInput) {
   FuseOptions o;
   o.input = "-";

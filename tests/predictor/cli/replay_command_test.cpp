@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -149,6 +150,32 @@ TEST(ReplayCommandTest, StreamsCyclesAndNamesSilentSensors) {
   o.strict = true;
   std::ostringstream out2, err2;
   EXPECT_EQ(RunReplay(o, none, out2, err2), 3);
+}
+
+// --record or --output naming the input (also through a symbolic link) is refused before
+// anything is opened for writing: the input is left as it was.
+TEST(ReplayCommandTest, RefusesToWriteOverItsInput) {
+  const std::string input = ::testing::TempDir() + "ReplayCommandTest.own.jsonl";
+  std::ifstream example(kExample);
+  std::stringstream text;
+  text << example.rdbuf();
+  std::ofstream(input) << text.str();
+  const std::string link = ::testing::TempDir() + "ReplayCommandTest.own_link.jsonl";
+  std::filesystem::remove(link);
+  std::filesystem::create_symlink(input, link);
+  for (const std::string& target : {input, link}) {
+    ReplayOptions o;
+    o.input = input;
+    o.record = target;
+    std::istringstream none;
+    std::ostringstream out, err;
+    EXPECT_EQ(RunReplay(o, none, out, err), 2);
+    EXPECT_NE(err.str().find("is the input; refusing to write over it"), std::string::npos) << err.str();
+  }
+  std::ifstream after(input);
+  std::stringstream again;
+  again << after.rdbuf();
+  EXPECT_EQ(again.str(), text.str());
 }
 
 }  // namespace

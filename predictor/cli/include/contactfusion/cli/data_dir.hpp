@@ -1,9 +1,11 @@
 #pragma once
 /// @file
 /// Where the commands find their built-in data (config/, meshes/): beside the binary, so an
-/// installed `contactfusion` works wherever it is and whatever happened to the clone.
+/// installed `contactfusion` works wherever it is and whatever happened to the clone; and the
+/// commands' common check of their output paths.
 
 #include <string>
+#include <vector>
 
 namespace contactfusion::predictor {
 
@@ -14,5 +16,9 @@ std::string DataDir();
 
 /// `relative` (e.g. "config/service.yaml") inside DataDir().
 std::string DataFile(const std::string& relative);
+
+/// The first of `outputs` that names the same existing file as `input` (through links and
+/// different spellings), or empty: a command refuses to write over what it reads.
+std::string OutputThatIsTheInput(const std::string& input, const std::vector<std::string>& outputs);
 
 }  // namespace contactfusion::predictor
