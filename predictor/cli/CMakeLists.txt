@@ -3,6 +3,7 @@ find_package(CLI11 QUIET CONFIG)
 # The commands, one file each; main.cpp only parses the command line.
 contactfusion_library(contactfusion_cli cli
   src/data_dir.cpp
+  src/command_input.cpp
   src/fuse_command.cpp
   src/inspect_command.cpp
   src/render_command.cpp

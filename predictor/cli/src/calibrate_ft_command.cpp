@@ -5,6 +5,7 @@
 #include <iomanip>
 #include <iostream>
 
+#include "contactfusion/cli/command_input.hpp"
 #include "contactfusion/common/error.hpp"
 #include "contactfusion/generators/hand_calibration.hpp"
 #include "contactfusion/generators/hand_model.hpp"
@@ -31,15 +32,11 @@ int RunCalibrateFt(const CalibrateFtOptions& options, std::istream& stdin_stream
     CF_THROW_UNLESS(mirror.robot().force_torque.has_value(), options.robot, ": the robot has no force_torque sensor");
     const generators::HandModel hand(mirror.robot(), 0.01);
     const bool flip = mirror.robot().wrench_convention == scene::WrenchConvention::kMeasuredBySensor;
-    std::ifstream file;
-    std::istream* in = &stdin_stream;
-    if (options.input != "-") {
-      file.open(options.input);
-      CF_THROW_UNLESS(file.good(), options.input, ": cannot open the readings");
-      in = &file;
-    }
-    const std::string name = options.input == "-" ? "<stdin>" : options.input;
-    const auto dir = std::filesystem::absolute(options.input == "-" ? "." : options.input).parent_path();
+    CommandInput input(options.input, stdin_stream);
+    CF_THROW_UNLESS(input.ok(), options.input, ": cannot open the readings");
+    std::istream* in = &input.stream();
+    const std::string& name = input.name();
+    const std::filesystem::path& dir = input.dir();
     // A still pose: joint states within still_tolerance of its first one; its wrenches averaged.
     std::vector<generators::StillPose> poses;
     Eigen::VectorXd q_ref;
@@ -59,8 +56,7 @@ int RunCalibrateFt(const CalibrateFtOptions& options, std::istream& stdin_stream
       const std::optional<Reading> r = ParseReading(line, where, dir);
       if (!r) continue;
       if (r->kind == Reading::Kind::kJointState) {
-        static const std::vector<std::string> kNone;
-        if (auto e = mirror.SetJointPositions(r->joint_names ? *r->joint_names : kNone, r->joint_positions, r->stamp))
+        if (auto e = mirror.SetJointPositions(r->names(), r->joint_positions, r->stamp))
           throw InputError(where + ": joint_state: " + e->detail);
         const Eigen::VectorXd& q = mirror.kinematics().q;
         if (q_ref.size() == 0 || (q - q_ref).cwiseAbs().maxCoeff() > options.still_tolerance) {

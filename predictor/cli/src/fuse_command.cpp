@@ -9,6 +9,7 @@
 #include <set>
 #include <iostream>
 
+#include "contactfusion/cli/command_input.hpp"
 #include "contactfusion/cli/data_dir.hpp"
 #include "contactfusion/common/error.hpp"
 #include "contactfusion/fusion/condenser.hpp"
@@ -132,17 +133,13 @@ int RunFuse(const FuseOptions& options, std::istream& stdin_stream, std::ostream
     err << "contactfusion fuse: " << same << ": is the input; refusing to write over it\n";
     return 2;
   }
-  std::ifstream file;
-  std::istream* in = &stdin_stream;
-  const std::string name = options.input == "-" ? std::string("<stdin>") : options.input;
-  if (options.input != "-") {
-    file.open(options.input);
-    if (!file.good()) {
-      err << "contactfusion fuse: " << options.input << ": cannot open the input file\n";
-      return 2;
-    }
-    in = &file;
+  CommandInput input(options.input, stdin_stream);
+  if (!input.ok()) {
+    err << "contactfusion fuse: " << options.input << ": cannot open the input file\n";
+    return 2;
   }
+  std::istream* in = &input.stream();
+  const std::string& name = input.name();
 
   fusion::Integrator integrator(config.integrator);
   fusion::CondenseScratch scratch;

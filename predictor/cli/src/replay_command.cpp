@@ -7,6 +7,7 @@
 #include <iostream>
 #include <map>
 
+#include "contactfusion/cli/command_input.hpp"
 #include "contactfusion/cli/data_dir.hpp"
 #include "contactfusion/common/error.hpp"
 #include "contactfusion/io/fuse_records.hpp"
@@ -71,18 +72,14 @@ int RunReplay(const ReplayOptions& options, std::istream& stdin_stream, std::ost
     err << "contactfusion replay: " << same << ": is the input; refusing to write over it\n";
     return 2;
   }
-  std::ifstream file;
-  std::istream* in = &stdin_stream;
-  const std::string name = options.input == "-" ? "<stdin>" : options.input;
-  if (options.input != "-") {
-    file.open(options.input);
-    if (!file.good()) {
-      err << "contactfusion replay: " << options.input << ": cannot open the readings\n";
-      return 2;
-    }
-    in = &file;
+  CommandInput input(options.input, stdin_stream);
+  if (!input.ok()) {
+    err << "contactfusion replay: " << options.input << ": cannot open the readings\n";
+    return 2;
   }
-  const std::filesystem::path dir = std::filesystem::absolute(options.input == "-" ? "." : options.input).parent_path();
+  std::istream* in = &input.stream();
+  const std::string& name = input.name();
+  const std::filesystem::path& dir = input.dir();
   std::ofstream record;
   std::unique_ptr<JsonlBatchRecorder> recorder;
   if (!options.record.empty()) {

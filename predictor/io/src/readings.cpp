@@ -81,17 +81,9 @@ std::shared_ptr<const generators::DepthImage> ReadDepth(const json& j, Timestamp
 
 }  // namespace
 
-const char* ReadingTypeName(Reading::Kind kind) {
-  switch (kind) {
-    case Reading::Kind::kJointState: return "joint_state";
-    case Reading::Kind::kWrench: return "wrench";
-    case Reading::Kind::kTactile: return "tactile";
-    case Reading::Kind::kDepth: return "depth";
-    case Reading::Kind::kObjectPose: return "object_pose";
-    case Reading::Kind::kTare: return "tare";
-    case Reading::Kind::kReset: return "reset";
-  }
-  return "?";
+const std::vector<std::string>& Reading::names() const {
+  static const std::vector<std::string> kNone;
+  return joint_names ? *joint_names : kNone;
 }
 
 std::optional<Reading> ParseReading(const std::string& line, const std::string& where, const std::filesystem::path& dir) {
@@ -107,8 +99,10 @@ std::optional<Reading> ParseReading(const std::string& line, const std::string& 
     const std::string type = j["type"];
     Reading r;
     r.stamp = Stamp(j, where);
-    if (type == "joint_state") {
-      r.kind = Reading::Kind::kJointState;
+    const std::optional<Reading::Kind> kind = ParseEnumName<Reading::Kind>(type);
+    if (!kind) Fail(where, "type", "got \"" + type + "\", expected joint_state, wrench, tactile, depth, object_pose, tare or reset");
+    r.kind = *kind;
+    if (r.kind == Reading::Kind::kJointState) {
       const json& n = Field(j, "name", where, "an array of joint names");
       if (!n.is_array()) Fail(where, "name", "expected an array of joint names");
       auto names = std::make_shared<std::vector<std::string>>();
@@ -118,13 +112,11 @@ std::optional<Reading> ParseReading(const std::string& line, const std::string& 
       }
       r.joint_positions = Numbers(j, "position", where, names->size());
       r.joint_names = std::move(names);
-    } else if (type == "wrench") {
-      r.kind = Reading::Kind::kWrench;
+    } else if (r.kind == Reading::Kind::kWrench) {
       r.wrench.stamp = r.stamp;
       r.wrench.force_S = Vec3(j, "force", where);
       r.wrench.torque_S = Vec3(j, "torque", where);
-    } else if (type == "tactile") {
-      r.kind = Reading::Kind::kTactile;
+    } else if (r.kind == Reading::Kind::kTactile) {
       r.tactile.stamp = r.stamp;
       const json& pads = Field(j, "pads", where, "an array of pads");
       if (!pads.is_array()) Fail(where, "pads", "expected an array of arrays of numbers");
@@ -132,11 +124,9 @@ std::optional<Reading> ParseReading(const std::string& line, const std::string& 
         json wrapper = {{"p", pads[i]}};
         r.tactile.pads.push_back(Numbers(wrapper, "p", where + ": pads[" + std::to_string(i) + "]", 0));
       }
-    } else if (type == "depth") {
-      r.kind = Reading::Kind::kDepth;
+    } else if (r.kind == Reading::Kind::kDepth) {
       r.depth = ReadDepth(j, r.stamp, where, dir);
-    } else if (type == "object_pose") {
-      r.kind = Reading::Kind::kObjectPose;
+    } else if (r.kind == Reading::Kind::kObjectPose) {
       const json& obj = Field(j, "object", where, "an object name");
       if (!obj.is_string()) Fail(where, "object", "expected a name");
       r.object = obj.get<std::string>();
@@ -149,13 +139,7 @@ std::optional<Reading> ParseReading(const std::string& line, const std::string& 
         const auto c = Numbers(j, "covariance", where, 36);
         for (int k = 0; k < 36; ++k) e.covariance(k / 6, k % 6) = c[static_cast<std::size_t>(k)];
       }
-    } else if (type == "tare") {
-      r.kind = Reading::Kind::kTare;
-    } else if (type == "reset") {
-      r.kind = Reading::Kind::kReset;
-    } else {
-      Fail(where, "type", "got \"" + type + "\", expected joint_state, wrench, tactile, depth, object_pose, tare or reset");
-    }
+    }  // tare and reset carry nothing but their stamp
     return r;
   } catch (const json::exception& e) {
     throw InputError(where + ": " + e.what());
@@ -168,7 +152,7 @@ std::string FormatReading(const Reading& r, const std::string& depth_file) {
   j["stamp_ns"] = r.stamp.ns();
   switch (r.kind) {
     case Reading::Kind::kJointState:
-      j["name"] = r.joint_names ? *r.joint_names : std::vector<std::string>{};
+      j["name"] = r.names();
       j["position"] = r.joint_positions;
       break;
     case Reading::Kind::kWrench:
@@ -198,10 +182,8 @@ std::string FormatReading(const Reading& r, const std::string& depth_file) {
 }
 
 std::optional<Refusal> Deliver(const Reading& r, PredictionService* service) {
-  static const std::vector<std::string> kNoNames;
   switch (r.kind) {
-    case Reading::Kind::kJointState:
-      return service->OnJointState(r.stamp, r.joint_names ? *r.joint_names : kNoNames, r.joint_positions);
+    case Reading::Kind::kJointState: return service->OnJointState(r.stamp, r.names(), r.joint_positions);
     case Reading::Kind::kWrench: return service->OnWrench(r.wrench);
     case Reading::Kind::kTactile: return service->OnTactile(r.tactile);
     case Reading::Kind::kDepth: return r.depth ? service->OnDepth(*r.depth) : std::optional<Refusal>(Refusal{RefusalKind::kInvalid, "no image"});

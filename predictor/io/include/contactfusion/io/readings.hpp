@@ -11,12 +11,14 @@
 /// to the readings file), object_pose (object, position, orientation x y z w, optional
 /// covariance: 36 numbers, row-major, position then rotation), tare or reset.
 
+#include <array>
 #include <filesystem>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "contactfusion/common/enum_names.hpp"
 #include "contactfusion/common/timestamp.hpp"
 #include "contactfusion/generators/force_torque_generator.hpp"
 #include "contactfusion/generators/range_generator.hpp"
@@ -40,10 +42,19 @@ struct Reading {
   std::shared_ptr<const generators::DepthImage> depth;  ///< depth
   std::string object;                  ///< object_pose: the object's name
   scene::PoseEstimate object_pose;     ///< object_pose
+
+  /// The joint names, or an empty list when there are none.
+  const std::vector<std::string>& names() const;
 };
 
+constexpr std::array<EnumName<Reading::Kind>, 7> EnumNames(Reading::Kind*) {
+  using K = Reading::Kind;
+  return {{{K::kJointState, "joint_state"}, {K::kWrench, "wrench"}, {K::kTactile, "tactile"}, {K::kDepth, "depth"},
+           {K::kObjectPose, "object_pose"}, {K::kTare, "tare"}, {K::kReset, "reset"}}};
+}
+
 /// The reading's type name as the codec writes it ("joint_state", "wrench", ...).
-const char* ReadingTypeName(Reading::Kind kind);
+inline const char* ReadingTypeName(Reading::Kind kind) { return NameOfEnum(kind).data(); }
 
 /// Parses one line; std::nullopt for a blank line. `where` is `FILE:LINE`; `dir` is the
 /// folder image paths are relative to. @throws InputError naming `where` and the field.
