@@ -85,7 +85,8 @@ if(CONTACTFUSION_BUILD_TESTS)
   contactfusion_add_test_binary(validation_tests
     predictor/validation/report_test.cpp
     predictor/validation/runner_test.cpp
-    predictor/validation/sensor_models_test.cpp)
+    predictor/validation/sensor_models_test.cpp
+    predictor/validation/touch_metrics_test.cpp)
   target_link_libraries(validation_tests PRIVATE contactfusion_validation ZLIB::ZLIB)
 
   contactfusion_add_test_binary(cli_tests

@@ -104,18 +104,27 @@ struct TableCells {
 
 TableCells MakeTableCells(const ValidationResults& results) {
   TableCells cells;
-  cells.header = {"Row",           "Detected",         "\u03b5 [cm]",          "\u03c3 [cm]",
-                  "False/s",       "Paper detected",   "Paper \u03b5 [cm]",    "Paper \u03c3 [cm]"};
-  cells.paper_column = {false, false, false, false, false, true, true, true};
+  cells.header = {"Row",          "Detected",       "Recall",        "Precision",         "Spurious",
+                  "\u03b5 [cm]",  "\u03c3 [cm]",    "Top-1",         "\u03b5 top [cm]",   "Delay [ms]",
+                  "ECE",          "False/s",        "Paper detected", "Paper \u03b5 [cm]", "Paper \u03c3 [cm]"};
+  cells.paper_column.assign(cells.header.size(), false);
+  for (std::size_t c = cells.header.size() - 3; c < cells.header.size(); ++c) cells.paper_column[c] = true;
   for (const RowResult& row : results.rows) {
     std::vector<std::string> line;
     line.push_back(row.name);
     line.push_back(DetectedCell(row.detected, row.total));
+    line.push_back(Format("%.2f", row.recall));
+    line.push_back(Format("%.2f", row.precision));
+    line.push_back(Format("%.1f", row.spurious_per_touch));
     const bool any = row.detected > 0;
     line.push_back(any && std::isfinite(row.error_mean_m) && std::isfinite(row.error_sd_m)
                        ? Format("%.2f \u00b1 %.2f", 100.0 * row.error_mean_m, 100.0 * row.error_sd_m)
                        : kDash);
     line.push_back(any ? CentimetreCell(row.sigma_mean_m) : kDash);
+    line.push_back(Format("%.0f%%", 100.0 * row.top1_hit));
+    line.push_back(row.top1_hit > 0 || row.top1_error_m > 0 ? CentimetreCell(row.top1_error_m) : kDash);
+    line.push_back(row.delayed > 0 ? Format("%.0f", 1000.0 * row.delay_median_s) : kDash);
+    line.push_back(Format("%.2f", row.calibration_error));
     line.push_back(std::isfinite(row.false_per_s) ? Format("%.3f", row.false_per_s) : kDash);
     if (row.paper) {
       line.push_back(DetectedCell(row.paper->detected, row.paper->total));
@@ -268,7 +277,20 @@ Json ResultsJson(const ValidationResults& results) {
     out["error_mean_m"] = Round(row.error_mean_m, kPerMetre);
     out["error_sd_m"] = Round(row.error_sd_m, kPerMetre);
     out["sigma_mean_m"] = Round(row.sigma_mean_m, kPerMetre);
+    out["recall"] = Round(row.recall, kPerLikelihood);
+    out["precision"] = Round(row.precision, kPerLikelihood);
+    out["spurious_per_touch"] = Round(row.spurious_per_touch, kPerLikelihood);
+    out["top1_hit"] = Round(row.top1_hit, kPerLikelihood);
+    out["top1_error_m"] = Round(row.top1_error_m, kPerMetre);
+    out["delay_median_s"] = Round(row.delay_median_s, kPerSecond);
+    out["calibration_error"] = Round(row.calibration_error, kPerLikelihood);
     out["false_per_s"] = Round(row.false_per_s, kPerRate);
+    Json bins = Json::array();
+    for (const ReliabilityBin& b : row.reliability)
+      bins.push_back(Json::object({{"count", b.count},
+                                   {"mean_confidence", Round(b.mean_confidence, kPerLikelihood)},
+                                   {"matched_share", Round(b.matched_share, kPerLikelihood)}}));
+    out["reliability"] = std::move(bins);
     if (with_paper && row.paper) {
       out["paper"] = Json::object({{"detected", row.paper->detected},
                       {"total", row.paper->total},
@@ -306,11 +328,29 @@ Json ResultsJson(const ValidationResults& results) {
     Json touch_rows = Json::array();
     for (std::size_t r = 0; r < touch.rows.size(); ++r) {
       const TouchRowResult& result = touch.rows[r];
+      Json contacts = Json::array();
+      for (const ReportedContact& c : result.contacts)
+        contacts.push_back(Json::object({{"centroid", Point(c.centroid_W)},
+                                         {"sigma_m", Round(c.sigma_m, kPerMetre)},
+                                         {"total_likelihood", Round(c.total_likelihood, kPerLikelihood)},
+                                         {"peak_likelihood", Round(c.peak_likelihood, kPerLikelihood)},
+                                         {"confidence", Round(c.confidence, kPerLikelihood)},
+                                         {"sources", c.sources},
+                                         {"link", c.link}}));
+      Json match = Json::array();
+      for (const auto& [region, contact] : result.match) match.push_back(Json::array({region, contact}));
       touch_rows.push_back(Json::object({{"name", results.rows[r].name},
+                            {"measured", result.measured},
                             {"detected", result.detected},
                             {"error_m", Round(result.error_m, kPerMetre)},
                             {"sigma_m", Round(result.sigma_m, kPerMetre)},
-                            {"contacts", result.contacts}}));
+                            {"strongest", result.strongest},
+                            {"strongest_distance_m", result.strongest >= 0 && std::isfinite(result.strongest_distance_m)
+                                                         ? Json(Round(result.strongest_distance_m, kPerMetre))
+                                                         : Json()},
+                            {"delay_s", result.delay_s ? Json(Round(*result.delay_s, kPerSecond)) : Json()},
+                            {"contacts", std::move(contacts)},
+                            {"match", std::move(match)}}));
     }
     out["rows"] = std::move(touch_rows);
     touches.push_back(std::move(out));

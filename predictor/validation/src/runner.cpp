@@ -1,4 +1,5 @@
 #include "contactfusion/validation/runner.hpp"
+#include "contactfusion/validation/touch_metrics.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -32,6 +33,9 @@ double Seconds(Clock::time_point a) { return std::chrono::duration<double>(Clock
 constexpr int kBackOffs = 2;         // times a start in contact is moved back
 constexpr double kBackOff = 0.03;    // m each time
 Timestamp At(double t) { return TimestampFromSeconds(t); }
+constexpr double kTopHitRadius = 0.02;  // m: the strongest contact this close to a region is a hit
+
+
 
 /// One touch as simulated: what happened and everything the sensors delivered.
 struct Recording {
@@ -317,6 +321,31 @@ struct RowRun {
   std::vector<TouchView> views;
 };
 
+bool AnyNear(const std::vector<AttributedContact>& contacts, const std::vector<Eigen::Vector3d>& regions, double radius) {
+  for (const AttributedContact& a : contacts)
+    for (const Eigen::Vector3d& g : regions)
+      if ((a.contact.centroid_W - g).norm() < radius) return true;
+  return false;
+}
+
+// One touch's figures at its measuring cycle: every contact kept, matched with the regions.
+void Measure(const PredictionService& svc, const std::vector<AttributedContact>& contacts,
+             const std::vector<Eigen::Vector3d>& regions, double radius, TouchRowResult* result) {
+  result->measured = true;
+  for (const AttributedContact& a : contacts) {
+    ReportedContact r;
+    r.centroid_W = a.contact.centroid_W;
+    r.sigma_m = a.contact.sigma_m;
+    r.total_likelihood = a.contact.total_likelihood;
+    r.peak_likelihood = a.contact.peak_likelihood;
+    r.confidence = a.confidence;
+    for (fusion::SourceId id : a.contact.sources) r.sources.emplace_back(svc.SourceName(id));
+    if (a.link) r.link = svc.mirror().model().links()[a.link->value()].name;
+    result->contacts.push_back(std::move(r));
+  }
+  ScoreTouch(regions, radius, result);
+}
+
 TouchView CaptureView(const PredictionService& svc, const std::vector<AttributedContact>& contacts, int touch,
                       const std::string& row, const std::vector<Eigen::Vector3d>& truth) {
   TouchView v;
@@ -388,29 +417,12 @@ RowRun ReplayRow(const Setup& s, const RowConfig& row, const std::vector<Recordi
         // without), so a flickering or id-churning contact is not counted every cycle.
         if (t >= rec.move_start && t < free_end && !c.contacts.empty() && !had_contacts) run.false_contacts += 1;
         had_contacts = !c.contacts.empty();
-        if (dropped || measured || t < rec.stop - 1e-9 || c.contacts.empty()) continue;
-        // ε at the first cycle at or after the stop: each region's nearest contact.
-        double error = 0, sigma = 0, nearest_any = 1e9;
-        for (const Eigen::Vector3d& g : rec.touch.ground_truth_W) {
-          const AttributedContact* best = nullptr;
-          double dist = 1e9;
-          for (const AttributedContact& a : c.contacts) {
-            const double dd = (a.contact.centroid_W - g).norm();
-            if (dd < dist) {
-              dist = dd;
-              best = &a;
-            }
-          }
-          error += dist;
-          sigma += best->contact.sigma_m;
-          nearest_any = std::min(nearest_any, dist);
-        }
-        if (nearest_any > p.detect_radius) continue;  // nothing near the touch yet
-        const double n = static_cast<double>(rec.touch.ground_truth_W.size());
-        result.detected = true;
-        result.error_m = error / n;
-        result.sigma_m = sigma / n;
-        result.contacts = static_cast<int>(c.contacts.size());
+        if (dropped) continue;
+        if (!result.delay_s && t >= rec.onset - 1e-9 && AnyNear(c.contacts, rec.touch.ground_truth_W, p.detect_radius))
+          result.delay_s = t - rec.onset;
+        if (measured || t < rec.stop - 1e-9) continue;
+        // The measuring cycle: the first at or after the stop, matched one to one.
+        Measure(svc, c.contacts, rec.touch.ground_truth_W, p.detect_radius, &result);
         measured = true;
         if (want_view) run.views.push_back(CaptureView(svc, c.contacts, static_cast<int>(ti), row.name, rec.touch.ground_truth_W));
       }
@@ -419,27 +431,14 @@ RowRun ReplayRow(const Setup& s, const RowConfig& row, const std::vector<Recordi
   return run;
 }
 
-RowResult Aggregate(const RowConfig& config, const RowRun& run, const std::vector<Recording>& recs) {
+RowResult Aggregate(const RowConfig& config, const RowRun& run, const std::vector<Recording>& recs, const ProtocolConfig& p) {
   RowResult r;
   r.name = config.name;
   r.paper = config.paper;
-  std::vector<double> errors, sigmas;
-  for (std::size_t i = 0; i < recs.size(); ++i) {
-    if (recs[i].touch.dropped) continue;
-    ++r.total;
-    if (!run.touches[i].detected) continue;
-    ++r.detected;
-    errors.push_back(run.touches[i].error_m);
-    sigmas.push_back(run.touches[i].sigma_m);
-  }
-  if (!errors.empty()) {
-    const double n = static_cast<double>(errors.size());
-    r.error_mean_m = std::accumulate(errors.begin(), errors.end(), 0.0) / n;
-    double ss = 0;
-    for (double e : errors) ss += (e - r.error_mean_m) * (e - r.error_mean_m);
-    r.error_sd_m = std::sqrt(ss / n);
-    r.sigma_mean_m = std::accumulate(sigmas.begin(), sigmas.end(), 0.0) / n;
-  }
+  std::vector<TouchOutcome> touches;
+  for (std::size_t i = 0; i < recs.size(); ++i)
+    if (!recs[i].touch.dropped) touches.push_back({static_cast<int>(recs[i].touch.ground_truth_W.size()), &run.touches[i]});
+  SummarizeTouches(touches, p.detect_radius, kTopHitRadius, &r);
   r.false_per_s = run.free_time > 0 ? run.false_contacts / run.free_time : 0;
   return r;
 }
@@ -480,11 +479,6 @@ void ParallelFor(int n, int jobs, F&& f, const std::function<void()>& tick) {
   (void)done.load();
 }
 
-double Median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n == 0 ? 0 : (n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]));
-}
 
 }  // namespace
 
@@ -504,7 +498,27 @@ RowResult MedianOverSeeds(const std::vector<std::vector<RowResult>>& per_seed, s
   m.error_mean_m = median([](const RowResult& x) { return x.error_mean_m; }, true);
   m.error_sd_m = median([](const RowResult& x) { return x.error_sd_m; }, true);
   m.sigma_mean_m = median([](const RowResult& x) { return x.sigma_mean_m; }, true);
+  m.recall = median([](const RowResult& x) { return x.recall; });
+  m.precision = median([](const RowResult& x) { return x.precision; });
+  m.spurious_per_touch = median([](const RowResult& x) { return x.spurious_per_touch; });
+  m.top1_hit = median([](const RowResult& x) { return x.top1_hit; });
+  m.top1_error_m = median([](const RowResult& x) { return x.top1_error_m; }, true);
+  m.delay_median_s = median([](const RowResult& x) { return x.delay_median_s; }, true);
+  m.delayed = static_cast<int>(std::lround(median([](const RowResult& x) { return x.delayed; })));
+  m.calibration_error = median([](const RowResult& x) { return x.calibration_error; });
   m.false_per_s = median([](const RowResult& x) { return x.false_per_s; });
+  // The reliability diagram pools every seed's contacts (a median of bins means nothing).
+  for (std::size_t b = 0; b < m.reliability.size(); ++b) {
+    double n = 0, confidence = 0, matched = 0;
+    for (const auto& seed_rows : per_seed) {
+      if (b >= seed_rows[r].reliability.size()) continue;
+      const ReliabilityBin& x = seed_rows[r].reliability[b];
+      n += x.count;
+      confidence += x.count * x.mean_confidence;
+      matched += x.count * x.matched_share;
+    }
+    m.reliability[b] = {static_cast<int>(n), n > 0 ? confidence / n : 0.0, n > 0 ? matched / n : 0.0};
+  }
   return m;
 }
 
@@ -596,7 +610,7 @@ ValidationResults RunValidation(const ScenarioConfig& sc, const ValidationOption
         [&] { report("fusing rows"); });
     fusion_s += Seconds(t_fusion);
     std::vector<RowResult> row_results;
-    for (int r = 0; r < rows; ++r) row_results.push_back(Aggregate(sc.rows[r], runs[r], recs));
+    for (int r = 0; r < rows; ++r) row_results.push_back(Aggregate(sc.rows[r], runs[r], recs, sc.protocol));
     per_seed.push_back(row_results);
     if (si == 0) {
       for (int i = 0; i < n; ++i) {

@@ -62,6 +62,10 @@ ValidationResults MakeResults() {
   tactile.detected = 1;
   tactile.total = 3;
   tactile.error_mean_m = 0.0152;
+  tactile.top1_hit = 0.5;
+  tactile.top1_error_m = 0.011;
+  tactile.delay_median_s = 0.012;
+  tactile.delayed = 2;
   tactile.error_sd_m = 0.0;
   tactile.sigma_mean_m = 0.0031;
   tactile.false_per_s = 1.5;
@@ -83,7 +87,19 @@ ValidationResults MakeResults() {
       row.detected = detected[r][t];
       row.error_m = row.detected ? 0.004 + 0.003 * t + 0.002 * r : 0.0;
       row.sigma_m = row.detected ? 0.003 + 0.001 * r : 0.0;
-      row.contacts = row.detected ? 1 : 0;
+      if (row.detected) {
+        ReportedContact c;
+        c.centroid_W = touch.ground_truth_W.front() + Eigen::Vector3d(row.error_m, 0, 0);
+        c.sigma_m = row.sigma_m;
+        c.total_likelihood = 2.5;
+        c.confidence = 0.8;
+        c.sources = {"ft", "tactile"};
+        c.link = "finger1_distal";
+        row.contacts.push_back(c);
+        row.match = {{0, 0}};
+        row.strongest = 0;
+        row.strongest_distance_m = row.error_m;
+      }
       touch.rows.push_back(row);
     }
     results.touches.push_back(touch);
@@ -408,7 +424,9 @@ TEST(ValidationReportTest, ResultsJsonIsByteIdenticalAndHasTheContractsKeys) {
   EXPECT_EQ(json.count("views"), 0u) << "views go into report.html only";
   ASSERT_EQ(json["rows"].size(), 3u);
   EXPECT_EQ(Keys(json["rows"][0]), (std::vector<std::string>{"name", "detected", "total", "error_mean_m", "error_sd_m",
-                                                             "sigma_mean_m", "false_per_s", "paper"}));
+                                                             "sigma_mean_m", "recall", "precision", "spurious_per_touch",
+                                                             "top1_hit", "top1_error_m", "delay_median_s",
+                                                             "calibration_error", "false_per_s", "reliability", "paper"}));
   EXPECT_EQ(Keys(json["rows"][0]["paper"]), (std::vector<std::string>{"detected", "total", "error_m", "sigma_m"}));
   EXPECT_EQ(json["rows"][2].count("paper"), 0u) << "Tactile has no paper figures";
   EXPECT_EQ(json["rows"][0]["error_mean_m"].get<double>(), 0.012346);  // rounded to 1e-6 m
@@ -422,7 +440,15 @@ TEST(ValidationReportTest, ResultsJsonIsByteIdenticalAndHasTheContractsKeys) {
   EXPECT_EQ(touch["ground_truth"], Json::parse("[[0.4, 0.1, 0.2], [0.45, 0.1, 0.21]]"));
   EXPECT_EQ(touch["approach"], Json::parse("[0.0, -1.0, 0.0]"));
   ASSERT_EQ(touch["rows"].size(), 3u);
-  EXPECT_EQ(Keys(touch["rows"][0]), (std::vector<std::string>{"name", "detected", "error_m", "sigma_m", "contacts"}));
+  EXPECT_EQ(Keys(touch["rows"][0]), (std::vector<std::string>{"name", "measured", "detected", "error_m", "sigma_m", "strongest",
+                                                              "strongest_distance_m", "delay_s", "contacts", "match"}));
+  // Every contact of the measuring cycle and the matching, so the figures can be recomputed.
+  const Json& kept = touch["rows"][0]["contacts"];
+  ASSERT_EQ(kept.size(), 1u);
+  EXPECT_EQ(Keys(kept[0]), (std::vector<std::string>{"centroid", "sigma_m", "total_likelihood", "peak_likelihood",
+                                                     "confidence", "sources", "link"}));
+  EXPECT_EQ(kept[0]["sources"], Json::parse(R"(["ft", "tactile"])"));
+  EXPECT_EQ(touch["rows"][0]["match"], Json::parse("[[0, 0]]"));
   EXPECT_EQ(touch["rows"][2]["name"], "Tactile");
   EXPECT_EQ(touch["rows"][2]["detected"], true);
   const Json& dropped = json["touches"][3];
@@ -472,7 +498,7 @@ TEST(ValidationReportTest, TableTextShowsRowsAndPaperFiguresInAlignedColumns) {
   EXPECT_NE(lines[0].find("synthetic"), std::string::npos);
   // The paper columns are right-aligned, so every line of the table ends in the same column.
   for (std::size_t i = 2; i < lines.size(); ++i) EXPECT_EQ(DisplayWidth(lines[i]), DisplayWidth(lines[1])) << text;
-  // Tactile has no paper figures: a dash in each of the three paper columns.
+  // Tactile has no paper figures: a dash in each of the three paper columns (and none else).
   EXPECT_EQ(Count(lines[5], "\u2014"), 3u) << lines[5];
   EXPECT_EQ(lines[5].substr(lines[5].size() - 3), "\u2014");
   // Columns line up: "Fused" row's detected cell ends where the header's "Detected" ends.

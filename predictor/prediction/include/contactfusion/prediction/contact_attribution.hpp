@@ -34,6 +34,9 @@ struct AttributedContact {
   /// that explain one wrench sum to it (force_apportioning.hpp). `contact.f_W` is the
   /// fusion's likelihood-weighted mean instead, the whole force at every contact.
   std::optional<Eigen::Vector3d> force_W;
+  /// The probability that this contact is real, in [0, 1] (contact_confidence.hpp): the
+  /// service's calibrated estimate from what evidences it.
+  double confidence{1.0};
 };
 
 struct ContactEvent {

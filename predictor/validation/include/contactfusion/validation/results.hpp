@@ -9,6 +9,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace contactfusion::predictor {
@@ -20,6 +21,13 @@ struct PaperFigures {
   double sigma_m{0};  ///< σ mean
 };
 
+/// One bin of a reliability diagram (touch_metrics.hpp).
+struct ReliabilityBin {
+  int count{0};
+  double mean_confidence{0};
+  double matched_share{0};  ///< of its contacts, the share that matched a region
+};
+
 /// One row of the table (aggregated over the touches that touched).
 struct RowResult {
   std::string name;
@@ -28,16 +36,41 @@ struct RowResult {
   double error_mean_m{0};  ///< ε over detected touches
   double error_sd_m{0};
   double sigma_mean_m{0};
-  double false_per_s{0};   ///< condensed contacts during free motion and dropped touches, per second
+  double recall{0};              ///< matched regions / regions
+  double precision{0};           ///< matched contacts / reported contacts (1 when none was reported)
+  double spurious_per_touch{0};  ///< unmatched contacts / touches
+  double top1_hit{0};            ///< share of touches whose strongest contact is within 2 cm of a region
+  double top1_error_m{0};        ///< its distance to the nearest region, over touches where it is within 5 cm
+  double delay_median_s{0};      ///< first ground-truth contact → first cycle with a contact near a region
+  int delayed{0};                ///< touches with a delay (the median's sample)
+  double calibration_error{0};   ///< expected calibration error of the contacts' confidence
+  std::vector<ReliabilityBin> reliability;  ///< 10 bins over the measuring cycles' contacts
+  double false_per_s{0};   ///< contact onsets during free motion and dropped touches, per second
   std::optional<PaperFigures> paper;
+};
+
+/// A contact of a measuring cycle, as results.json keeps it.
+struct ReportedContact {
+  Eigen::Vector3d centroid_W{Eigen::Vector3d::Zero()};
+  double sigma_m{0};
+  double total_likelihood{0};
+  double peak_likelihood{0};
+  double confidence{0};
+  std::vector<std::string> sources;  ///< the sources with evidence in it
+  std::string link;                  ///< the robot link it is on ("" when none)
 };
 
 /// One row's outcome on one touch.
 struct TouchRowResult {
-  bool detected{false};
-  double error_m{0};  ///< ε: mean over ground-truth regions of the distance to the nearest contact
-  double sigma_m{0};  ///< σ of the contacts used
-  int contacts{0};    ///< condensed contacts at the measuring cycle
+  bool measured{false};  ///< a fusion cycle at or after the stop was seen
+  bool detected{false};  ///< at least one contact matched a region
+  double error_m{0};     ///< ε: mean distance over the matched pairs
+  double sigma_m{0};     ///< the matched contacts' mean σ
+  std::vector<ReportedContact> contacts;   ///< every contact of the measuring cycle, strongest first
+  std::vector<std::pair<int, int>> match;  ///< [region, contact] pairs
+  int strongest{-1};                       ///< index of the strongest contact; -1 when none
+  double strongest_distance_m{0};          ///< from it to the nearest region
+  std::optional<double> delay_s;           ///< first ground-truth contact → first cycle with a contact near a region
 };
 
 struct TouchResult {
