@@ -66,6 +66,7 @@ if(CONTACTFUSION_BUILD_TESTS)
     predictor/prediction/surprise_detector_test.cpp
     predictor/prediction/force_apportioning_test.cpp
     predictor/prediction/touch_episodes_test.cpp
+    predictor/prediction/contact_confidence_test.cpp
     predictor/prediction/prediction_service_test.cpp)
   target_link_libraries(prediction_tests PRIVATE contactfusion_prediction contactfusion_io contactfusion_cli)
 
@@ -86,7 +87,8 @@ if(CONTACTFUSION_BUILD_TESTS)
     predictor/validation/report_test.cpp
     predictor/validation/runner_test.cpp
     predictor/validation/sensor_models_test.cpp
-    predictor/validation/touch_metrics_test.cpp)
+    predictor/validation/touch_metrics_test.cpp
+    predictor/validation/confidence_fit_test.cpp)
   target_link_libraries(validation_tests PRIVATE contactfusion_validation ZLIB::ZLIB)
 
   contactfusion_add_test_binary(cli_tests

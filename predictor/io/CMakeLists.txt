@@ -3,6 +3,7 @@ contactfusion_library(contactfusion_io io
   src/fuse_config.cpp
   src/fuse_records.cpp
   src/readings.cpp
+  src/confidence_config_yaml.cpp
   src/generators_config_yaml.cpp
   src/robot_config_yaml.cpp
   src/scene_config_yaml.cpp

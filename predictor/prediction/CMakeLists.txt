@@ -3,6 +3,7 @@
 contactfusion_library(contactfusion_prediction prediction
   src/null_regions.cpp
   src/contact_attribution.cpp
+  src/contact_confidence.cpp
   src/surprise_detector.cpp
   src/force_apportioning.cpp
   src/touch_episodes.cpp

@@ -13,6 +13,7 @@ contactfusion_library(contactfusion_validation validation
   src/sensor_models.cpp
   src/runner.cpp
   src/touch_metrics.cpp
+  src/confidence_fit.cpp
   src/report.cpp
   ${report_assets_cpp})
 target_link_libraries(contactfusion_validation PUBLIC contactfusion_io contactfusion_scene_sim)

@@ -11,6 +11,7 @@
 
 #include "contactfusion/cli/command_input.hpp"
 #include "contactfusion/cli/data_dir.hpp"
+#include "contactfusion/cli/output_file.hpp"
 #include "contactfusion/common/error.hpp"
 #include "contactfusion/fusion/condenser.hpp"
 #include "contactfusion/fusion/integrator.hpp"
@@ -85,25 +86,6 @@ Json CycleJson(const fusion::Integrator& integrator, const FuseConfig& config, c
     cycle["voxels"] = std::move(vs);
   }
   return cycle;
-}
-
-// Writes via a temporary file in the same folder and renames, so a failed run leaves no
-// half-written file.
-template <class WriteFn>
-void WriteAtomically(const std::string& path, const std::string& suffix, WriteFn write) {
-  const std::string tmp = path + ".partial" + suffix;
-  try {
-    write(tmp);
-  } catch (...) {
-    std::remove(tmp.c_str());
-    throw;
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::remove(tmp.c_str());
-    CF_THROW_UNLESS(false, path, ": cannot write (", ec.message(), ")");
-  }
 }
 
 std::string Extension(const std::string& path) {

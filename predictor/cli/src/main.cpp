@@ -64,6 +64,8 @@ int main(int argc, char** argv) {
   auto* seed_opt = validate_cmd->add_option("--seed", validate.seed, "the seed of the run (default 1)");
   validate_cmd->add_option("--seeds", validate.seeds, "A-B: every seed from A to B; the table is their median")->excludes(seed_opt);
   validate_cmd->add_option("--jobs", validate.jobs, "threads (default 2)");
+  validate_cmd->add_option("--fit-confidence", validate.fit_confidence,
+                           "fit the contacts' confidence model on this run (every contact kept) and write it to FILE.yaml");
   validate_cmd->add_option("--report", validate.report, "output folder for results.json, timing.json, report.html (default: validation-report)");
   bool no_progress = false;
   validate_cmd->add_flag("--no-progress", no_progress, "no progress bar (drawn only when standard error is a terminal)");

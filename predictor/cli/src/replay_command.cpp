@@ -39,6 +39,7 @@ Json CycleJson(const PredictionService& service, const CycleOutput& c) {
     o["sigma_m"] = a.contact.sigma_m;
     o["peak_likelihood"] = a.contact.peak_likelihood;
     o["total_likelihood"] = a.contact.total_likelihood;
+    o["confidence"] = a.confidence;
     o["force"] = a.force_W ? V(*a.force_W) : Json(nullptr);
     Json sources = Json::array();
     for (fusion::SourceId id : a.contact.sources) sources.push_back(std::string(service.SourceName(id)));

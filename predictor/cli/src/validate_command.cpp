@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <filesystem>
+#include <fstream>
 #include <iomanip>
 #include <sstream>
 #include <ostream>
@@ -10,6 +11,10 @@
 #include "contactfusion/cli/progress_bar.hpp"
 #include "contactfusion/common/error.hpp"
 #include "contactfusion/validation/report.hpp"
+#include "contactfusion/cli/output_file.hpp"
+#include "contactfusion/validation/confidence_fit.hpp"
+#include "contactfusion/validation/touch_metrics.hpp"
+#include "contactfusion/io/confidence_config_yaml.hpp"
 #include "contactfusion/validation/runner.hpp"
 
 namespace contactfusion::predictor {
@@ -81,6 +86,35 @@ std::string PerSeedErrors(const ValidationResults& r) {
   return os.str();
 }
 
+// Fits the confidence model on the run's contacts and writes it, saying what it was fitted on
+// and how well it is calibrated on those same contacts (the figures' seeds must be others).
+void WriteConfidenceFit(const ValidationResults& results, const std::string& scenario, const std::string& file,
+                        std::ostream& out) {
+  std::vector<ConfidenceSample> samples;
+  for (const auto& [features, real] : results.confidence_samples) samples.push_back({features, real});
+  ConfidenceConfig model = FitConfidence(samples);
+  std::ostringstream on;
+  on << std::filesystem::path(scenario).filename().string() << ", seeds";
+  for (int s : results.seeds) on << " " << s;
+  on << ", every row's measuring cycles: " << samples.size() << " contacts";
+  model.fitted_on = on.str();
+  std::vector<std::pair<double, bool>> scored;
+  int real = 0;
+  for (const ConfidenceSample& s : samples) {
+    scored.emplace_back(Confidence(model, s.features), s.real);
+    real += s.real ? 1 : 0;
+  }
+  const std::string text = SaveConfidenceConfig(model);
+  WriteAtomically(file, ".yaml", [&](const std::string& tmp) {
+    std::ofstream f(tmp, std::ios::binary);
+    f << text;
+    f.close();
+    CF_THROW_UNLESS(f.good(), file, ": cannot write");
+  });
+  out << "confidence model: " << samples.size() << " contacts (" << real << " real), calibration error on them "
+      << std::setprecision(3) << CalibrationError(ReliabilityDiagram(scored)) << "; written: " << file << "\n";
+}
+
 }  // namespace
 
 int RunValidate(const ValidateOptions& options, std::ostream& out, std::ostream& err) {
@@ -91,6 +125,7 @@ int RunValidate(const ValidateOptions& options, std::ostream& out, std::ostream&
     ValidationOptions run;
     run.seeds = ParseSeeds(options);
     run.jobs = options.jobs;
+    run.collect_confidence_samples = !options.fit_confidence.empty();
     ProgressBar bar(&err, options.progress);
     run.progress = bar.Callback();
     const std::string dir = options.report.empty() ? "validation-report" : options.report;
@@ -102,6 +137,7 @@ int RunValidate(const ValidateOptions& options, std::ostream& out, std::ostream&
     WriteTimingJson(timing, dir + "/timing.json");
     WriteReportHtml(results, dir + "/report.html");
     out << TableText(results) << PerSeedErrors(results) << PairedComparison(results);
+    if (!options.fit_confidence.empty()) WriteConfidenceFit(results, path, options.fit_confidence, out);
     out << "touches: " << results.touches.size() << " (" << results.dropped << " dropped, "
         << results.two_region_touches << " with two contact regions); " << timing.total_s << " s with " << timing.jobs
         << " jobs\nwritten: " << dir << "/results.json, " << dir << "/timing.json, " << dir << "/report.html\n";

@@ -4,6 +4,7 @@
 
 #include "contactfusion/common/error.hpp"
 #include "contactfusion/common/yaml_file.hpp"
+#include "contactfusion/io/confidence_config_yaml.hpp"
 #include "contactfusion/io/fuse_config.hpp"
 #include "contactfusion/io/generators_config_yaml.hpp"
 #include "contactfusion/io/robot_config_yaml.hpp"
@@ -39,7 +40,13 @@ ServiceSetup LoadServiceSetup(const std::string& path, ServiceOverrides override
     setup.generators = *overrides.generators;
   else if (!setup.config.generators.empty())
     setup.generators = LoadGeneratorsConfig(Resolve(setup.config.generators, dir));
-  if (!setup.config.objects.empty()) setup.objects = LoadObjects(Resolve(setup.config.objects, dir));
+  if (!setup.config.confidence.empty()) {
+    setup.confidence = LoadConfidenceConfig(Resolve(setup.config.confidence, dir));
+  }
+  if (overrides.objects)
+    setup.objects = std::move(*overrides.objects);
+  else if (!setup.config.objects.empty())
+    setup.objects = LoadObjects(Resolve(setup.config.objects, dir));
   setup.robot = overrides.robot ? std::move(*overrides.robot) : LoadRobot(Resolve(setup.config.robot, dir));
   return setup;
 }

@@ -1,5 +1,7 @@
 #include "contactfusion/prediction/prediction_service.hpp"
 
+#include "contactfusion/common/keep_storage.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -45,6 +47,8 @@ void ValidateServiceConfig(const ServiceConfig& config, const std::string& name)
                     ": sources: got '", s, "', expected ft, tactile, range, finger or motion");
   CF_THROW_UNLESS(config.simulator == "sampled" || config.simulator == "mean_pose" || config.simulator == "off",
                   name, ": simulator: got '", config.simulator, "', expected sampled, mean_pose or off");
+  CF_THROW_UNLESS(config.min_confidence >= 0 && config.min_confidence <= 1, name,
+                  ": min_confidence: expected a probability in [0, 1], got ", config.min_confidence);
 }
 
 PredictionService::PredictionService(ServiceSetup setup) { Build(std::move(setup)); }
@@ -57,6 +61,7 @@ void PredictionService::Build(ServiceSetup setup) {
   ValidateServiceConfig(setup.config, setup.name);
   config_ = std::move(setup.config);
   condenser_ = setup.condenser;
+  confidence_ = setup.confidence;
   generators_config_ = std::move(setup.generators);
   mirror_ = std::make_unique<scene::SceneMirror>(std::move(setup.robot), std::move(setup.objects));
   const scene::Robot& robot = mirror_->robot();
@@ -115,6 +120,14 @@ void PredictionService::Build(ServiceSetup setup) {
     if (Fused(name))
       if (auto id = integrator_->FindSource(name)) touch_sources.push_back(*id);
   touches_ = std::make_unique<TouchEpisodes>(std::move(touch_sources));
+  auto ids = [&](const char* name) {
+    std::vector<fusion::SourceId> out;
+    if (auto id = integrator_->FindSource(name)) out.push_back(*id);
+    return out;
+  };
+  // Only fused sources count (the F/T is plugged even when left out, to pace the cycles).
+  auto fused = [&](const char* name) { return Fused(name) ? ids(name) : std::vector<fusion::SourceId>{}; };
+  confidence_sources_ = {fused("ft"), fused("tactile"), fused("finger"), fused("range"), fused("motion"), ids("simulator")};
   attributor_ = std::make_unique<ContactAttributor>(mirror_.get());
   robot_spheres_->Update(mirror_->kinematics());
 }
@@ -156,7 +169,15 @@ void PredictionService::OnCycle(Timestamp stamp) {
   fusion::Condense(condenser_, integrator_->space(), &scratch_, &contacts_);
   times_.condense_us = Since(start);
   start = std::chrono::steady_clock::now();
+  SelectContacts(confidence_, {config_.min_confidence, config_.require_felt}, confidence_sources_, &contacts_, &selected_);
+  times_.confidence_us = Since(start);
+  start = std::chrono::steady_clock::now();
   attributor_->Attribute(stamp, contacts_, mirror_->kinematics(), &out.contacts, &out.events);
+  for (std::size_t i = 0; i < out.contacts.size(); ++i) {
+    out.contacts[i].confidence = selected_.confidence[i];
+    out.contacts[i].features = selected_.features[i];
+  }
+  // Only the reported contacts share the measured force: a left-out one explains none of it.
   ApportionForces(integrator_->space(), &out.contacts, &force_scratch_);
   if (simulator_) {
     simulator_->Penetrations(mirror_->kinematics(), surprise_.margin(), &penetrations_);

@@ -9,12 +9,16 @@ const COLOURS = {
   classes: [0x000000, 0x00c000, 0xe00000],  // discarded, above threshold, contact (Fig. 3)
   contact: 0x900000,       // condensed contacts
   groundTruth: 0x0050ff,   // ground-truth contact regions
+  hand: 0x7a8a9a,          // the hand's links, where the service believes them
+  object: 0xc89a50,        // objects at their true poses
+  believed: 0x404040,      // objects where the mirror believes them (wireframe)
+  rows: ['#2ca02c', '#d62728', '#9467bd', '#8c564b', '#e377c2', '#7f7f7f', '#bcbd22', '#17becf', '#393b79', '#637939'],  // not the ε / σ colours
 };
 const CLASS_NAMES = ['discarded', 'above threshold', 'contact'];
 const WEBGL_UNAVAILABLE = 'WebGL is unavailable in this browser: the 3D view cannot be drawn';
 
-function plural(n, noun) {
-  return n + ' ' + noun + (n === 1 ? '' : 's');
+function plural(n, noun, nouns) {
+  return n + ' ' + (n === 1 ? noun : (nouns || noun + 's'));
 }
 
 function touchLabel(t) {
@@ -163,6 +167,55 @@ function spheres(points, radius, colour) {
   return group;
 }
 
+// A pose sent as the 3 × 4 matrix [R | t], row by row.
+function poseMatrix(p) {
+  return new THREE.Matrix4().set(p[0], p[1], p[2], p[3], p[4], p[5], p[6], p[7], p[8], p[9], p[10], p[11], 0, 0, 0, 1);
+}
+
+function shapeGeometry(shape) {
+  switch (shape.kind) {
+    case 'box': return new THREE.BoxBufferGeometry(shape.size[0], shape.size[1], shape.size[2]);
+    case 'cylinder': return new THREE.CylinderBufferGeometry(shape.radius, shape.radius, shape.length, 32).rotateX(Math.PI / 2);
+    case 'sphere': return new THREE.SphereBufferGeometry(shape.radius, 20, 14);
+    case 'mesh': {
+      const mesh = DATA.meshes[shape.mesh];
+      if (!mesh) return null;
+      const geometry = new THREE.BufferGeometry();
+      geometry.setAttribute('position', new THREE.Float32BufferAttribute(mesh.vertices, 3));
+      geometry.setIndex(mesh.triangles);
+      geometry.computeVertexNormals();
+      return geometry;
+    }
+  }
+  return null;
+}
+
+// The hand's links (translucent), the objects at their true poses (translucent) and where the
+// mirror believes them (wireframe), so a reader sees which finger touched what.
+function bodies(view) {
+  const group = new THREE.Group();
+  const materials = {
+    hand: new THREE.MeshLambertMaterial({color: COLOURS.hand, transparent: true, opacity: 0.35, depthWrite: false}),
+    object: new THREE.MeshLambertMaterial({color: COLOURS.object, transparent: true, opacity: 0.3, depthWrite: false}),
+    believed: new THREE.MeshBasicMaterial({color: COLOURS.believed, wireframe: true, transparent: true, opacity: 0.35}),
+  };
+  (view.bodies || []).forEach((body) => {
+    const frame = new THREE.Group();
+    frame.matrixAutoUpdate = false;
+    frame.matrix.copy(poseMatrix(body.pose));
+    body.shapes.forEach((shape) => {
+      const geometry = shapeGeometry(shape);
+      if (geometry === null) return;
+      const mesh = new THREE.Mesh(geometry, materials[body.role] || materials.hand);
+      mesh.matrixAutoUpdate = false;
+      mesh.matrix.copy(poseMatrix(shape.pose));
+      frame.add(mesh);
+    });
+    group.add(frame);
+  });
+  return group;
+}
+
 function boundingSphere(view) {
   const box = new THREE.Box3();
   const add = (p) => box.expandByPoint(new THREE.Vector3(p[0], p[1], p[2]));
@@ -239,6 +292,7 @@ function drawViews() {
         scene.add(instancedBoxes(points, 0.9 * view.voxel_size, colour));
       }
     });
+    scene.add(bodies(view));
     scene.add(spheres(view.contacts, 1.2 * view.voxel_size, COLOURS.contact));
     scene.add(spheres(view.ground_truth, 1.2 * view.voxel_size, COLOURS.groundTruth));
     const bounds = boundingSphere(view);
@@ -248,7 +302,8 @@ function drawViews() {
     status.textContent = '3D view: ' + view.voxels.length + ' voxels (' +
                          counts.map((n, c) => n + ' ' + CLASS_NAMES[c]).join(', ') + '), ' +
                          plural(view.contacts.length, 'condensed contact') + ', ' +
-                         plural(view.ground_truth.length, 'ground-truth region');
+                         plural(view.ground_truth.length, 'ground-truth region') + ', ' +
+                         plural((view.bodies || []).length, 'body', 'bodies');
   }
 
   // Drag to orbit, wheel to zoom.
@@ -273,5 +328,38 @@ function drawViews() {
   show(0);
 }
 
+// ---- Reliability diagram: per row, the share of contacts that were real against their confidence ----
+
+function drawReliability() {
+  const status = document.getElementById('reliability-status');
+  if (typeof Chart === 'undefined') {
+    status.textContent = 'Chart could not be drawn: Chart.js did not load';
+    return;
+  }
+  const datasets = [{label: 'perfect calibration', data: [{x: 0, y: 0}, {x: 1, y: 1}], showLine: true,
+                     borderColor: '#999999', borderDash: [4, 4], pointRadius: 0, fill: false}];
+  DATA.rows.forEach((row, r) => {
+    const points = (row.reliability || []).filter((b) => b.count > 0).map((b) => ({x: b.mean_confidence, y: b.matched_share, n: b.count}));
+    if (points.length === 0) return;
+    const colour = COLOURS.rows[r % COLOURS.rows.length];
+    datasets.push({label: row.name + ' (ECE ' + row.calibration_error.toFixed(2) + ')', data: points, showLine: true,
+                   borderColor: colour, backgroundColor: colour, fill: false,
+                   pointRadius: points.map((p) => Math.min(8, 2 + Math.log10(p.n + 1) * 2))});
+  });
+  new Chart(document.getElementById('reliability-chart'), {
+    type: 'scatter',
+    data: {datasets: datasets},
+    options: {
+      animation: false,
+      maintainAspectRatio: false,
+      scales: {x: {min: 0, max: 1, title: {display: true, text: 'confidence (bin mean)'}},
+               y: {min: 0, max: 1, title: {display: true, text: 'share of contacts that were real'}}},
+      plugins: {tooltip: {callbacks: {label: (c) => c.dataset.label + ': ' + (c.raw.n !== undefined ? c.raw.n + ' contacts' : '')}}},
+    },
+  });
+  status.textContent = 'Reliability diagram: ' + plural(datasets.length - 1, 'row') + ' (point size: contacts in the bin)';
+}
+
 drawChart();
+drawReliability();
 drawViews();

@@ -215,9 +215,63 @@ int ClassIndex(ViewVoxel::Class cls) {
   return 0;
 }
 
+// A pose as its 3 × 4 matrix, row by row (rotation | translation).
+Json Pose(const Eigen::Isometry3d& X) {
+  Json out = Json::array();
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 4; ++c) out.push_back(Round(X.matrix()(r, c), kPerUnit));
+  return out;
+}
+
+const char* RoleName(ViewBody::Role role) {
+  switch (role) {
+    case ViewBody::Role::kHandLink: return "hand";
+    case ViewBody::Role::kObject: return "object";
+    case ViewBody::Role::kBelievedObject: return "believed";
+  }
+  return "hand";
+}
+
+// A body's shapes; each mesh once in `meshes` ({"vertices": [x, y, z, …], "triangles": [i, j,
+// k, …]}), named by its order of appearance.
+Json BodyJson(const ViewBody& body, Json* meshes, std::vector<const scene::TriangleMesh*>* seen) {
+  Json shapes = Json::array();
+  for (const scene::PlacedGeometry& placed : body.shapes) {
+    const scene::Geometry& g = placed.geometry;
+    Json shape;
+    shape["kind"] = g.KindName();
+    shape["pose"] = Pose(placed.X_BS);
+    switch (g.kind) {
+      case scene::Geometry::Kind::kBox: shape["size"] = Point(g.size); break;
+      case scene::Geometry::Kind::kCylinder: shape["radius"] = Round(g.radius, kPerMetre); shape["length"] = Round(g.length, kPerMetre); break;
+      case scene::Geometry::Kind::kSphere: shape["radius"] = Round(g.radius, kPerMetre); break;
+      case scene::Geometry::Kind::kMesh: {
+        if (!g.mesh) continue;
+        auto it = std::find(seen->begin(), seen->end(), g.mesh.get());
+        if (it == seen->end()) {
+          Json vertices = Json::array(), triangles = Json::array();
+          for (const Eigen::Vector3d& v : g.mesh->vertices)
+            for (int k = 0; k < 3; ++k) vertices.push_back(Round(v[k], kPerMetre));
+          for (const Eigen::Vector3i& t : g.mesh->triangles)
+            for (int k = 0; k < 3; ++k) triangles.push_back(t[k]);
+          (*meshes)["m" + std::to_string(seen->size())] = Json::object({{"vertices", std::move(vertices)}, {"triangles", std::move(triangles)}});
+          seen->push_back(g.mesh.get());
+          it = seen->end() - 1;
+        }
+        shape["mesh"] = "m" + std::to_string(it - seen->begin());
+        break;
+      }
+    }
+    shapes.push_back(std::move(shape));
+  }
+  return Json::object({{"name", body.name}, {"role", RoleName(body.role)}, {"pose", Pose(body.X_W)}, {"shapes", std::move(shapes)}});
+}
+
 // views: [{"touch", "row", "voxel_size", "voxels": [[x, y, z, class, likelihood]], "contacts",
-// "ground_truth"}], class 0 discarded, 1 above threshold, 2 contact.
-Json ViewsJson(const ValidationResults& results) {
+// "ground_truth", "bodies"}], class 0 discarded, 1 above threshold, 2 contact; the bodies'
+// meshes in `meshes`.
+Json ViewsJson(const ValidationResults& results, Json* meshes) {
+  std::vector<const scene::TriangleMesh*> seen;
   Json views = Json::array();
   for (std::size_t i = 0; i < results.views.size(); ++i) {
     const TouchView& view = results.views[i];
@@ -237,6 +291,9 @@ Json ViewsJson(const ValidationResults& results) {
     out["voxels"] = std::move(voxels);
     out["contacts"] = Points(view.contacts_W);
     out["ground_truth"] = Points(view.ground_truth_W);
+    Json bodies = Json::array();
+    for (const ViewBody& body : view.bodies) bodies.push_back(BodyJson(body, meshes, &seen));
+    out["bodies"] = std::move(bodies);
     views.push_back(std::move(out));
   }
   return views;
@@ -407,7 +464,9 @@ void WriteReportHtml(const ValidationResults& results, const std::string& path, 
   const std::string three_js = ReadScript(scripts.three_js, "libjs-three");
   const std::string chart_js = ReadScript(scripts.chart_js, "libjs-chart.js");
   Json data = ResultsJson(results);
-  data["views"] = ViewsJson(results);
+  Json meshes = Json::object();
+  data["views"] = ViewsJson(results, &meshes);
+  data["meshes"] = std::move(meshes);
 
   std::ostringstream html;
   html << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
@@ -432,7 +491,15 @@ void WriteReportHtml(const ValidationResults& results, const std::string& path, 
        << "<span><i style=\"background:#e00000\"></i>contact voxel</span>"
        << "<span><i style=\"background:#900000;border-radius:6px\"></i>condensed contact</span>"
        << "<span><i style=\"background:#0050ff;border-radius:6px\"></i>ground truth</span>"
-       << "</div>\n</section>\n</div>\n"
+       << "<span><i style=\"background:#7a8a9a\"></i>hand (as believed)</span>"
+       << "<span><i style=\"background:#c89a50\"></i>object (true pose)</span>"
+       << "<span><i style=\"border:1px solid #404040\"></i>object (mirror's belief)</span>"
+       << "</div>\n</section>\n"
+       << "<section id=\"reliability-panel\">\n<h2>Calibration of the contacts' confidence (reliability diagram)</h2>\n"
+       << "<div class=\"chart-box\"><canvas id=\"reliability-chart\"></canvas></div>\n"
+       << "<p id=\"reliability-status\" class=\"status\">Chart not drawn (the page's script did not run)</p>\n"
+       << "</section>\n"
+       << "</div>\n"
        << "<script type=\"application/json\" id=\"report-data\">" << EscapeJsonForHtml(Dump(data, -1))
        << "</script>\n"
        << "<script>\n" << EscapeScript(three_js) << "\n</script>\n"

@@ -339,6 +339,7 @@ void Measure(const PredictionService& svc, const std::vector<AttributedContact>&
     r.total_likelihood = a.contact.total_likelihood;
     r.peak_likelihood = a.contact.peak_likelihood;
     r.confidence = a.confidence;
+    r.features = a.features;
     for (fusion::SourceId id : a.contact.sources) r.sources.emplace_back(svc.SourceName(id));
     if (a.link) r.link = svc.mirror().model().links()[a.link->value()].name;
     result->contacts.push_back(std::move(r));
@@ -347,8 +348,26 @@ void Measure(const PredictionService& svc, const std::vector<AttributedContact>&
 }
 
 TouchView CaptureView(const PredictionService& svc, const std::vector<AttributedContact>& contacts, int touch,
-                      const std::string& row, const std::vector<Eigen::Vector3d>& truth) {
+                      const std::string& row, const std::vector<Eigen::Vector3d>& truth,
+                      const std::vector<scene::SceneObject>& world) {
   TouchView v;
+  // The hand as the service believes it, the objects where they are and where the mirror
+  // believes them.
+  const scene::RobotModel& model = svc.mirror().model();
+  const scene::KinematicsData& kin = svc.mirror().kinematics();
+  if (svc.mirror().robot().force_torque)
+    for (int link : scene::Subtree(model, svc.mirror().robot().force_torque->first))
+      if (!model.links()[static_cast<std::size_t>(link)].collisions.empty())
+        v.bodies.push_back({ViewBody::Role::kHandLink, model.links()[static_cast<std::size_t>(link)].name,
+                            kin.X_WL[static_cast<std::size_t>(link)], model.links()[static_cast<std::size_t>(link)].collisions});
+  const scene::MirrorSnapshot snapshot = svc.mirror().Snapshot();
+  for (std::size_t o = 0; o < world.size(); ++o) {
+    if (world[o].environment) continue;
+    v.bodies.push_back({ViewBody::Role::kObject, world[o].name, world[o].X_WO, world[o].shapes});
+    if (auto index = svc.mirror().FindObject(world[o].name))
+      v.bodies.push_back({ViewBody::Role::kBelievedObject, world[o].name,
+                          snapshot.objects[static_cast<std::size_t>(*index)].X_WO, world[o].shapes});
+  }
   v.touch = touch;
   v.row = row;
   const fusion::VoxelGrid& grid = svc.space().grid();
@@ -373,14 +392,18 @@ TouchView CaptureView(const PredictionService& svc, const std::vector<Attributed
   return v;
 }
 
-RowRun ReplayRow(const Setup& s, const RowConfig& row, const std::vector<Recording>& recs, const std::vector<int>& view_touches) {
+RowRun ReplayRow(const Setup& s, const RowConfig& row, const std::vector<Recording>& recs, const std::vector<int>& view_touches,
+                 bool keep_all) {
   ServiceOverrides o;
   o.robot = s.mirror_robot;
   o.config = s.service;
+  if (row.paper_method || keep_all) o.config->min_confidence = 0.0;
+  if (row.paper_method) o.config->require_felt = false;
   o.config->sources = row.sources;
   o.config->simulator = row.simulator;
   o.config->refine = row.refine;
   o.generators = s.generators;
+  o.objects = s.objects;  // the mirror knows the world's objects; their poses come noisy (OnObjectPose)
   o.generators->force_torque.method =
       row.force_method == "paper_lines" ? generators::ForceTorqueMethod::kPaperLines : generators::ForceTorqueMethod::kLineOfAction;
   PredictionService svc(LoadServiceSetup(s.scenario->service, std::move(o)));
@@ -424,7 +447,8 @@ RowRun ReplayRow(const Setup& s, const RowConfig& row, const std::vector<Recordi
         // The measuring cycle: the first at or after the stop, matched one to one.
         Measure(svc, c.contacts, rec.touch.ground_truth_W, p.detect_radius, &result);
         measured = true;
-        if (want_view) run.views.push_back(CaptureView(svc, c.contacts, static_cast<int>(ti), row.name, rec.touch.ground_truth_W));
+        if (want_view)
+          run.views.push_back(CaptureView(svc, c.contacts, static_cast<int>(ti), row.name, rec.touch.ground_truth_W, s.objects));
       }
     }
   }
@@ -604,7 +628,8 @@ ValidationResults RunValidation(const ScenarioConfig& sc, const ValidationOption
         rows, options.jobs,
         [&](int k) {
           const int r = order[static_cast<std::size_t>(k)];
-          runs[r] = ReplayRow(s, sc.rows[r], recs, r == rows - 1 || r == 5 ? view_touches : std::vector<int>{});
+          runs[r] = ReplayRow(s, sc.rows[r], recs, r == rows - 1 || r == 5 ? view_touches : std::vector<int>{},
+                              options.collect_confidence_samples);
           ++done_rows;
         },
         [&] { report("fusing rows"); });
@@ -612,6 +637,15 @@ ValidationResults RunValidation(const ScenarioConfig& sc, const ValidationOption
     std::vector<RowResult> row_results;
     for (int r = 0; r < rows; ++r) row_results.push_back(Aggregate(sc.rows[r], runs[r], recs, sc.protocol));
     per_seed.push_back(row_results);
+    if (options.collect_confidence_samples)
+      for (int r = 0; r < rows; ++r)
+        for (std::size_t i = 0; i < recs.size(); ++i) {
+          if (recs[i].touch.dropped) continue;
+          const TouchRowResult& t = runs[r].touches[i];
+          std::vector<bool> matched(t.contacts.size(), false);
+          for (const auto& [region, contact] : t.match) matched[static_cast<std::size_t>(contact)] = true;
+          for (std::size_t c = 0; c < t.contacts.size(); ++c) results.confidence_samples.emplace_back(t.contacts[c].features, matched[c]);
+        }
     if (si == 0) {
       for (int i = 0; i < n; ++i) {
         TouchResult t = recs[i].touch;

@@ -19,6 +19,7 @@ std::vector<RowConfig> ContractRows() {
     r.simulator = std::move(sim);
     r.refine = refine;
     r.paper = paper;
+    r.paper_method = paper.has_value() && r.sources.size() == 1;  // the single-modality rows of Table I
     return r;
   };
   // Table I of the paper: detected n/43, ε (cm), σ (cm).

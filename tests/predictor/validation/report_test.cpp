@@ -66,6 +66,8 @@ ValidationResults MakeResults() {
   tactile.top1_error_m = 0.011;
   tactile.delay_median_s = 0.012;
   tactile.delayed = 2;
+  tactile.reliability.resize(10);
+  tactile.reliability[8] = {3, 0.85, 2.0 / 3.0};
   tactile.error_sd_m = 0.0;
   tactile.sigma_mean_m = 0.0031;
   tactile.false_per_s = 1.5;
@@ -131,6 +133,18 @@ ValidationResults MakeResults() {
       }
     }
   };
+  auto mesh = std::make_shared<scene::TriangleMesh>();
+  mesh->vertices = {{0.3, 0.1, 0.19}, {0.45, 0.1, 0.19}, {0.3, 0.2, 0.19}};
+  mesh->triangles = {{0, 1, 2}};
+  scene::PlacedGeometry link_box{scene::Geometry::Box(Eigen::Vector3d(0.02, 0.02, 0.05)), Eigen::Isometry3d::Identity()};
+  scene::PlacedGeometry object_mesh{scene::Geometry::Mesh(mesh), Eigen::Isometry3d::Identity()};
+  Eigen::Isometry3d link_pose = Eigen::Isometry3d::Identity();
+  link_pose.translation() = Eigen::Vector3d(0.36, 0.11, 0.25);
+  Eigen::Isometry3d believed = Eigen::Isometry3d::Identity();
+  believed.translation() = Eigen::Vector3d(0.01, 0, 0);
+  view.bodies = {{ViewBody::Role::kHandLink, "finger1_distal", link_pose, {link_box}},
+                 {ViewBody::Role::kObject, "mug", Eigen::Isometry3d::Identity(), {object_mesh}},
+                 {ViewBody::Role::kBelievedObject, "mug", believed, {object_mesh}}};
   cube(0.32, 5, ViewVoxel::Class::kDiscarded);
   cube(0.38, 4, ViewVoxel::Class::kAboveThreshold);
   cube(0.44, 4, ViewVoxel::Class::kContact);
@@ -537,7 +551,19 @@ TEST(ValidationReportTest, ReportHtmlInlinesTheScriptsAndEmbedsTheResultsJson) {
   ASSERT_EQ(data["views"].size(), 2u);
   EXPECT_EQ(data["views"][0]["voxels"].size(), 125u + 64u + 64u);
   EXPECT_EQ(data["views"][0]["voxels"][0], Json::parse("[0.32, 0.1, 0.2, 0, 0.0]"));
+  // The bodies: the hand link's box, the object's mesh (once, in "meshes") and its believed pose.
+  const Json& bodies = data["views"][0]["bodies"];
+  ASSERT_EQ(bodies.size(), 3u);
+  EXPECT_EQ(bodies[0]["role"], "hand");
+  EXPECT_EQ(bodies[0]["shapes"][0]["kind"], "box");
+  EXPECT_EQ(bodies[1]["role"], "object");
+  EXPECT_EQ(bodies[2]["role"], "believed");
+  EXPECT_EQ(bodies[1]["shapes"][0]["mesh"], "m0");
+  EXPECT_EQ(bodies[2]["shapes"][0]["mesh"], "m0") << "one mesh, sent once";
+  EXPECT_EQ(data["meshes"]["m0"]["triangles"].size(), 3u);
+  EXPECT_EQ(bodies[2]["pose"][3], 0.01) << "the belief 1 cm off in x";
   data.erase("views");
+  data.erase("meshes");
   EXPECT_EQ(data, ResultsJson(results));
 
   // The table is in the page without JavaScript, with the paper's figures beside.
@@ -583,7 +609,8 @@ TEST(ValidationReportTest, ScreenshotShowsVoxelClassesAndChart) {
   // The page's script ran: both status lines say what was drawn.
   EXPECT_EQ(ElementText(run.dom, "webgl-status"),
             "3D view: 253 voxels (125 discarded, 64 above threshold, 64 contact), 1 condensed contact, "
-            "1 ground-truth region");
+            "1 ground-truth region, 3 bodies");
+  EXPECT_EQ(ElementText(run.dom, "reliability-status"), "Reliability diagram: 1 row (point size: contacts in the bin)");
   EXPECT_EQ(ElementText(run.dom, "chart-status"), "Chart drawn: 3 rows, 9 touch slots");
 
   std::string error;

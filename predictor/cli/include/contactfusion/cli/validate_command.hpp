@@ -17,6 +17,9 @@ struct ValidateOptions {
   int jobs{2};
   std::string report;    ///< output folder (default: validation-report)
   bool progress{true};  ///< a progress bar on standard error (the command line: only on a terminal)
+  /// When set: every row keeps every contact, and the confidence model fitted on the run's
+  /// measuring-cycle contacts is written here (use seeds never used for the figures, e.g. 100-102).
+  std::string fit_confidence;
 };
 
 /// The seeds of `options` (--seeds A-B, else --seed). @throws LoadError for anything but two

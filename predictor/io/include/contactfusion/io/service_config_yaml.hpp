@@ -6,6 +6,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "contactfusion/generators/generators_config.hpp"
 #include "contactfusion/prediction/prediction_service.hpp"
@@ -18,6 +19,7 @@ struct ServiceOverrides {
   std::optional<scene::Robot> robot;  ///< e.g. a model with a real robot's calibration errors
   std::optional<ServiceConfig> config;  ///< instead of the file's keys (paths still resolve against it)
   std::optional<generators::GeneratorsConfig> generators;
+  std::optional<std::vector<scene::SceneObject>> objects;  ///< the mirror's objects instead of the file's list
 };
 
 /// Loads `path` and everything it names. @throws LoadError naming the file, line and key.

@@ -13,6 +13,7 @@
 
 #include "contactfusion/common/timestamp.hpp"
 #include "contactfusion/fusion/condenser.hpp"
+#include "contactfusion/prediction/contact_confidence.hpp"
 #include "contactfusion/scene/indices.hpp"
 #include "contactfusion/scene/scene_mirror.hpp"
 #include "contactfusion/scene/sphere_model.hpp"
@@ -37,6 +38,8 @@ struct AttributedContact {
   /// The probability that this contact is real, in [0, 1] (contact_confidence.hpp): the
   /// service's calibrated estimate from what evidences it.
   double confidence{1.0};
+  /// What the confidence was computed from (for refitting the model on one's own robot).
+  ContactFeatures features{};
 };
 
 struct ContactEvent {

@@ -24,6 +24,7 @@
 #include "contactfusion/generators/tactile_generator.hpp"
 #include "contactfusion/generators/simulator_support_generator.hpp"
 #include "contactfusion/prediction/contact_attribution.hpp"
+#include "contactfusion/prediction/contact_confidence.hpp"
 #include "contactfusion/prediction/force_apportioning.hpp"
 #include "contactfusion/prediction/null_regions.hpp"
 #include "contactfusion/prediction/surprise_detector.hpp"
@@ -41,6 +42,13 @@ struct ServiceConfig {
   std::string objects;     ///< object list ("" for none)
   std::string generators;  ///< generator config ("" for defaults)
   std::string fusion;      ///< integrator + condenser config, the `fuse` format ("" for defaults)
+  /// The contacts' confidence model (contact_confidence.hpp; "" for none: every contact 0.5).
+  std::string confidence;
+  /// Contacts whose confidence is below this are left out of the cycle output (0: keep all).
+  double min_confidence{0.0};
+  /// Contacts that no feeling source (ft, tactile, finger) has evidence in are left out, when
+  /// one of them is fused (contact_confidence.hpp, SelectionRules).
+  bool require_felt{true};
   std::string simulator{"sampled"};  ///< sampled | mean_pose | off
   double inside_robot_margin{0.005};  ///< Null inside the robot's spheres shrunk by this (0: off)
   bool null_seen_through{true};       ///< Null where the latest depth image sees through
@@ -64,6 +72,9 @@ struct ServiceConfig {
     a->Visit("objects", &objects);
     a->Visit("generators", &generators);
     a->Visit("fusion", &fusion);
+    a->Visit("confidence", &confidence);
+    a->Visit("min_confidence", &min_confidence);
+    a->Visit("require_felt", &require_felt);
     a->Visit("simulator", &simulator);
     a->Visit("inside_robot_margin", &inside_robot_margin);
     a->Visit("null_seen_through", &null_seen_through);
@@ -79,7 +90,7 @@ struct ServiceConfig {
 /// outputs never depend on it.
 struct StageTimes {
   double joint_state_us{0}, motion_us{0}, finger_us{0}, simulator_us{0}, force_torque_us{0}, integrator_us{0},
-      condense_us{0}, attribution_us{0};
+      condense_us{0}, confidence_us{0}, attribution_us{0};
 };
 
 /// One fusion cycle's output.
@@ -106,6 +117,7 @@ struct ServiceSetup {
   generators::GeneratorsConfig generators;
   fusion::IntegratorSpec integrator;
   fusion::CondenserSpec condenser;
+  ConfidenceConfig confidence;  ///< the model (min_confidence is the config's)
 };
 
 /// Where a recording of the service's batches goes (io's JSON Lines writer implements it).
@@ -171,6 +183,9 @@ class PredictionService {
   ServiceConfig config_;
   generators::GeneratorsConfig generators_config_;
   fusion::CondenserSpec condenser_;
+  ConfidenceConfig confidence_;
+  ConfidenceSources confidence_sources_;
+  SelectedContacts selected_;  // this cycle's confidences (of the reported contacts)
   std::unique_ptr<scene::SceneMirror> mirror_;
   std::unique_ptr<generators::HandModel> hand_;
   std::unique_ptr<scene::SphereModel> robot_spheres_;

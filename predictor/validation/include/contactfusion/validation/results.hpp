@@ -6,11 +6,15 @@
 /// (validation_report.hpp) turn it into results.json and report.html.
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
+#include <array>
 #include <optional>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include "contactfusion/scene/geometry.hpp"
 
 namespace contactfusion::predictor {
 
@@ -58,6 +62,7 @@ struct ReportedContact {
   double confidence{0};
   std::vector<std::string> sources;  ///< the sources with evidence in it
   std::string link;                  ///< the robot link it is on ("" when none)
+  std::array<double, 12> features{};  ///< the confidence model's input (not in results.json)
 };
 
 /// One row's outcome on one touch.
@@ -92,6 +97,16 @@ struct ViewVoxel {
   Class cls{Class::kDiscarded};
 };
 
+/// A body drawn in the 3D view: a hand link where the service believes it, an object at its
+/// true pose, or an object where the mirror believes it (a wireframe).
+struct ViewBody {
+  enum class Role { kHandLink, kObject, kBelievedObject };
+  Role role{Role::kHandLink};
+  std::string name;
+  Eigen::Isometry3d X_W{Eigen::Isometry3d::Identity()};
+  std::vector<scene::PlacedGeometry> shapes;
+};
+
 /// One touch seen by one row at its measuring cycle.
 struct TouchView {
   int touch{0};     ///< index into touches
@@ -100,6 +115,7 @@ struct TouchView {
   std::vector<ViewVoxel> voxels;
   std::vector<Eigen::Vector3d> contacts_W;  ///< condensed contacts
   std::vector<Eigen::Vector3d> ground_truth_W;
+  std::vector<ViewBody> bodies;  ///< the hand's links and the objects, to see which finger touched what
 };
 
 struct ValidationResults {
@@ -111,6 +127,9 @@ struct ValidationResults {
   std::vector<TouchView> views;      ///< selected touches for the 3D view
   int dropped{0};                    ///< touches that never touched
   int two_region_touches{0};         ///< touches with two or more ground-truth regions
+  /// Every seed's and row's measuring-cycle contacts as (features, matched), when
+  /// ValidationOptions::collect_confidence_samples.
+  std::vector<std::pair<std::array<double, 12>, bool>> confidence_samples;
 };
 
 /// Wall-clock figures of a run (timing.json; never in results.json).

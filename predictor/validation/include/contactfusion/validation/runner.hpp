@@ -22,6 +22,9 @@ struct ValidationOptions {
   /// Called from the calling thread with the fraction done and what is running.
   std::function<void(double fraction, const std::string& what)> progress;
   int max_views{4};  ///< touches drawn in the report's 3D view (first seed)
+  /// Fitting the confidence model: every row keeps every contact (min_confidence 0), and the
+  /// results carry each measuring-cycle contact's features and whether it matched.
+  bool collect_confidence_samples{false};
 };
 
 /// Runs the scenario for every seed. The rows' figures are medians over the seeds; the

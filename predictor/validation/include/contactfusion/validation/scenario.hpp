@@ -91,6 +91,9 @@ struct RowConfig {
   std::string force_method{"line_of_action"};  ///< line_of_action | paper_lines
   std::string simulator{"off"};          ///< off | mean_pose | sampled
   bool refine{false};
+  /// The paper's own method, nothing added: the service's min_confidence is not applied (the
+  /// contacts still carry a confidence). The contract's Tactile, Force (paper_lines) and Range.
+  bool paper_method{false};
   std::optional<PaperFigures> paper;
 
   template <class Archive>
@@ -100,6 +103,7 @@ struct RowConfig {
     a->Visit("force_method", &force_method);
     a->Visit("simulator", &simulator);
     a->Visit("refine", &refine);
+    a->Visit("paper_method", &paper_method);
   }
 };
 
