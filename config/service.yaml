@@ -4,8 +4,9 @@ objects: scenes/builtin_objects.yaml   # objects in the mirror ("" for none)
 generators: generators.yaml        # generator parameters ("" for defaults)
 fusion: service_fusion.yaml       # integrator + condenser (the `contactfusion fuse` format)
 confidence: confidence.yaml        # the contacts' confidence model ("" for none: every contact 0.5)
-min_confidence: 0.35               # contacts less likely than this to be real are not reported (0: all)
+min_confidence: 0.5                # contacts less likely than this to be real are not reported (0: all)
 require_felt: true                 # only contacts that F/T, tactile or finger deflection feel are reported
+keep_strongest: true               # none confident enough: the strongest felt one is still reported
 simulator: sampled                 # sampled | mean_pose | off
 inside_robot_margin: 0.005         # Null inside the robot's spheres shrunk by this (m); 0: off
 null_seen_through: true            # Null where the latest depth image sees through

@@ -1,6 +1,8 @@
 // A full prediction-service cycle at the F/T rate on the built-in robot, in contact: joint
 // state (mirror, motion support, finger pose), then the wrench (simulator sampled K = 16,
 // force-torque, integrator, condenser, attribution, surprise). Range is excluded (issue 5).
+// The shipped configuration (contacts scored and selected: confidence.yaml, min_confidence,
+// require_felt) against the same service with the selection off, in the same run, as a ratio.
 // Run: ./build/tests/bench/contactfusion_service_bench
 
 #include <algorithm>
@@ -15,11 +17,17 @@
 
 using namespace contactfusion;
 
-int main() {
-  const std::string src = CONTACTFUSION_SOURCE_DIR;
-  predictor::PredictionService service(predictor::LoadServiceSetup(src + "/config/service.yaml"));
+namespace {
+
+struct Figures {
+  double median_us{0}, p99_us{0};
+};
+
+Figures Measure(const char* title, predictor::ServiceSetup setup) {
+  predictor::PredictionService service(std::move(setup));
   testing::ServiceInContact scenario(&service);
-  std::vector<double> total, stage[8];
+  constexpr int kStages = 9;
+  std::vector<double> total, stage[kStages];
   std::vector<std::uint64_t> allocations, joint_allocations;
   std::vector<predictor::CycleOutput> taken;
   const int warmup = 200, cycles = 2000;
@@ -38,19 +46,20 @@ int main() {
     const predictor::StageTimes& w = service.stage_times();
     total.push_back(us);
     allocations.push_back(allocs);
-    const double parts[8] = {js.joint_state_us, js.motion_us, js.finger_us, w.simulator_us, w.force_torque_us,
-                             js.integrator_us + w.integrator_us, w.condense_us, w.attribution_us};
-    for (int k = 0; k < 8; ++k) stage[k].push_back(parts[k]);
+    const double parts[kStages] = {js.joint_state_us, js.motion_us, js.finger_us, w.simulator_us, w.force_torque_us,
+                                   js.integrator_us + w.integrator_us, w.condense_us, w.confidence_us, w.attribution_us};
+    for (int k = 0; k < kStages; ++k) stage[k].push_back(parts[k]);
   }
   auto pct = [](std::vector<double> v, double p) {
     std::sort(v.begin(), v.end());
     return v[std::min(v.size() - 1, static_cast<std::size_t>(p * v.size()))];
   };
-  std::printf("service cycle (built-in robot, in contact, %d cycles): median %.0f us, p99 %.0f us, max %.0f us\n", cycles,
-              pct(total, 0.5), pct(total, 0.99), pct(total, 1.0));
-  const char* labels[8] = {"mirror + spheres", "motion support", "finger pose", "simulator (sampled, K=16)",
-                           "force-torque", "integrator", "condense", "attribution + surprise"};
-  for (int k = 0; k < 8; ++k) std::printf("  %-28s median %7.1f us   p99 %7.1f us\n", labels[k], pct(stage[k], 0.5), pct(stage[k], 0.99));
+  std::printf("%s: service cycle (built-in robot, in contact, %d cycles): median %.0f us, p99 %.0f us, max %.0f us, %zu contacts in the last cycle\n",
+              title, cycles, pct(total, 0.5), pct(total, 0.99), pct(total, 1.0), taken.empty() ? 0 : taken.back().contacts.size());
+  const char* labels[kStages] = {"mirror + spheres", "motion support", "finger pose", "simulator (sampled, K=16)",
+                                 "force-torque", "integrator", "condense", "confidence + selection",
+                                 "attribution + surprise"};
+  for (int k = 0; k < kStages; ++k) std::printf("  %-28s median %7.1f us   p99 %7.1f us\n", labels[k], pct(stage[k], 0.5), pct(stage[k], 0.99));
   std::sort(allocations.begin(), allocations.end());
   std::sort(joint_allocations.begin(), joint_allocations.end());
   std::printf("  of which in the joint-state call: median %llu\n",
@@ -58,5 +67,19 @@ int main() {
   std::printf("  heap allocations per cycle: median %llu, max %llu (target 0)\n",
               static_cast<unsigned long long>(allocations[allocations.size() / 2]),
               static_cast<unsigned long long>(allocations.back()));
+  return {pct(total, 0.5), pct(total, 0.99)};
+}
+
+}  // namespace
+
+int main() {
+  const std::string config = std::string(CONTACTFUSION_SOURCE_DIR) + "/config/service.yaml";
+  predictor::ServiceSetup baseline = predictor::LoadServiceSetup(config);
+  baseline.config.min_confidence = 0.0;
+  baseline.config.require_felt = false;
+  baseline.confidence = {};
+  const Figures off = Measure("baseline (no selection)", std::move(baseline));
+  const Figures on = Measure("shipped (confidence + selection)", predictor::LoadServiceSetup(config));
+  std::printf("shipped / baseline: median %.2f, p99 %.2f\n", on.median_us / off.median_us, on.p99_us / off.p99_us);
   return 0;
 }

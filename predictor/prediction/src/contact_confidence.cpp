@@ -60,6 +60,8 @@ void ComputeFeatures(const std::vector<fusion::Contact>& contacts, const Confide
     set(ConfidenceFeature::kMotion, HasAny(c.sources, sources.motion));
     set(ConfidenceFeature::kSimulator, HasAny(c.sources, sources.simulator));
     set(ConfidenceFeature::kSigmaCm, 100.0 * c.sigma_m);
+    set(ConfidenceFeature::kWithRange, !sources.range.empty());
+    set(ConfidenceFeature::kWithSimulator, !sources.simulator.empty());
   }
 }
 
@@ -92,9 +94,15 @@ void SelectContacts(const ConfidenceConfig& config, const SelectionRules& rules,
   ComputeFeatures(c, sources, &s.all_features);
   s.confidence.clear();
   s.features.clear();
+  std::size_t strongest = c.size();  // the first contact with the highest total likelihood
+  for (std::size_t i = 0; i < c.size(); ++i)
+    if (strongest == c.size() || c[i].total_likelihood > c[strongest].total_likelihood) strongest = i;
+  bool any = false;
+  for (std::size_t i = 0; i < c.size() && !any; ++i) any = Confidence(config, s.all_features[i]) >= rules.min_confidence;
+  const bool keep_one = rules.keep_strongest && !any && strongest < c.size();
   const std::size_t kept = keep_if([&](std::size_t i) {
     const double p = Confidence(config, s.all_features[i]);
-    if (p < rules.min_confidence) return false;
+    if (p < rules.min_confidence && !(keep_one && i == strongest)) return false;
     s.confidence.push_back(p);
     s.features.push_back(s.all_features[i]);
     return true;

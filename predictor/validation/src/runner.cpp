@@ -398,7 +398,7 @@ RowRun ReplayRow(const Setup& s, const RowConfig& row, const std::vector<Recordi
   o.robot = s.mirror_robot;
   o.config = s.service;
   if (row.paper_method || keep_all) o.config->min_confidence = 0.0;
-  if (row.paper_method) o.config->require_felt = false;
+  if (row.paper_method) o.config->require_felt = o.config->keep_strongest = false;
   o.config->sources = row.sources;
   o.config->simulator = row.simulator;
   o.config->refine = row.refine;

@@ -66,14 +66,14 @@ TEST(ContactConfidence, SelectionDropsTheUnlikelyAndKeepsOrder) {
   model.weights.w[static_cast<std::size_t>(ConfidenceFeature::kFelt)] = 4.0;
   std::vector<fusion::Contact> contacts{Made(9, {3}), Made(5, {0}), Made(3, {3, 5}), Made(1, {2})};
   SelectedContacts selected;
-  SelectContacts(model, {0.5, false}, kSources, &contacts, &selected);
+  SelectContacts(model, {0.5, false, false}, kSources, &contacts, &selected);
   ASSERT_EQ(contacts.size(), 2u);
   EXPECT_EQ(contacts[0].total_likelihood, 5);
   EXPECT_EQ(contacts[1].total_likelihood, 1);
   ASSERT_EQ(selected.confidence.size(), 2u);
   EXPECT_NEAR(selected.confidence[0], 1.0 / (1.0 + std::exp(-2.0)), 1e-12);
   EXPECT_EQ(F(selected.features[0], ConfidenceFeature::kRelative), 5.0 / 9.0) << "relative to the cycle's strongest, dropped or not";
-  SelectContacts(model, {0.0, false}, kSources, &contacts, &selected);
+  SelectContacts(model, {0.0, false, false}, kSources, &contacts, &selected);
   EXPECT_EQ(contacts.size(), 2u) << "min_confidence 0 keeps every contact";
 }
 
@@ -83,7 +83,7 @@ TEST(ContactConfidence, ARangeOnlyClusterBesideAFeltContactIsNotReported) {
   // is the cycle's strongest for its features.
   std::vector<fusion::Contact> contacts{Made(40, {3}), Made(12, {0, 2, 4})};
   SelectedContacts selected;
-  SelectContacts(ConfidenceConfig{}, {0.0, true}, kSources, &contacts, &selected);
+  SelectContacts(ConfidenceConfig{}, {0.0, true, false}, kSources, &contacts, &selected);
   ASSERT_EQ(contacts.size(), 1u);
   EXPECT_EQ(contacts[0].total_likelihood, 12);
   EXPECT_EQ(F(selected.features[0], ConfidenceFeature::kFirst), 1.0);
@@ -93,8 +93,22 @@ TEST(ContactConfidence, ARangeOnlyClusterBesideAFeltContactIsNotReported) {
   range_only.tactile.clear();
   range_only.finger.clear();
   contacts = {Made(40, {3}), Made(12, {3})};
-  SelectContacts(ConfidenceConfig{}, {0.0, true}, range_only, &contacts, &selected);
+  SelectContacts(ConfidenceConfig{}, {0.0, true, false}, range_only, &contacts, &selected);
   EXPECT_EQ(contacts.size(), 2u);
+}
+
+TEST(ContactConfidence, WhenNothingIsConfidentTheStrongestFeltContactIsStillReported) {
+  ConfidenceConfig model;  // every contact 0.12
+  model.bias = -2.0;
+  std::vector<fusion::Contact> contacts{Made(3, {0}), Made(9, {0, 4}), Made(20, {3})};
+  SelectedContacts selected;
+  SelectContacts(model, {0.5, true, true}, kSources, &contacts, &selected);
+  ASSERT_EQ(contacts.size(), 1u) << "the range-only one is not felt; of the felt ones the strongest";
+  EXPECT_EQ(contacts[0].total_likelihood, 9);
+  EXPECT_NEAR(selected.confidence[0], 1.0 / (1.0 + std::exp(2.0)), 1e-12) << "with its own low confidence";
+  contacts = {Made(3, {0}), Made(9, {0, 4})};
+  SelectContacts(model, {0.5, true, false}, kSources, &contacts, &selected);
+  EXPECT_TRUE(contacts.empty()) << "keep_strongest off";
 }
 
 TEST(ContactConfidence, BadModelsAreRefusedNamingTheKey) {
@@ -108,6 +122,50 @@ TEST(ContactConfidence, BadModelsAreRefusedNamingTheKey) {
   const ConfidenceConfig back = LoadConfidenceConfig(test::WriteTempFile("confidence3.yaml", SaveConfidenceConfig(model)));
   EXPECT_EQ(back.weights.w, model.weights.w);
   EXPECT_EQ(back.bias, model.bias);
+}
+
+}  // namespace
+}  // namespace contactfusion::predictor
+
+namespace contactfusion::predictor {
+namespace {
+
+// The shipped configuration's rules (config/service.yaml with config/confidence.yaml) on the
+// cases they exist for. Source ids as kSources; every source fused, the simulator too.
+struct Shipped {
+  ConfidenceConfig model;
+  SelectionRules rules;
+  Shipped() {
+    const ServiceSetup setup = LoadServiceSetup(std::string(CONTACTFUSION_SOURCE_DIR) + "/config/service.yaml");
+    model = setup.confidence;
+    rules = {setup.config.min_confidence, setup.config.require_felt, setup.config.keep_strongest};
+  }
+  std::vector<double> Reported(std::vector<fusion::Contact> contacts) const {
+    SelectedContacts selected;
+    SelectContacts(model, rules, kSources, &contacts, &selected);
+    std::vector<double> totals;
+    for (const fusion::Contact& c : contacts) totals.push_back(c.total_likelihood);
+    return totals;
+  }
+};
+
+TEST(ShippedContactRules, TwoFingersOnOneObjectAreTwoContacts) {
+  const Shipped s;
+  EXPECT_GT(s.rules.min_confidence, 0.0) << "the shipped service selects";
+  // Both fingers felt by their deflection and the F/T, covered by the simulator's Support.
+  EXPECT_EQ(s.Reported({Made(40, {0, 2, 4, 5}, 0.9), Made(30, {2, 4, 5}, 0.85)}), (std::vector<double>{40, 30}));
+}
+
+TEST(ShippedContactRules, AnFtContactWithRangeOnTheObjectsFarSideIsOneContact) {
+  const Shipped s;
+  // The camera sees the far side of the object near another finger: range evidence only.
+  EXPECT_EQ(s.Reported({Made(35, {0, 4, 5}, 0.9), Made(45, {3, 5}, 0.95)}), (std::vector<double>{35}));
+}
+
+TEST(ShippedContactRules, AWeakTailOfTheForceLineIsNotAContact) {
+  const Shipped s;
+  // The line of action leaves the hand on its other side: a few weak voxels there.
+  EXPECT_EQ(s.Reported({Made(35, {0, 2, 4, 5}, 0.9), Made(0.3, {0, 4}, 0.05)}), (std::vector<double>{35}));
 }
 
 }  // namespace

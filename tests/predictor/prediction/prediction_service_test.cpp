@@ -89,6 +89,32 @@ TEST(PredictionServiceTest, DetectsAttributesAndReportsTheContact) {
   EXPECT_TRUE(ft_ok);
 }
 
+TEST(PredictionServiceTest, ReportsFeltContactsWithTheirConfidenceStrongestFirst) {
+  Drive all(ServiceYaml("simulator: sampled\nmin_confidence: 0\nrequire_felt: false\n"));
+  // A push on the back of a fingertip, felt by the F/T alone, no camera image, nothing in the
+  // mirror near: the model gives it little confidence, and it is still reported (keep_strongest).
+  Drive selected(ServiceYaml("simulator: sampled\nconfidence: " + kSource + "/config/confidence.yaml\nmin_confidence: 0.5\n"));
+  const CycleOutput& last = selected.cycles.back();
+  ASSERT_EQ(last.contacts.size(), 1u);
+  EXPECT_LT(last.contacts[0].confidence, 0.5);
+  EXPECT_LE(last.contacts.size(), all.cycles.back().contacts.size());
+  for (std::size_t i = 0; i < last.contacts.size(); ++i) {
+    const AttributedContact& c = last.contacts[i];
+    EXPECT_GT(c.confidence, 0.0);
+    if (i > 0) {
+      EXPECT_LE(c.contact.total_likelihood, last.contacts[i - 1].contact.total_likelihood) << "strongest first";
+    }
+  }
+  EXPECT_LT((last.contacts[0].contact.centroid_W - selected.contact_W).norm(), 0.015);
+  // The reported contacts alone explain the measured 4 N.
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (const AttributedContact& c : last.contacts)
+    if (c.force_W) sum += *c.force_W;
+  EXPECT_NEAR(sum.norm(), 4.0, 0.5);
+  // Without a model every contact is 0.5.
+  for (const AttributedContact& c : all.cycles.back().contacts) EXPECT_EQ(c.confidence, 0.5);
+}
+
 TEST(PredictionServiceTest, DeterministicAndItsRecordingReplaysThroughFuse) {
   const std::string yaml = ServiceYaml("simulator: mean_pose\ninside_robot_margin: 0\nnull_seen_through: false\n");
   std::ostringstream record_a, record_b;

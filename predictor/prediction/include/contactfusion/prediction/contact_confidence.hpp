@@ -9,7 +9,9 @@
 /// Why these features: a depth camera sees closeness, not contact, so evidence from the sources
 /// that feel (F/T, tactile, finger deflection) weighs differently from range; a weak cluster
 /// beside a strong one is most often the strong one's tail; Support only says a contact is
-/// possible there. The fit decides how much each counts.
+/// possible there; and the same likelihood means more when more sources are fused (the
+/// configuration features), so one model stays calibrated across sensor sets. The fit decides
+/// how much each counts.
 
 #include <array>
 #include <string>
@@ -35,8 +37,10 @@ enum class ConfidenceFeature : std::uint8_t {
   kMotion,     ///< 1 when motion Support covers it
   kSimulator,  ///< 1 when the simulator's Support covers it
   kSigmaCm,    ///< σ in cm
+  kWithRange,      ///< 1 when range is fused at all (the service's configuration, not the contact)
+  kWithSimulator,  ///< 1 when the simulator is fused at all
 };
-inline constexpr std::size_t kConfidenceFeatures = 12;
+inline constexpr std::size_t kConfidenceFeatures = 14;
 
 constexpr std::array<EnumName<ConfidenceFeature>, kConfidenceFeatures> EnumNames(ConfidenceFeature*) {
   return {{{ConfidenceFeature::kLogTotal, "log_total"},
@@ -50,7 +54,9 @@ constexpr std::array<EnumName<ConfidenceFeature>, kConfidenceFeatures> EnumNames
            {ConfidenceFeature::kRange, "range"},
            {ConfidenceFeature::kMotion, "motion"},
            {ConfidenceFeature::kSimulator, "simulator"},
-           {ConfidenceFeature::kSigmaCm, "sigma_cm"}}};
+           {ConfidenceFeature::kSigmaCm, "sigma_cm"},
+           {ConfidenceFeature::kWithRange, "with_range"},
+           {ConfidenceFeature::kWithSimulator, "with_simulator"}}};
 }
 
 using ContactFeatures = std::array<double, kConfidenceFeatures>;
@@ -112,11 +118,15 @@ struct SelectionRules {
   /// evidence in, when one of them is fused: a depth camera sees closeness, not contact, and
   /// Support only says where contact is possible.
   bool require_felt{true};
+  /// When no contact reaches min_confidence but some are left after the felt rule, report the
+  /// strongest anyway (with its low confidence): something is being felt, and a controller
+  /// should see where it most likely is rather than nothing.
+  bool keep_strongest{true};
 };
 
 /// Applies `rules` to a cycle's contacts, keeping the kept ones' order: first the felt rule,
-/// then the features over what is left (so "the cycle's strongest" is a felt contact) and the
-/// confidence threshold. No allocation once warm.
+/// then the features over what is left (so "the cycle's strongest" is a felt contact), the
+/// confidence threshold, and keep_strongest. No allocation once warm.
 void SelectContacts(const ConfidenceConfig& config, const SelectionRules& rules, const ConfidenceSources& sources,
                     std::vector<fusion::Contact>* contacts, SelectedContacts* selected);
 

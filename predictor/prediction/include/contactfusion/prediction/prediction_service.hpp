@@ -49,6 +49,8 @@ struct ServiceConfig {
   /// Contacts that no feeling source (ft, tactile, finger) has evidence in are left out, when
   /// one of them is fused (contact_confidence.hpp, SelectionRules).
   bool require_felt{true};
+  /// When no contact reaches min_confidence, the strongest felt one is reported anyway.
+  bool keep_strongest{true};
   std::string simulator{"sampled"};  ///< sampled | mean_pose | off
   double inside_robot_margin{0.005};  ///< Null inside the robot's spheres shrunk by this (0: off)
   bool null_seen_through{true};       ///< Null where the latest depth image sees through
@@ -75,6 +77,7 @@ struct ServiceConfig {
     a->Visit("confidence", &confidence);
     a->Visit("min_confidence", &min_confidence);
     a->Visit("require_felt", &require_felt);
+    a->Visit("keep_strongest", &keep_strongest);
     a->Visit("simulator", &simulator);
     a->Visit("inside_robot_margin", &inside_robot_margin);
     a->Visit("null_seen_through", &null_seen_through);

@@ -14,6 +14,7 @@
 #include <utility>
 #include <vector>
 
+#include "contactfusion/prediction/contact_confidence.hpp"
 #include "contactfusion/scene/geometry.hpp"
 
 namespace contactfusion::predictor {
@@ -62,7 +63,7 @@ struct ReportedContact {
   double confidence{0};
   std::vector<std::string> sources;  ///< the sources with evidence in it
   std::string link;                  ///< the robot link it is on ("" when none)
-  std::array<double, 12> features{};  ///< the confidence model's input (not in results.json)
+  ContactFeatures features{};  ///< the confidence model's input (not in results.json)
 };
 
 /// One row's outcome on one touch.
@@ -129,7 +130,7 @@ struct ValidationResults {
   int two_region_touches{0};         ///< touches with two or more ground-truth regions
   /// Every seed's and row's measuring-cycle contacts as (features, matched), when
   /// ValidationOptions::collect_confidence_samples.
-  std::vector<std::pair<std::array<double, 12>, bool>> confidence_samples;
+  std::vector<std::pair<ContactFeatures, bool>> confidence_samples;
 };
 
 /// Wall-clock figures of a run (timing.json; never in results.json).
