@@ -99,19 +99,14 @@ bool ContactOrder(const Contact& a, const Contact& b) {
 
 ConfigProblems Validate(const CondenserSpec& spec) {
   ConfigProblems problems;
-  auto text = [](double v) {
-    std::ostringstream os;
-    os << v;
-    return os.str();
-  };
   if (!(spec.t_low > 0.0 && spec.t_low <= 1.0))
-    problems.push_back({"t_low", text(spec.t_low), "a likelihood in (0, 1]"});
+    problems.push_back({"t_low", ValueText(spec.t_low), "a likelihood in (0, 1]"});
   if (!(spec.t_high > 0.0 && spec.t_high <= 1.0))
-    problems.push_back({"t_high", text(spec.t_high), "a likelihood in (0, 1]"});
+    problems.push_back({"t_high", ValueText(spec.t_high), "a likelihood in (0, 1]"});
   if (!(spec.connect_distance >= 1.0 && spec.connect_distance <= 3.0))
-    problems.push_back({"connect_distance", text(spec.connect_distance), "a distance in [1, 3] voxel sizes"});
+    problems.push_back({"connect_distance", ValueText(spec.connect_distance), "a distance in [1, 3] voxel sizes"});
   if (!(spec.peak_fraction >= 0.0 && spec.peak_fraction < 1.0))
-    problems.push_back({"peak_fraction", text(spec.peak_fraction), "a fraction in [0, 1)"});
+    problems.push_back({"peak_fraction", ValueText(spec.peak_fraction), "a fraction in [0, 1)"});
   return problems;
 }
 

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
 #include "contactfusion/common/keep_storage.hpp"
 
@@ -19,16 +18,11 @@ bool HasAny(const std::vector<fusion::SourceId>& in_contact, const std::vector<f
 
 ConfigProblems Validate(const ConfidenceConfig& config) {
   ConfigProblems problems;
-  auto text = [](double v) {
-    std::ostringstream os;
-    os << v;
-    return os.str();
-  };
-  if (!std::isfinite(config.bias)) problems.push_back({"bias", text(config.bias), "a finite number"});
+  if (!std::isfinite(config.bias)) problems.push_back({"bias", ValueText(config.bias), "a finite number"});
   for (std::size_t i = 0; i < kConfidenceFeatures; ++i)
     if (!std::isfinite(config.weights.w[i]))
       problems.push_back({"weights." + std::string(NameOfEnum(static_cast<ConfidenceFeature>(i))),
-                          text(config.weights.w[i]), "a finite number"});
+                          ValueText(config.weights.w[i]), "a finite number"});
   return problems;
 }
 

@@ -195,7 +195,7 @@ function shapeGeometry(shape) {
 function bodies(view) {
   const group = new THREE.Group();
   const materials = {
-    hand: new THREE.MeshLambertMaterial({color: COLOURS.hand, transparent: true, opacity: 0.35, depthWrite: false}),
+    hand: new THREE.MeshLambertMaterial({color: COLOURS.hand, transparent: true, opacity: 0.55, depthWrite: false}),
     object: new THREE.MeshLambertMaterial({color: COLOURS.object, transparent: true, opacity: 0.3, depthWrite: false}),
     believed: new THREE.MeshBasicMaterial({color: COLOURS.believed, wireframe: true, transparent: true, opacity: 0.35}),
   };

@@ -2,6 +2,7 @@
 /// @file
 /// A problem found by a config struct's Validate(): the loader adds file and line.
 
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -15,5 +16,12 @@ struct ConfigProblem {
 };
 
 using ConfigProblems = std::vector<ConfigProblem>;
+
+/// A number as a problem's `got` (shortest stream form: 0.5, 1e+400 is inf, nan).
+inline std::string ValueText(double value) {
+  std::ostringstream os;
+  os << value;
+  return os.str();
+}
 
 }  // namespace contactfusion
