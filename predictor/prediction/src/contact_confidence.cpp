@@ -66,8 +66,10 @@ double Confidence(const ConfidenceConfig& config, const ContactFeatures& feature
 }
 
 void SelectContacts(const ConfidenceConfig& config, const SelectionRules& rules, const ConfidenceSources& sources,
-                    std::vector<fusion::Contact>* contacts, SelectedContacts* selected) {
+                    std::vector<fusion::Contact>* contacts, SelectedContacts* selected,
+                    std::vector<fusion::Contact>* spare) {
   SelectedContacts& s = *selected;
+  if (spare == nullptr) spare = &s.spare;
   std::vector<fusion::Contact>& c = *contacts;
   auto keep_if = [&](auto keep) {  // stable, swapping so every contact keeps its storage
     std::size_t kept = 0;
@@ -83,7 +85,7 @@ void SelectContacts(const ConfidenceConfig& config, const SelectionRules& rules,
     const std::size_t kept = keep_if([&](std::size_t i) {
       return HasAny(c[i].sources, sources.ft) || HasAny(c[i].sources, sources.tactile) || HasAny(c[i].sources, sources.finger);
     });
-    common::ResizeKeepingStorage(contacts, kept, &s.spare);
+    common::ResizeKeepingStorage(contacts, kept, spare);
   }
   ComputeFeatures(c, sources, &s.all_features);
   s.confidence.clear();
@@ -101,7 +103,7 @@ void SelectContacts(const ConfidenceConfig& config, const SelectionRules& rules,
     s.features.push_back(s.all_features[i]);
     return true;
   });
-  common::ResizeKeepingStorage(contacts, kept, &s.spare);
+  common::ResizeKeepingStorage(contacts, kept, spare);
 }
 
 }  // namespace contactfusion::predictor

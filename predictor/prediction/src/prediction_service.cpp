@@ -169,7 +169,8 @@ void PredictionService::OnCycle(Timestamp stamp) {
   fusion::Condense(condenser_, integrator_->space(), &scratch_, &contacts_);
   times_.condense_us = Since(start);
   start = std::chrono::steady_clock::now();
-  SelectContacts(confidence_, {config_.min_confidence, config_.require_felt, config_.keep_strongest}, confidence_sources_, &contacts_, &selected_);
+  SelectContacts(confidence_, {config_.min_confidence, config_.require_felt, config_.keep_strongest}, confidence_sources_, &contacts_, &selected_,
+                 &scratch_.spare);
   times_.confidence_us = Since(start);
   start = std::chrono::steady_clock::now();
   attributor_->Attribute(stamp, contacts_, mirror_->kinematics(), &out.contacts, &out.events);

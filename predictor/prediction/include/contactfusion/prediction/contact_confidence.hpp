@@ -127,7 +127,11 @@ struct SelectionRules {
 /// Applies `rules` to a cycle's contacts, keeping the kept ones' order: first the felt rule,
 /// then the features over what is left (so "the cycle's strongest" is a felt contact), the
 /// confidence threshold, and keep_strongest. No allocation once warm.
+/// Dropped contacts go to `spare` (with their storage) — give it the condenser's
+/// `CondenseScratch::spare`, so the next cycle's condensation reuses them instead of
+/// allocating; nullptr: `selected->spare`.
 void SelectContacts(const ConfidenceConfig& config, const SelectionRules& rules, const ConfidenceSources& sources,
-                    std::vector<fusion::Contact>* contacts, SelectedContacts* selected);
+                    std::vector<fusion::Contact>* contacts, SelectedContacts* selected,
+                    std::vector<fusion::Contact>* spare = nullptr);
 
 }  // namespace contactfusion::predictor
