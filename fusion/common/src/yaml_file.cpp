@@ -1,16 +1,22 @@
 #include "contactfusion/common/yaml_file.hpp"
 
+#include <filesystem>
+
 #include <fstream>
 
 namespace contactfusion {
 
 YAML::Node LoadYamlFile(const std::string& path, const std::string& what) {
+  std::error_code ec;
+  CF_THROW_UNLESS(!std::filesystem::is_directory(path, ec), path, ": is a folder, expected the ", what, " file");
   std::ifstream in(path);
   CF_THROW_UNLESS(in.good(), path, ": cannot open the ", what);
   try {
     return YAML::Load(in);
   } catch (const YAML::Exception& e) {
     CF_THROW_UNLESS(false, path, ":", e.mark.line + 1, ": not valid YAML: ", e.msg);
+  } catch (const std::exception& e) {  // a read error (std::ios_failure), not the YAML's fault
+    CF_THROW_UNLESS(false, path, ": cannot read the ", what, " (", e.what(), ")");
   }
   return {};
 }

@@ -12,7 +12,25 @@
 #include "contactfusion/cli/validate_command.hpp"
 #include "contactfusion/common/log.hpp"
 
+namespace {
+int Run(int argc, char** argv);
+}  // namespace
+
+// Every command catches the errors it expects and names the file, line or option; anything
+// else (a library's exception nobody foresaw) still ends with a message and exit 2, never an
+// abort with a core dump.
 int main(int argc, char** argv) {
+  try {
+    return Run(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "contactfusion: unexpected error: " << e.what() << "\n";
+    return 2;
+  }
+}
+
+namespace {
+
+int Run(int argc, char** argv) {
   CLI::App app{"contactfusion: contact detection and localization by fusing contact hypotheses"};
   app.require_subcommand(1);
   std::string log_level = "warn";
@@ -96,3 +114,5 @@ int main(int argc, char** argv) {
   }
   return 1;
 }
+
+}  // namespace

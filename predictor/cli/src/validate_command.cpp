@@ -129,7 +129,9 @@ int RunValidate(const ValidateOptions& options, std::ostream& out, std::ostream&
     ProgressBar bar(&err, options.progress);
     run.progress = bar.Callback();
     const std::string dir = options.report.empty() ? "validation-report" : options.report;
-    std::filesystem::create_directories(dir);
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    CF_THROW_UNLESS(!ec, "--report ", dir, ": cannot create this folder (", ec.message(), ")");
     ValidationTiming timing;
     const ValidationResults results = RunValidation(scenario, run, &timing);
     bar.Finish();

@@ -67,7 +67,7 @@ std::optional<FuseRecord> ParseFuseRecord(const std::string& line, const std::st
   json j;
   try {
     j = json::parse(line);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // also a number beyond double range (1e400)
     throw InputError(where + ": not valid JSON (" + std::string(e.what()) + ")");
   }
   if (!j.is_object()) Fail(where, "(record)", "got " + Brief(j) + ", expected a JSON object");

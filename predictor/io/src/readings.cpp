@@ -91,7 +91,7 @@ std::optional<Reading> ParseReading(const std::string& line, const std::string& 
   json j;
   try {
     j = json::parse(line);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // also a number beyond double range (1e400)
     throw InputError(where + ": not valid JSON (" + e.what() + ")");
   }
   try {

@@ -5,6 +5,8 @@
 #include <array>
 
 #include "contactfusion/common/yaml_file.hpp"
+#include "contactfusion/common/error.hpp"
+#include "test_utils.hpp"
 
 namespace contactfusion {
 namespace archive_test {
@@ -106,6 +108,12 @@ TEST(YamlArchiveTest, WriteThenReadGivesTheSameValues) {
   EXPECT_EQ(b.number, 0.1);  // 17 digits: doubles survive exactly
   EXPECT_EQ(b.ttl, std::chrono::milliseconds(15));
   EXPECT_EQ(b.mode, archive_test::Mode::kExact);
+}
+
+TEST(YamlFileTest, AFolderGivenAsAConfigIsAnErrorNamingIt) {
+  const std::string dir = ::testing::TempDir();
+  EXPECT_THROWS_MESSAGE(LoadYamlFile(dir, "robot configuration"), LoadError,
+                        "is a folder, expected the robot configuration file");  // it aborted with std::ios_failure
 }
 
 }  // namespace

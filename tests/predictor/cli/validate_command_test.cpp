@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <climits>
+#include <sstream>
 
 #include "contactfusion/common/error.hpp"
 #include "test_utils.hpp"
@@ -29,6 +30,17 @@ TEST(ValidateCommandTest, SeedsAreWholeNumbersAndAtMostOneHundred) {
   ValidateOptions single;
   single.seed = 3;
   EXPECT_EQ(ParseSeeds(single), (std::vector<int>{3}));
+}
+
+TEST(ValidateCommandTest, AReportFolderThatCannotBeMadeIsAnErrorNamingTheOption) {
+  const std::string file = test::WriteTempFile("not_a_folder", "x");
+  ValidateOptions o;
+  o.scenario = std::string(CONTACTFUSION_SOURCE_DIR) + "/config/scenarios/builtin.yaml";
+  o.report = file + "/report";
+  o.progress = false;
+  std::ostringstream out, err;
+  EXPECT_EQ(RunValidate(o, out, err), 2);  // it used to abort with a filesystem_error
+  EXPECT_NE(err.str().find("--report " + file + "/report: cannot create this folder"), std::string::npos) << err.str();
 }
 
 }  // namespace

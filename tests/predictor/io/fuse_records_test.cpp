@@ -79,6 +79,11 @@ TEST(FuseRecordsTest, MalformedRecordsNameLineFieldAndExpectation) {
   }
 }
 
+TEST(FuseRecordsTest, ANumberBeyondDoubleRangeIsAnErrorNotACrash) {
+  EXPECT_THROWS_MESSAGE(ParseFuseRecord(R"({"event": "tick", "stamp_ns": 1e400})", "f:7"), InputError,
+                        "f:7: not valid JSON .*number overflow");
+}
+
 TEST(FuseRecordsTest, FormatBatchRecordParsesBack) {
   fusion::HypothesisBatch b;
   b.stamp = Timestamp(123456789);

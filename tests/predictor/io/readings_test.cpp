@@ -37,6 +37,11 @@ TEST(ReadingsTest, ParsesEveryKind) {
   EXPECT_FALSE(ParseReading("  \t", "in.jsonl:2", "."));
 }
 
+TEST(ReadingsTest, ANumberBeyondDoubleRangeIsAnErrorNotACrash) {
+  EXPECT_THROWS_MESSAGE(ParseReading(R"({"type": "wrench", "stamp_ns": 1, "force": [1e400, 0, 0], "torque": [0, 0, 0]})", "r:3", "."),
+                        InputError, "r:3: not valid JSON .*number overflow");
+}
+
 TEST(ReadingsTest, DepthFromARawFileRelativeToTheReadings) {
   const std::string dir = ::testing::TempDir();
   const std::vector<float> metres{0.5f, 0.f, 1.25f, 2.f, 0.75f, 1.f};
