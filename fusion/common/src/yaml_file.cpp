@@ -8,7 +8,7 @@ namespace contactfusion {
 
 YAML::Node LoadYamlFile(const std::string& path, const std::string& what) {
   std::error_code ec;
-  CF_THROW_UNLESS(!std::filesystem::is_directory(path, ec), path, ": is a folder, expected the ", what, " file");
+  CF_THROW_UNLESS(!std::filesystem::is_directory(path, ec), path, ": is a folder, not the ", what);
   std::ifstream in(path);
   CF_THROW_UNLESS(in.good(), path, ": cannot open the ", what);
   try {

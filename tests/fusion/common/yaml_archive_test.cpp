@@ -113,7 +113,7 @@ TEST(YamlArchiveTest, WriteThenReadGivesTheSameValues) {
 TEST(YamlFileTest, AFolderGivenAsAConfigIsAnErrorNamingIt) {
   const std::string dir = ::testing::TempDir();
   EXPECT_THROWS_MESSAGE(LoadYamlFile(dir, "robot configuration"), LoadError,
-                        "is a folder, expected the robot configuration file");  // it aborted with std::ios_failure
+                        "is a folder, not the robot configuration");  // it aborted with std::ios_failure
 }
 
 }  // namespace
