@@ -1,5 +1,7 @@
 #include "contactfusion/io/readings.hpp"
 
+#include <cmath>
+
 #include <nlohmann/json.hpp>
 
 #include <fstream>
@@ -52,6 +54,12 @@ std::shared_ptr<const generators::DepthImage> ReadDepth(const json& j, Timestamp
   image->stamp = stamp;
   image->width = Field(j, "width", where, "pixels").get<int>();
   image->height = Field(j, "height", where, "pixels").get<int>();
+  // Positive, and no larger than a 4K sensor's each way: a typo must not allocate gigabytes.
+  constexpr int kMaxSide = 4096;
+  if (image->width <= 0 || image->width > kMaxSide)
+    Fail(where, "width", "got " + std::to_string(image->width) + ", expected 1.." + std::to_string(kMaxSide) + " pixels");
+  if (image->height <= 0 || image->height > kMaxSide)
+    Fail(where, "height", "got " + std::to_string(image->height) + ", expected 1.." + std::to_string(kMaxSide) + " pixels");
   image->depth.resize(static_cast<std::size_t>(image->width) * image->height);
   if (j.contains("png")) {  // 16-bit PNG in millimetres, 0 = invalid
     if (!j["png"].is_string()) Fail(where, "png", "expected a file name");
@@ -134,6 +142,10 @@ std::optional<Reading> ParseReading(const std::string& line, const std::string& 
       e.stamp = r.stamp;
       e.X_WO.translation() = Vec3(j, "position", where);
       const auto q = Numbers(j, "orientation", where, 4);  // x, y, z, w
+      // A unit quaternion within 1 % (a zero one has no rotation to normalise to).
+      const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+      if (!(std::abs(norm - 1.0) <= 0.01))
+        Fail(where, "orientation", "got a quaternion of norm " + std::to_string(norm) + ", expected a unit quaternion [x, y, z, w]");
       e.X_WO.linear() = Eigen::Quaterniond(q[3], q[0], q[1], q[2]).normalized().toRotationMatrix();
       if (j.contains("covariance")) {
         const auto c = Numbers(j, "covariance", where, 36);

@@ -42,6 +42,16 @@ TEST(ReadingsTest, ANumberBeyondDoubleRangeIsAnErrorNotACrash) {
                         InputError, "r:3: not valid JSON .*number overflow");
 }
 
+TEST(ReadingsTest, ImpossibleSizesAndRotationsAreRefused) {
+  // A negative width aborted with std::length_error; a zero quaternion was accepted as a pose.
+  EXPECT_THROWS_MESSAGE(ParseReading(R"({"type": "depth", "stamp_ns": 1, "width": -3, "height": 2, "raw": "d.raw"})", "r:1", "."),
+                        InputError, "r:1: width: got -3, expected 1..4096 pixels");
+  EXPECT_THROWS_MESSAGE(ParseReading(R"({"type": "depth", "stamp_ns": 1, "width": 3, "height": 100000, "raw": "d.raw"})", "r:2", "."),
+                        InputError, "r:2: height: got 100000");
+  EXPECT_THROWS_MESSAGE(ParseReading(R"({"type": "object_pose", "stamp_ns": 1, "object": "box", "position": [0, 0, 0], "orientation": [0, 0, 0, 0]})", "r:3", "."),
+                        InputError, "r:3: orientation: got a quaternion of norm 0.000000, expected a unit quaternion");
+}
+
 TEST(ReadingsTest, DepthFromARawFileRelativeToTheReadings) {
   const std::string dir = ::testing::TempDir();
   const std::vector<float> metres{0.5f, 0.f, 1.25f, 2.f, 0.75f, 1.f};
