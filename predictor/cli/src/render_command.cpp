@@ -1,5 +1,7 @@
 #include "contactfusion/cli/render_command.hpp"
 
+#include <cmath>
+
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
@@ -41,8 +43,12 @@ int RunRender(const RenderOptions& options, std::ostream& out, std::ostream& err
   try {
     CF_THROW_UNLESS(options.width >= 16 && options.height >= 16 && options.width <= 8192 && options.height <= 8192,
                     "--width/--height: expected 16 to 8192 pixels");
+    CF_THROW_UNLESS(options.fov_deg > 1 && options.fov_deg < 179, "--fov: got ", options.fov_deg,
+                    ", expected a vertical field of view between 1 and 179 degrees");  // 0, 180 or NaN drew nothing
     CF_THROW_UNLESS(options.eye.empty() || options.eye.size() == 3, "--eye: expected x,y,z");
     CF_THROW_UNLESS(options.target.empty() || options.target.size() == 3, "--target: expected x,y,z");
+    for (const std::vector<double>* point : {&options.eye, &options.target})
+      for (double v : *point) CF_THROW_UNLESS(std::isfinite(v), "--eye/--target: got ", v, ", expected finite coordinates");
     const bool builtin = options.robot.empty();
     const scene::Robot robot = LoadRobot(Default(options.robot, "config/robots/builtin.yaml"));
     std::vector<scene::SceneObject> objects;

@@ -1,6 +1,8 @@
 #include "contactfusion/cli/render_command.hpp"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 #include <fstream>
@@ -54,6 +56,17 @@ TEST(RenderCommandTest, BadJointsAndSizeExitTwo) {
   EXPECT_NE(err.str().find("unknown joint 'wrist'"), std::string::npos) << err.str();
   o.joints.clear();
   o.width = 3;
+  EXPECT_EQ(RunRender(o, out, err), 2);
+  // A field of view of 0, 180 or NaN drew an empty image and exited 0.
+  o.width = 64;
+  for (double fov : {0.0, 180.0, std::nan("")}) {
+    o.fov_deg = fov;
+    err.str("");
+    EXPECT_EQ(RunRender(o, out, err), 2) << fov;
+    EXPECT_NE(err.str().find("--fov: got"), std::string::npos) << err.str();
+  }
+  o.fov_deg = 46;
+  o.eye = {0, std::nan(""), 1};
   EXPECT_EQ(RunRender(o, out, err), 2);
 }
 
