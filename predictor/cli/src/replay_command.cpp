@@ -85,6 +85,10 @@ int RunReplay(const ReplayOptions& options, std::istream& stdin_stream, std::ost
   std::unique_ptr<JsonlBatchRecorder> recorder;
   if (!options.record.empty()) {
     record.open(options.record);
+    if (!record.good()) {  // it used to record nothing and exit 0
+      err << "contactfusion replay: " << options.record << ": cannot write the recording\n";
+      return 1;
+    }
     recorder = std::make_unique<JsonlBatchRecorder>(&record);
     service->Record(recorder.get());
   }

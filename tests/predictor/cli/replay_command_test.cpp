@@ -178,6 +178,16 @@ TEST(ReplayCommandTest, RefusesToWriteOverItsInput) {
   EXPECT_EQ(again.str(), text.str());
 }
 
+TEST(ReplayCommandTest, ARecordingThatCannotBeWrittenIsAnError) {
+  ReplayOptions o;
+  o.input = kExample;
+  o.record = ::testing::TempDir() + "no/such/folder/rec.jsonl";
+  std::istringstream none;
+  std::ostringstream out, err;
+  EXPECT_EQ(RunReplay(o, none, out, err), 1);  // it recorded nothing and exited 0
+  EXPECT_NE(err.str().find("cannot write the recording"), std::string::npos) << err.str();
+}
+
 }  // namespace
 }  // namespace contactfusion::predictor
 
