@@ -6,6 +6,8 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <optional>
+#include <cstdio>
 
 #include "contactfusion/cli/command_input.hpp"
 #include "contactfusion/cli/data_dir.hpp"
@@ -21,6 +23,45 @@ namespace {
 using Json = nlohmann::ordered_json;
 
 Json V(const Eigen::Vector3d& v) { return Json::array({v.x(), v.y(), v.z()}); }
+
+// Output files under construction: each written as `<path>.partial` and renamed onto its path
+// by Commit(); whatever is not committed is removed.
+class PendingFiles {
+ public:
+  PendingFiles() = default;
+  PendingFiles(const PendingFiles&) = delete;
+  PendingFiles& operator=(const PendingFiles&) = delete;
+  ~PendingFiles() {
+    for (const auto& [path, partial] : files_) std::remove(partial.c_str());
+  }
+  /// The name to write `path` under: a temporary one beside it; through a symbolic link, beside
+  /// the file it names (the link stays); a device or pipe (/dev/stdout) is written directly.
+  std::string Add(const std::string& path) {
+    std::error_code ec;
+    const std::filesystem::file_status st = std::filesystem::status(path, ec);
+    if (std::filesystem::exists(st) && !std::filesystem::is_regular_file(st)) return path;
+    std::string target = path;
+    if (std::filesystem::is_symlink(std::filesystem::symlink_status(path, ec)))
+      target = std::filesystem::weakly_canonical(path, ec).string();
+    files_.emplace_back(target, target + ".partial");
+    return files_.back().second;
+  }
+  /// Renames every file onto its path; the first failure as a message (the rest removed).
+  std::optional<std::string> Commit() {
+    std::optional<std::string> failure;
+    for (const auto& [path, partial] : files_) {
+      std::error_code ec;
+      if (!failure) std::filesystem::rename(partial, path, ec);
+      if (ec) failure = path + ": cannot write (" + ec.message() + ")";
+      std::remove(partial.c_str());  // no-op once renamed
+    }
+    files_.clear();
+    return failure;
+  }
+
+ private:
+  std::vector<std::pair<std::string, std::string>> files_;
+};
 
 // One cycle as replay writes it: contacts (frames: world unless named), events, surprises.
 Json CycleJson(const PredictionService& service, const CycleOutput& c) {
@@ -81,10 +122,13 @@ int RunReplay(const ReplayOptions& options, std::istream& stdin_stream, std::ost
   std::istream* in = &input.stream();
   const std::string& name = input.name();
   const std::filesystem::path& dir = input.dir();
+  // Files are written beside their destination and renamed onto it only when the run ends
+  // without a malformed line, so a failed run leaves an existing file as it was.
+  PendingFiles pending;
   std::ofstream record;
   std::unique_ptr<JsonlBatchRecorder> recorder;
   if (!options.record.empty()) {
-    record.open(options.record);
+    record.open(pending.Add(options.record));
     if (!record.good()) {  // it used to record nothing and exit 0
       err << "contactfusion replay: " << options.record << ": cannot write the recording\n";
       return 1;
@@ -93,11 +137,11 @@ int RunReplay(const ReplayOptions& options, std::istream& stdin_stream, std::ost
     service->Record(recorder.get());
   }
   // Each cycle is written as soon as it completes, so `replay -` works in a pipe; a file given
-  // with --output is written the same way.
+  // with --output is written the same way, under its temporary name.
   std::ofstream out_file;
   std::ostream* o = &out;
   if (!options.output.empty()) {
-    out_file.open(options.output);
+    out_file.open(pending.Add(options.output));
     if (!out_file.good()) {
       err << "contactfusion replay: " << options.output << ": cannot write the output\n";
       return 1;
@@ -148,6 +192,20 @@ int RunReplay(const ReplayOptions& options, std::istream& stdin_stream, std::ost
   }
   *o << "\"health\": " << health.dump() << ",\n\"refused\": " << refused_json.dump() << "}\n";
   o->flush();
+  record.close();
+  out_file.close();
+  if (!record.good() && !options.record.empty()) {
+    err << "contactfusion replay: " << options.record << ": cannot write the recording\n";
+    return 1;
+  }
+  if (!out_file.good() && !options.output.empty()) {
+    err << "contactfusion replay: " << options.output << ": cannot write the output\n";
+    return 1;
+  }
+  if (auto failed = pending.Commit()) {
+    err << "contactfusion replay: " << *failed << '\n';
+    return 1;
+  }
   err << "contactfusion replay: " << line_number << " lines, " << cycles << " cycles\n";
   if (!never_sent.empty())
     err << "contactfusion replay: warning: plugged but never sent a reading: " << never_sent

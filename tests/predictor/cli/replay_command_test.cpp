@@ -178,6 +178,42 @@ TEST(ReplayCommandTest, RefusesToWriteOverItsInput) {
   EXPECT_EQ(again.str(), text.str());
 }
 
+TEST(ReplayCommandTest, AFailedRunLeavesTheOutputsAsTheyWereAndLinksAreWrittenThrough) {
+  const std::string dir = ::testing::TempDir();
+  const std::string bad = dir + "ReplayCommandTest.bad.jsonl";
+  std::ofstream(bad) << "{\"type\": \"tare\", \"stamp_ns\": 1}\nnot json\n";
+  const std::string output = dir + "ReplayCommandTest.keep_out.json", record = dir + "ReplayCommandTest.keep_rec.jsonl";
+  std::ofstream(output) << "before\n";
+  std::ofstream(record) << "before\n";
+  ReplayOptions o;
+  o.input = bad;
+  o.output = output;
+  o.record = record;
+  std::istringstream none;
+  std::ostringstream out, err;
+  EXPECT_EQ(RunReplay(o, none, out, err), 2);
+  for (const std::string& f : {output, record}) {
+    std::ifstream in(f);
+    std::stringstream text;
+    text << in.rdbuf();
+    EXPECT_EQ(text.str(), "before\n") << f << ": a failed run truncated it";
+    EXPECT_FALSE(std::filesystem::exists(f + ".partial"));
+  }
+  // Through a symbolic link: the file it names gets the output, the link stays a link.
+  const std::string link = dir + "ReplayCommandTest.out_link.json";
+  std::filesystem::remove(link);
+  std::filesystem::create_symlink(output, link);
+  o.input = kExample;
+  o.output = link;
+  o.record.clear();
+  EXPECT_EQ(RunReplay(o, none, out, err), 0) << err.str();
+  EXPECT_TRUE(std::filesystem::is_symlink(link));
+  std::ifstream in(output);
+  std::stringstream text;
+  text << in.rdbuf();
+  EXPECT_EQ(text.str().rfind("{\"cycles\": [", 0), 0u) << "written through the link";
+}
+
 TEST(ReplayCommandTest, ARecordingThatCannotBeWrittenIsAnError) {
   ReplayOptions o;
   o.input = kExample;
