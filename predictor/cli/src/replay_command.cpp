@@ -11,6 +11,7 @@
 
 #include "contactfusion/cli/command_input.hpp"
 #include "contactfusion/cli/data_dir.hpp"
+#include "contactfusion/cli/output_file.hpp"
 #include "contactfusion/common/error.hpp"
 #include "contactfusion/io/fuse_records.hpp"
 #include "contactfusion/io/readings.hpp"
@@ -37,13 +38,9 @@ class PendingFiles {
   /// The name to write `path` under: a temporary one beside it; through a symbolic link, beside
   /// the file it names (the link stays); a device or pipe (/dev/stdout) is written directly.
   std::string Add(const std::string& path) {
-    std::error_code ec;
-    const std::filesystem::file_status st = std::filesystem::status(path, ec);
-    if (std::filesystem::exists(st) && !std::filesystem::is_regular_file(st)) return path;
-    std::string target = path;
-    if (std::filesystem::is_symlink(std::filesystem::symlink_status(path, ec)))
-      target = std::filesystem::weakly_canonical(path, ec).string();
-    files_.emplace_back(target, target + ".partial");
+    const OutputTarget target = ResolveOutput(path);
+    if (target.direct) return target.path;
+    files_.emplace_back(target.path, target.path + ".partial");
     return files_.back().second;
   }
   /// Renames every file onto its path; the first failure as a message (the rest removed).

@@ -124,6 +124,23 @@ TEST(FuseCommandTest, RefusesToWriteOverItsInput) {
   EXPECT_EQ(Slurp(input), Slurp(kExample));
 }
 
+TEST(FuseCommandTest, OutputsAreWrittenThroughLinksAndIntoDevices) {
+  // Through a symbolic link the file it names gets the document (the link was replaced).
+  const std::string file = Temp("FuseCommandTest.linked.json"), link = Temp("FuseCommandTest.link.json");
+  std::ofstream(file) << "before\n";
+  std::filesystem::remove(link);
+  std::filesystem::create_symlink(file, link);
+  FuseOptions o = Example();
+  o.output = link;
+  EXPECT_EQ(Fuse(o).code, 0);
+  EXPECT_TRUE(std::filesystem::is_symlink(link));
+  EXPECT_EQ(Slurp(file).rfind("{", 0), 0u) << Slurp(file);
+  // A device is written in place (/dev/stdout was renamed over): /dev/null stays a device.
+  o.output = "/dev/null";
+  EXPECT_EQ(Fuse(o).code, 0);
+  EXPECT_TRUE(std::filesystem::is_character_file("/dev/null"));
+}
+
 TEST(FuseCommandTest, ReadsStandardInput) {
   FuseOptions o;
   o.input = "-";
