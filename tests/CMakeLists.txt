@@ -96,6 +96,7 @@ if(CONTACTFUSION_BUILD_TESTS)
     predictor/cli/data_dir_test.cpp
     predictor/cli/progress_bar_test.cpp
     predictor/cli/fuse_command_test.cpp
+    predictor/cli/inspect_command_test.cpp
     predictor/cli/render_command_test.cpp
     predictor/cli/replay_command_test.cpp
     predictor/cli/validate_command_test.cpp)

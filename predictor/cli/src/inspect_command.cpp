@@ -140,7 +140,7 @@ int RunInspect(const InspectOptions& options, std::ostream& out, std::ostream& e
                                  {"fx", c.fx}, {"fy", c.fy}, {"cx", c.cx}, {"cy", c.cy}};
     }
     doc["sensors"] = std::move(sensors);
-    out << doc.dump(2) << '\n';
+    out << doc.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
     return 0;
   } catch (const LoadError& e) {
     err << "contactfusion inspect: " << e.what() << '\n';

@@ -94,7 +94,7 @@ int RunRender(const RenderOptions& options, std::ostream& out, std::ostream& err
       bodies.push_back({{"id", id}, {"kind", "object"}, {"name", objects[o].name}, {"pixels", pixels[id]}});
     }
     legend["bodies"] = std::move(bodies);
-    std::ofstream(legend_path) << legend.dump(2) << '\n';
+    std::ofstream(legend_path) << legend.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
     out << "contactfusion render: wrote " << options.output << ", " << ids_png << ", " << legend_path << '\n';
     return 0;
   } catch (const LoadError& e) {

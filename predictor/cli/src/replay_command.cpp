@@ -163,7 +163,7 @@ int RunReplay(const ReplayOptions& options, std::istream& stdin_stream, std::ost
         err << "contactfusion replay: " << where << ": " << type << " refused (" << NameOfEnum(why->kind) << "): " << why->detail << '\n';
       service->TakeCycles(&taken);
       for (const CycleOutput& c : taken) {
-        *o << (cycles++ ? ",\n  " : "\n  ") << CycleJson(*service, c).dump();
+        *o << (cycles++ ? ",\n  " : "\n  ") << CycleJson(*service, c).dump(-1, ' ', false, Json::error_handler_t::replace);
         o->flush();
       }
     }
@@ -187,7 +187,7 @@ int RunReplay(const ReplayOptions& options, std::istream& stdin_stream, std::ost
     refused_json[k] = v;
     refused_total += v;
   }
-  *o << "\"health\": " << health.dump() << ",\n\"refused\": " << refused_json.dump() << "}\n";
+  *o << "\"health\": " << health.dump(-1, ' ', false, Json::error_handler_t::replace) << ",\n\"refused\": " << refused_json.dump(-1, ' ', false, Json::error_handler_t::replace) << "}\n";
   o->flush();
   record.close();
   out_file.close();
