@@ -34,7 +34,6 @@ int RunCalibrateFt(const CalibrateFtOptions& options, std::istream& stdin_stream
     const bool flip = mirror.robot().wrench_convention == scene::WrenchConvention::kMeasuredBySensor;
     CommandInput input(options.input, stdin_stream);
     CF_THROW_UNLESS(input.ok(), options.input, ": cannot open the readings");
-    std::istream* in = &input.stream();
     const std::string& name = input.name();
     const std::filesystem::path& dir = input.dir();
     // A still pose: joint states within still_tolerance of its first one; its wrenches averaged.
@@ -51,7 +50,7 @@ int RunCalibrateFt(const CalibrateFtOptions& options, std::istream& stdin_stream
     };
     std::string line;
     std::uint64_t n = 0;
-    while (std::getline(*in, line)) {
+    while (input.NextLine(&line)) {
       const std::string where = name + ":" + std::to_string(++n);
       const std::optional<Reading> r = ParseReading(line, where, dir);
       if (!r) continue;

@@ -120,7 +120,6 @@ int RunFuse(const FuseOptions& options, std::istream& stdin_stream, std::ostream
     err << "contactfusion fuse: " << options.input << ": cannot open the input file\n";
     return 2;
   }
-  std::istream* in = &input.stream();
   const std::string& name = input.name();
 
   fusion::Integrator integrator(config.integrator);
@@ -152,7 +151,7 @@ int RunFuse(const FuseOptions& options, std::istream& stdin_stream, std::ostream
   std::uint64_t records = 0, accepted = 0;
   std::set<std::string> unknown_sources;  // each named once on standard error
   try {
-    while (std::getline(*in, line)) {
+    while (input.NextLine(&line)) {
       ++line_number;
       const std::string where = name + ":" + std::to_string(line_number);
       std::optional<FuseRecord> record = ParseFuseRecord(line, where);
@@ -191,7 +190,7 @@ int RunFuse(const FuseOptions& options, std::istream& stdin_stream, std::ostream
                " (config/integrator.yaml declares ft, tactile, motion and base)\n";
       if (!on_result(result, where)) return 2;
     }
-    if (in->bad()) {
+    if (input.stream().bad()) {
       err << "contactfusion fuse: " << name << ": read error after line " << line_number << '\n';
       return 2;
     }

@@ -116,7 +116,6 @@ int RunReplay(const ReplayOptions& options, std::istream& stdin_stream, std::ost
     err << "contactfusion replay: " << options.input << ": cannot open the readings\n";
     return 2;
   }
-  std::istream* in = &input.stream();
   const std::string& name = input.name();
   const std::filesystem::path& dir = input.dir();
   // Files are written beside their destination and renamed onto it only when the run ends
@@ -152,7 +151,7 @@ int RunReplay(const ReplayOptions& options, std::istream& stdin_stream, std::ost
   std::uint64_t line_number = 0;
   std::vector<CycleOutput> taken;
   try {
-    while (std::getline(*in, line)) {
+    while (input.NextLine(&line)) {
       ++line_number;
       const std::string where = name + ":" + std::to_string(line_number);
       const std::optional<Reading> reading = ParseReading(line, where, dir);

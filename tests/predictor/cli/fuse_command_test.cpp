@@ -141,6 +141,17 @@ TEST(FuseCommandTest, OutputsAreWrittenThroughLinksAndIntoDevices) {
   EXPECT_TRUE(std::filesystem::is_character_file("/dev/null"));
 }
 
+TEST(FuseCommandTest, AnEndlessLineIsAnErrorNotAnEndlessRead) {
+  // /dev/zero as input grew to gigabytes before failing: lines are capped at 64 MiB.
+  FuseOptions o;
+  o.input = "/dev/zero";
+  const FuseRun r = Fuse(o);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("/dev/zero:1: a line longer than 64 MiB"), std::string::npos) << r.err;
+  o.input = ::testing::TempDir();
+  EXPECT_EQ(Fuse(o).code, 2) << "a folder is not an input";
+}
+
 TEST(FuseCommandTest, ReadsStandardInput) {
   FuseOptions o;
   o.input = "-";
