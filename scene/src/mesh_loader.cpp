@@ -103,6 +103,10 @@ std::shared_ptr<const TriangleMesh> LoadMesh(const std::string& path, const Eige
   auto mesh = std::make_shared<TriangleMesh>();
   Collect(scene, scene->mRootNode, root, true, mesh.get());
   CF_THROW_UNLESS(!mesh->triangles.empty(), path, ": mesh has no triangles");
+  CF_THROW_UNLESS(scale.allFinite() && (scale.array() > 0).all(), path, ": mesh scale [", scale.x(), ", ", scale.y(), ", ",
+                  scale.z(), "]: expected three factors > 0");
+  for (std::size_t i = 0; i < mesh->vertices.size(); ++i)
+    CF_THROW_UNLESS(mesh->vertices[i].allFinite(), path, ": vertex ", i, " is not finite (NaN or infinite coordinates)");
   for (auto& v : mesh->vertices) v = v.cwiseProduct(scale);
   return mesh;
 }

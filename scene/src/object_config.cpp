@@ -1,5 +1,6 @@
 #include "contactfusion/scene/object_config.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -18,6 +19,12 @@ std::vector<SceneObject> BuildObjects(const SceneObjectsConfig& config, const st
     for (const auto& o : out) CF_THROW_UNLESS(o.name != c.name, where, ".name: '", c.name, "' is used twice");
     const int kinds = !c.mesh.empty() + !c.box.empty() + !c.cylinder.empty() + (c.sphere > 0);
     CF_THROW_UNLESS(kinds == 1, where, ": expected exactly one of mesh, box, cylinder, sphere (got ", kinds, ")");
+    CF_THROW_UNLESS(c.pose.xyz.allFinite() && c.pose.rpy.allFinite(), where, ".pose: expected finite xyz and rpy");
+    auto finite = [](const std::vector<double>& v) {
+      return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
+    };
+    CF_THROW_UNLESS(finite(c.box) && finite(c.cylinder) && (c.sphere == 0 || std::isfinite(c.sphere)), where,
+                    ": expected finite sizes");
     SceneObject obj;
     obj.name = c.name;
     obj.X_WO = c.pose.ToIsometry();

@@ -1,7 +1,10 @@
 #include "contactfusion/scene/mesh_loader.hpp"
+#include "contactfusion/scene/object_config.hpp"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdint>
 #include <fstream>
 
 #include "contactfusion/common/error.hpp"
@@ -52,6 +55,59 @@ TEST(MeshLoaderTest, BadFilesNameThePath) {
   const std::string junk = ::testing::TempDir() + "junk.obj";
   std::ofstream(junk) << "this is not a mesh\n";
   EXPECT_THROWS_MESSAGE(LoadMesh(junk), LoadError, "junk.obj: (cannot read mesh|mesh has no triangles)");
+}
+
+TEST(MeshLoaderTest, ImpossibleMeshesAreRefused) {
+  // A zero scale and NaN vertices were accepted.
+  EXPECT_THROWS_MESSAGE(LoadMesh(kMeshes + "box.stl", Eigen::Vector3d(1, 0, 1)), LoadError,
+                        "box.stl: mesh scale \\[1, 0, 1\\]: expected three factors > 0");
+  // A binary STL triangle with a NaN corner: assimp's import leaves no NaN in the mesh (the
+  // loader checks every vertex again); whatever it keeps is finite.
+  const std::string nan_stl = ::testing::TempDir() + "nan.stl";
+  {
+    std::ofstream f(nan_stl, std::ios::binary);
+    const std::string header(80, ' ');
+    f.write(header.data(), 80);
+    const std::uint32_t count = 2;
+    f.write(reinterpret_cast<const char*>(&count), 4);
+    const float values[2][12] = {{0, 0, 1, 0, 0, 0, 1, 0, 0, std::nanf(""), 1, 0}, {0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0}};
+    const std::uint16_t attributes = 0;
+    for (const auto& triangle : values) {
+      f.write(reinterpret_cast<const char*>(triangle), sizeof(triangle));
+      f.write(reinterpret_cast<const char*>(&attributes), 2);
+    }
+  }
+  try {
+    const auto mesh = LoadMesh(nan_stl);
+    for (const Eigen::Vector3d& v : mesh->vertices) EXPECT_TRUE(v.allFinite());
+  } catch (const LoadError& e) {
+    EXPECT_NE(std::string(e.what()).find("nan.stl"), std::string::npos) << e.what();
+  }
+}
+
+TEST(MeshLoaderTest, ObjectsWithImpossibleValuesAreRefused) {
+  auto build = [](ObjectConfig c) {
+    SceneObjectsConfig config;
+    c.name = "thing";
+    config.objects.push_back(c);
+    return BuildObjects(config, kMeshes, "scene.yaml");
+  };
+  ObjectConfig box;
+  box.box = {0.1, 0.1, 0.1};
+  EXPECT_EQ(build(box).size(), 1u);
+  ObjectConfig nan_pose = box;
+  nan_pose.pose.xyz.x() = std::nan("");
+  EXPECT_THROWS_MESSAGE(build(nan_pose), LoadError, "scene.yaml: objects\\[0\\] \\('thing'\\).pose: expected finite xyz and rpy");
+  ObjectConfig infinite = box;
+  infinite.box[1] = INFINITY;
+  EXPECT_THROWS_MESSAGE(build(infinite), LoadError, "expected finite sizes");
+  ObjectConfig negative = box;
+  negative.box[2] = -0.1;
+  EXPECT_THROWS_MESSAGE(build(negative), LoadError, ".box: expected three extents > 0");
+  ObjectConfig flat;
+  flat.mesh = "box.stl";
+  flat.mesh_scale = Eigen::Vector3d(1, 1, 0);
+  EXPECT_THROWS_MESSAGE(build(flat), LoadError, ".mesh: .*expected three factors > 0");
 }
 
 TEST(MeshLoaderTest, CandidatesFollowDesignOrder) {
