@@ -88,21 +88,25 @@ void SelectContacts(const ConfidenceConfig& config, const SelectionRules& rules,
     common::ResizeKeepingStorage(contacts, kept, spare);
   }
   ComputeFeatures(c, sources, &s.all_features);
-  s.confidence.clear();
-  s.features.clear();
-  std::size_t strongest = c.size();  // the first contact with the highest total likelihood
-  for (std::size_t i = 0; i < c.size(); ++i)
-    if (strongest == c.size() || c[i].total_likelihood > c[strongest].total_likelihood) strongest = i;
+  // Each contact's confidence once; then the threshold, or the strongest when none reaches it.
+  s.confidence.resize(c.size());
   bool any = false;
-  for (std::size_t i = 0; i < c.size() && !any; ++i) any = Confidence(config, s.all_features[i]) >= rules.min_confidence;
-  const bool keep_one = rules.keep_strongest && !any && strongest < c.size();
-  const std::size_t kept = keep_if([&](std::size_t i) {
-    const double p = Confidence(config, s.all_features[i]);
-    if (p < rules.min_confidence && !(keep_one && i == strongest)) return false;
-    s.confidence.push_back(p);
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    s.confidence[i] = Confidence(config, s.all_features[i]);
+    any = any || s.confidence[i] >= rules.min_confidence;
+  }
+  const bool keep_one = rules.keep_strongest && !any;
+  constexpr auto kFirst = static_cast<std::size_t>(ConfidenceFeature::kFirst);
+  s.features.clear();
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    if (s.confidence[i] < rules.min_confidence && !(keep_one && s.all_features[i][kFirst] == 1.0)) continue;
+    s.confidence[kept] = s.confidence[i];
     s.features.push_back(s.all_features[i]);
-    return true;
-  });
+    if (kept != i) std::swap(c[kept], c[i]);
+    ++kept;
+  }
+  s.confidence.resize(kept);
   common::ResizeKeepingStorage(contacts, kept, spare);
 }
 

@@ -1,11 +1,15 @@
 #pragma once
 /// @file
 /// The commands' one way to write an output file: into a temporary file beside it, then a
-/// rename, so a failed run leaves the previous file (or none) and never half of one.
+/// rename, so a failed run leaves the previous file (or none) and never half of one — at once
+/// (WriteAtomically) or for files streamed over a whole run (PendingFiles).
 
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 #include <system_error>
 
 #include "contactfusion/common/error.hpp"
@@ -57,5 +61,40 @@ void WriteAtomically(const std::string& requested, const std::string& suffix, Wr
     CF_THROW_UNLESS(false, path, ": cannot write (", ec.message(), ")");
   }
 }
+
+// Output files under construction: each written as `<path>.partial` and renamed onto its path
+// by Commit(); whatever is not committed is removed.
+class PendingFiles {
+ public:
+  PendingFiles() = default;
+  PendingFiles(const PendingFiles&) = delete;
+  PendingFiles& operator=(const PendingFiles&) = delete;
+  ~PendingFiles() {
+    for (const auto& [path, partial] : files_) std::remove(partial.c_str());
+  }
+  /// The name to write `path` under: a temporary one beside it; through a symbolic link, beside
+  /// the file it names (the link stays); a device or pipe (/dev/stdout) is written directly.
+  std::string Add(const std::string& path) {
+    const OutputTarget target = ResolveOutput(path);
+    if (target.direct) return target.path;
+    files_.emplace_back(target.path, target.path + ".partial");
+    return files_.back().second;
+  }
+  /// Renames every file onto its path; the first failure as a message (the rest removed).
+  std::optional<std::string> Commit() {
+    std::optional<std::string> failure;
+    for (const auto& [path, partial] : files_) {
+      std::error_code ec;
+      if (!failure) std::filesystem::rename(partial, path, ec);
+      if (ec) failure = path + ": cannot write (" + ec.message() + ")";
+      std::remove(partial.c_str());  // no-op once renamed
+    }
+    files_.clear();
+    return failure;
+  }
+
+ private:
+  std::vector<std::pair<std::string, std::string>> files_;
+};
 
 }  // namespace contactfusion::predictor
