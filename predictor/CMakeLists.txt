@@ -3,6 +3,9 @@
 add_subdirectory(generators)
 add_subdirectory(prediction)
 add_subdirectory(io)
+add_subdirectory(dds)
+add_subdirectory(server)
+add_subdirectory(client)
 add_subdirectory(validation)
 add_subdirectory(cli)
 

@@ -12,6 +12,7 @@ packages=(
   libspdlog-dev libfmt-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   chromium libjs-three libjs-chart.js
+  cyclonedds-dev cyclonedds-tools libfastrtps-dev fastddsgen
 )
 
 missing=()

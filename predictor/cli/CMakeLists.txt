@@ -10,8 +10,10 @@ contactfusion_library(contactfusion_cli cli
   src/replay_command.cpp
   src/validate_command.cpp
   src/calibrate_ft_command.cpp
-  src/progress_bar.cpp)
-target_link_libraries(contactfusion_cli PUBLIC contactfusion_validation)
+  src/progress_bar.cpp
+  src/serve_command.cpp
+  src/simrobot_command.cpp)
+target_link_libraries(contactfusion_cli PUBLIC contactfusion_validation contactfusion_server contactfusion_client)
 
 add_executable(contactfusion src/main.cpp)
 target_link_libraries(contactfusion PRIVATE contactfusion_cli)

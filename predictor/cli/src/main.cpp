@@ -9,6 +9,8 @@
 #include "contactfusion/cli/inspect_command.hpp"
 #include "contactfusion/cli/render_command.hpp"
 #include "contactfusion/cli/replay_command.hpp"
+#include "contactfusion/cli/serve_command.hpp"
+#include "contactfusion/cli/simrobot_command.hpp"
 #include "contactfusion/cli/validate_command.hpp"
 #include "contactfusion/common/log.hpp"
 
@@ -96,6 +98,29 @@ int Run(int argc, char** argv) {
   calibrate_cmd->add_option("--min-samples", calibrate.min_samples, "wrenches a pose must be held for (default 50)");
   calibrate_cmd->add_option("--still-tolerance", calibrate.still_tolerance, "joint motion within a still pose, rad or m (default 0.002)");
 
+  contactfusion::server::ServerOptions serve;
+  CLI::App* serve_cmd = app.add_subcommand("serve", "Run the prediction server on DDS topics (ROS 2 compatible) until Ctrl-C");
+  serve_cmd->add_option("--config", serve.config, "service YAML (default: config/service.yaml)");
+  serve_cmd->add_option("--namespace", serve.ns, "ROS namespace of every topic and service (default /)");
+  serve_cmd->add_option("--domain", serve.domain, "DDS domain id (default: CYCLONEDDS_URI's, else 0)");
+  serve_cmd->add_option("--record", serve.record, "also record every reading delivered (the replay input format)");
+  serve_cmd->add_option("--markers-rate", serve.markers_rate, "Hz of the RViz markers (default 10; 0: none)");
+  serve_cmd->add_option("--frame", serve.frame_id, "the world frame's name in the headers (default world)");
+  serve_cmd->add_option("--remap", serve.remaps, "FROM:=TO: read or write topic FROM (e.g. joint_states) as TO");
+
+  contactfusion::predictor::SimRobotOptions simrobot;
+  CLI::App* simrobot_cmd = app.add_subcommand("simrobot", "Publish the validation world's robot live for a running server");
+  simrobot_cmd->add_option("--scenario", simrobot.scenario, "scenario YAML (default: config/scenarios/builtin.yaml)");
+  simrobot_cmd->add_option("--seed", simrobot.seed, "the seed (default 1)");
+  simrobot_cmd->add_option("--touches", simrobot.touches, "only the first N touches (default: all)");
+  simrobot_cmd->add_option("--namespace", simrobot.ns, "the server's namespace (default /)");
+  simrobot_cmd->add_option("--domain", simrobot.domain, "DDS domain id (default: CYCLONEDDS_URI's, else 0)");
+  simrobot_cmd->add_option("--remap", simrobot.remaps, "FROM:=TO, as the server's");
+  simrobot_cmd->add_flag("--fast", simrobot.fast, "as fast as the server keeps up (each wrench waits for its cycle)");
+  simrobot_cmd->add_option("--wait", simrobot.wait_s, "seconds to wait for the server (default 10)");
+  simrobot_cmd->add_option("--output", simrobot.output, "write every cycle received here (JSON Lines)");
+  simrobot_cmd->add_option("--jobs", simrobot.jobs, "threads simulating the touches first (default 2)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -107,6 +132,8 @@ int Run(int argc, char** argv) {
   if (*inspect_cmd) return contactfusion::predictor::RunInspect(inspect, std::cout, std::cerr);
   if (*render_cmd) return contactfusion::predictor::RunRender(render, std::cout, std::cerr);
   if (*calibrate_cmd) return contactfusion::predictor::RunCalibrateFt(calibrate, std::cin, std::cout, std::cerr);
+  if (*serve_cmd) return contactfusion::predictor::RunServe(serve, std::cout, std::cerr);
+  if (*simrobot_cmd) return contactfusion::predictor::RunSimRobot(simrobot, std::cout, std::cerr);
   if (*replay_cmd) return contactfusion::predictor::RunReplay(replay, std::cin, std::cout, std::cerr);
   if (*validate_cmd) {
     validate.progress = !no_progress && contactfusion::predictor::StderrIsTerminal();

@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "contactfusion/common/error.hpp"
+#include "contactfusion/io/fuse_config.hpp"
 #include "contactfusion/scene/png_writer.hpp"
 
 namespace contactfusion::predictor {
@@ -108,7 +109,7 @@ std::optional<Reading> ParseReading(const std::string& line, const std::string& 
     Reading r;
     r.stamp = Stamp(j, where);
     const std::optional<Reading::Kind> kind = ParseEnumName<Reading::Kind>(type);
-    if (!kind) Fail(where, "type", "got \"" + type + "\", expected joint_state, wrench, tactile, depth, object_pose, tare or reset");
+    if (!kind) Fail(where, "type", "got \"" + type + "\", expected joint_state, wrench, tactile, depth, object_pose, tare, reset, plug or unplug");
     r.kind = *kind;
     if (r.kind == Reading::Kind::kJointState) {
       const json& n = Field(j, "name", where, "an array of joint names");
@@ -134,6 +135,18 @@ std::optional<Reading> ParseReading(const std::string& line, const std::string& 
       }
     } else if (r.kind == Reading::Kind::kDepth) {
       r.depth = ReadDepth(j, r.stamp, where, dir);
+    } else if (r.kind == Reading::Kind::kPlug || r.kind == Reading::Kind::kUnplug) {
+      const json& source = Field(j, "source", where, "a source name");
+      if (!source.is_string()) Fail(where, "source", "expected a source name");
+      r.source = source.get<std::string>();
+      if (r.kind == Reading::Kind::kPlug) {
+        // As text (YAML or JSON) or an object; kept as text, so a recording writes it back as it came.
+        auto it = j.find("settings");
+        r.settings_text = it == j.end() ? "{}" : it->is_string() ? it->get<std::string>() : it->dump();
+        std::vector<std::string> errors;
+        r.settings = ParseSourceSettings(r.settings_text, where + ": settings", {}, &errors);
+        if (!errors.empty()) throw InputError(errors.front());
+      }
     } else if (r.kind == Reading::Kind::kObjectPose) {
       const json& obj = Field(j, "object", where, "an object name");
       if (!obj.is_string()) Fail(where, "object", "expected a name");
@@ -187,6 +200,11 @@ std::string FormatReading(const Reading& r, const std::string& depth_file) {
       j["covariance"] = c;
       break;
     }
+    case Reading::Kind::kPlug:
+      j["source"] = r.source;
+      j["settings"] = r.settings_text;
+      break;
+    case Reading::Kind::kUnplug: j["source"] = r.source; break;
     case Reading::Kind::kTare:
     case Reading::Kind::kReset: break;
   }
@@ -202,6 +220,8 @@ std::optional<Refusal> Deliver(const Reading& r, PredictionService* service) {
     case Reading::Kind::kObjectPose: return service->OnObjectPose(r.object, r.object_pose);
     case Reading::Kind::kTare: service->Tare(); return std::nullopt;
     case Reading::Kind::kReset: service->Reset(); return std::nullopt;
+    case Reading::Kind::kPlug: return service->Plug(r.source, r.settings, r.stamp);
+    case Reading::Kind::kUnplug: return service->Unplug(r.source, r.stamp);
   }
   return std::nullopt;
 }

@@ -315,6 +315,53 @@ Recording SimulateTouch(const Setup& s, const std::string& object, int direction
   return rec;
 }
 
+// Everything a seed's touches share: the worlds (true and mirrored) and the service's settings.
+Setup MakeSetup(const ScenarioConfig& sc, int seed) {
+  Setup s;
+  s.scenario = &sc;
+  s.robot = LoadRobot(sc.robot);
+  s.objects = LoadObjects(sc.objects);
+  s.names = std::make_shared<const std::vector<std::string>>(s.robot.model.PositionNames());
+  ReadStrict(LoadYamlFile(sc.service, "service configuration"), sc.service, &s.service);
+  const std::filesystem::path service_dir = std::filesystem::path(sc.service).parent_path();
+  if (!s.service.generators.empty()) s.generators = LoadGeneratorsConfig((service_dir / s.service.generators).string());
+  CF_THROW_UNLESS(s.robot.force_torque.has_value(), sc.robot, ": the validation needs a force_torque sensor");
+  CF_THROW_UNLESS(s.robot.model.FindLink(sc.protocol.tool_link).has_value(), "protocol.tool_link: no link '",
+                  sc.protocol.tool_link, "' in ", sc.robot);
+  std::mt19937_64 rng(static_cast<std::uint64_t>(seed) * 0x9E3779B97F4A7C15ull + 17);
+  s.mirror_robot = PerturbRobot(s.robot, sc.mirror_errors.link_offset, &rng);
+  for (const TouchTargetConfig& t : sc.targets) {
+    const int o = FindObject(s.objects, t.object);
+    CF_THROW_UNLESS(o >= 0, "targets: no object '", t.object, "' in ", sc.objects);
+    s.mirror_poses[t.object] = NoisyPose(s.objects[o].X_WO, sc.mirror_errors, &rng);
+  }
+  return s;
+}
+
+// The touches, in a fixed order.
+struct TouchJob {
+  std::string object;
+  int direction;
+  Eigen::Vector3d d;
+  double aim_height;
+};
+std::vector<TouchJob> MakeTouchJobs(const ScenarioConfig& sc) {
+  std::vector<TouchJob> jobs;
+  for (const TouchTargetConfig& t : sc.targets)
+    for (std::size_t k = 0; k < t.approaches.size(); ++k)
+      jobs.push_back({t.object, static_cast<int>(k), t.approaches[k], t.aim_height.value_or(sc.protocol.aim_height)});
+  return jobs;
+}
+
+// Touch i of the seed, in its own time slot (long enough for the longest touch).
+Recording SimulateJob(const Setup& s, const std::vector<TouchJob>& jobs, int i, int seed) {
+  const ProtocolConfig& p = s.scenario->protocol;
+  const double slot = p.settle + (p.standoff + kBackOffs * kBackOff + p.overshoot) / p.speed + p.hold + p.gap;
+  const std::uint64_t touch_seed = static_cast<std::uint64_t>(seed) * 1000003ull + static_cast<std::uint64_t>(i);
+  const TouchJob& j = jobs[static_cast<std::size_t>(i)];
+  return SimulateTouch(s, j.object, j.direction, j.d, j.aim_height, touch_seed, 1.0 + i * slot);
+}
+
 struct RowRun {
   std::vector<TouchRowResult> touches;
   double false_contacts{0}, free_time{0};
@@ -546,6 +593,31 @@ RowResult MedianOverSeeds(const std::vector<std::vector<RowResult>>& per_seed, s
   return m;
 }
 
+SimulatedRun SimulateTouches(const ScenarioConfig& sc, int seed, int jobs, int max_touches) {
+  const Setup s = MakeSetup(sc, seed);
+  const std::vector<TouchJob> touch_jobs = MakeTouchJobs(sc);
+  const int n = max_touches < 0 ? static_cast<int>(touch_jobs.size()) : std::min(max_touches, static_cast<int>(touch_jobs.size()));
+  std::vector<Recording> recs(static_cast<std::size_t>(n));
+  ParallelFor(n, jobs, [&](int i) { recs[static_cast<std::size_t>(i)] = SimulateJob(s, touch_jobs, i, seed); }, {});
+  SimulatedRun run;
+  run.mirror_poses = s.mirror_poses;
+  for (int i = 0; i < n; ++i) {
+    Recording& r = recs[static_cast<std::size_t>(i)];
+    if (!r.simulated) continue;
+    SimulatedTouch t;
+    t.index = i;
+    t.object = touch_jobs[static_cast<std::size_t>(i)].object;
+    t.dropped = r.touch.dropped;
+    t.drop_reason = r.touch.drop_reason;
+    t.onset_s = r.onset;
+    t.stop_s = r.stop;
+    t.ground_truth_W = r.touch.ground_truth_W;
+    t.readings = std::move(r.readings);
+    run.touches.push_back(std::move(t));
+  }
+  return run;
+}
+
 ValidationResults RunValidation(const ScenarioConfig& sc, const ValidationOptions& options, ValidationTiming* timing) {
   const auto start = Clock::now();
   ValidationResults results;
@@ -556,38 +628,9 @@ ValidationResults RunValidation(const ScenarioConfig& sc, const ValidationOption
   const int seeds = static_cast<int>(options.seeds.size());
   for (int si = 0; si < seeds; ++si) {
     const int seed = options.seeds[si];
-    Setup s;
-    s.scenario = &sc;
-    s.robot = LoadRobot(sc.robot);
-    s.objects = LoadObjects(sc.objects);
-    s.names = std::make_shared<const std::vector<std::string>>(s.robot.model.PositionNames());
-    ReadStrict(LoadYamlFile(sc.service, "service configuration"), sc.service, &s.service);
-    const std::filesystem::path service_dir = std::filesystem::path(sc.service).parent_path();
-    if (!s.service.generators.empty()) s.generators = LoadGeneratorsConfig((service_dir / s.service.generators).string());
-    CF_THROW_UNLESS(s.robot.force_torque.has_value(), sc.robot, ": the validation needs a force_torque sensor");
-    CF_THROW_UNLESS(s.robot.model.FindLink(sc.protocol.tool_link).has_value(), "protocol.tool_link: no link '",
-                    sc.protocol.tool_link, "' in ", sc.robot);
-    std::mt19937_64 rng(static_cast<std::uint64_t>(seed) * 0x9E3779B97F4A7C15ull + 17);
-    s.mirror_robot = PerturbRobot(s.robot, sc.mirror_errors.link_offset, &rng);
-    for (const TouchTargetConfig& t : sc.targets) {
-      const int o = FindObject(s.objects, t.object);
-      CF_THROW_UNLESS(o >= 0, "targets: no object '", t.object, "' in ", sc.objects);
-      s.mirror_poses[t.object] = NoisyPose(s.objects[o].X_WO, sc.mirror_errors, &rng);
-    }
-    // The touches, in a fixed order.
-    struct Job {
-      std::string object;
-      int direction;
-      Eigen::Vector3d d;
-      double aim_height;
-    };
-    std::vector<Job> jobs;
-    for (const TouchTargetConfig& t : sc.targets)
-      for (std::size_t k = 0; k < t.approaches.size(); ++k) jobs.push_back({t.object, static_cast<int>(k), t.approaches[k], t.aim_height.value_or(sc.protocol.aim_height)});
+    const Setup s = MakeSetup(sc, seed);
+    const std::vector<TouchJob> jobs = MakeTouchJobs(sc);
     const int n = static_cast<int>(jobs.size());
-    const double slot = sc.protocol.settle +
-                        (sc.protocol.standoff + kBackOffs * kBackOff + sc.protocol.overshoot) / sc.protocol.speed +
-                        sc.protocol.hold + sc.protocol.gap;
     std::vector<Recording> recs(static_cast<std::size_t>(n));
     const int rows = static_cast<int>(sc.rows.size());
     std::atomic<int> done_touches{0}, done_rows{0};
@@ -600,8 +643,7 @@ ValidationResults RunValidation(const ScenarioConfig& sc, const ValidationOption
     ParallelFor(
         n, options.jobs,
         [&](int i) {
-          const std::uint64_t touch_seed = static_cast<std::uint64_t>(seed) * 1000003ull + static_cast<std::uint64_t>(i);
-          recs[static_cast<std::size_t>(i)] = SimulateTouch(s, jobs[i].object, jobs[i].direction, jobs[i].d, jobs[i].aim_height, touch_seed, 1.0 + i * slot);
+          recs[static_cast<std::size_t>(i)] = SimulateJob(s, jobs, i, seed);
           ++done_touches;
         },
         [&] { report("simulating touches"); });

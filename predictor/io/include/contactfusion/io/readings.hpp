@@ -9,7 +9,8 @@
 /// hand), tactile (pads: one array of taxel values per pad), depth (width, height and png — a
 /// 16-bit PNG in millimetres — or raw — float32 metres, row-major; 0 = invalid; paths relative
 /// to the readings file), object_pose (object, position, orientation x y z w, optional
-/// covariance: 36 numbers, row-major, position then rotation), tare or reset.
+/// covariance: 36 numbers, row-major, position then rotation), tare, reset, plug (source,
+/// settings: the source settings as YAML or JSON text, or an object) or unplug (source).
 
 #include <array>
 #include <filesystem>
@@ -31,7 +32,7 @@ namespace contactfusion::predictor {
 
 /// One reading of one sensor (or a command), in delivery order.
 struct Reading {
-  enum class Kind { kJointState, kWrench, kTactile, kDepth, kObjectPose, kTare, kReset };
+  enum class Kind { kJointState, kWrench, kTactile, kDepth, kObjectPose, kTare, kReset, kPlug, kUnplug };
   Kind kind{Kind::kTare};
   Timestamp stamp;
   /// joint_state: the names (shared: a recording repeats the same list at 1 kHz) and positions.
@@ -42,15 +43,18 @@ struct Reading {
   std::shared_ptr<const generators::DepthImage> depth;  ///< depth
   std::string object;                  ///< object_pose: the object's name
   scene::PoseEstimate object_pose;     ///< object_pose
+  std::string source;                  ///< plug, unplug: the source's name
+  std::string settings_text;           ///< plug: its settings as they came (YAML or JSON text)
+  fusion::SourceSettings settings;     ///< plug: settings_text parsed
 
   /// The joint names, or an empty list when there are none.
   const std::vector<std::string>& names() const;
 };
 
-constexpr std::array<EnumName<Reading::Kind>, 7> EnumNames(Reading::Kind*) {
+constexpr std::array<EnumName<Reading::Kind>, 9> EnumNames(Reading::Kind*) {
   using K = Reading::Kind;
   return {{{K::kJointState, "joint_state"}, {K::kWrench, "wrench"}, {K::kTactile, "tactile"}, {K::kDepth, "depth"},
-           {K::kObjectPose, "object_pose"}, {K::kTare, "tare"}, {K::kReset, "reset"}}};
+           {K::kObjectPose, "object_pose"}, {K::kTare, "tare"}, {K::kReset, "reset"}, {K::kPlug, "plug"}, {K::kUnplug, "unplug"}}};
 }
 
 /// The reading's type name as the codec writes it ("joint_state", "wrench", ...).

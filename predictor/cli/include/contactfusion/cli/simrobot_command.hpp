@@ -1,0 +1,34 @@
+#pragma once
+/// @file
+/// `contactfusion simrobot`: the validation world's robot, live on DDS. It performs the
+/// scenario's touches (simulated first, exactly as the validation does: the robot's own F/T
+/// detector stops each guarded move), publishes what its sensors deliver on the server's
+/// topics (joint states and wrench at 1 kHz, tactile at 100 Hz, depth at 30 Hz, noisy
+/// object poses at 10 Hz), calls tare and reset where the protocol does, and prints the
+/// contacts a running `contactfusion serve` returns, with their error against the truth.
+
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace contactfusion::predictor {
+
+struct SimRobotOptions {
+  std::string scenario;   ///< default: config/scenarios/builtin.yaml
+  int seed{1};
+  int touches{-1};        ///< the first N touches (< 0: all)
+  int jobs{2};            ///< threads simulating the touches before they are published
+  std::string ns{"/"};
+  int domain{-1};
+  std::vector<std::string> remaps;
+  /// Publish as fast as the server keeps up: each wrench waits for its cycle's contacts.
+  bool fast{false};
+  double wait_s{10};      ///< for the server to appear
+  std::string output;     ///< write every cycle received here (JSON Lines), "" for none
+};
+
+/// @return 0; 2 for a bad scenario or option; 4 when no server answered within wait_s;
+///         1 when the output cannot be written.
+int RunSimRobot(const SimRobotOptions& options, std::ostream& out, std::ostream& err);
+
+}  // namespace contactfusion::predictor
