@@ -160,6 +160,15 @@ if(CONTACTFUSION_BUILD_TESTS)
             ${CMAKE_CURRENT_BINARY_DIR}/validate_redirected)
   set_tests_properties(cli.validate_no_progress_when_redirected PROPERTIES PASS_REGULAR_EXPRESSION "no-progress-bar")
 
+  # The server and the simulated robot as two processes over loopback DDS: the contacts
+  # received equal, bit for bit, a replay of the server's own recording. Each DDS test has
+  # its own domain, so tests running in parallel do not see each other.
+  add_test(NAME server.serve_and_simrobot_match_replay
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/server/serve_simrobot_test.py ${cf}
+            ${PROJECT_SOURCE_DIR}/tests/predictor/validation/data/validation_reduced.yaml
+            ${CMAKE_CURRENT_BINARY_DIR}/serve_simrobot 11)
+  set_tests_properties(server.serve_and_simrobot_match_replay PROPERTIES PASS_REGULAR_EXPRESSION "serve/simrobot: ok" TIMEOUT 600)
+
   # Installed: the binary, libraries, headers, CMake package and data under a fresh prefix;
   # a downstream project fuses through the installed package; the installed command runs
   # from outside the clone.

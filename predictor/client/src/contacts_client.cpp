@@ -77,7 +77,7 @@ Contacts FromMessage(const msg::ContactArray& m) {
     x.total_likelihood = c.total_likelihood;
     x.peak_likelihood = c.peak_likelihood;
     for (std::uint32_t s = 0; s < c.sources._length; ++s) x.sources.push_back(dds::Text(c.sources._buffer[s]));
-    x.object = dds::Text(c.object);
+    x.object = dds::Text(c.object_name);
     out.contacts.push_back(std::move(x));
   }
   for (std::uint32_t i = 0; i < m.events._length; ++i) out.events.emplace_back(m.events._buffer[i].id, m.events._buffer[i].kind == 0);

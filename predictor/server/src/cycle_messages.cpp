@@ -55,7 +55,7 @@ void CycleMessages::Fill(const predictor::PredictionService& service, const pred
     sources.clear();
     for (fusion::SourceId id : a.contact.sources) sources.push_back(const_cast<char*>(SourceName(service, id)));
     dds::View(&c.sources, sources);
-    c.object = a.object ? dds::View(objects[static_cast<std::size_t>(a.object->value())].name) : kEmpty;
+    c.object_name = a.object ? dds::View(objects[static_cast<std::size_t>(a.object->value())].name) : kEmpty;
   }
   contacts_.header.stamp = stamp;
   dds::View(&contacts_.contacts, contact_storage_);
