@@ -102,6 +102,11 @@ if(CONTACTFUSION_BUILD_TESTS)
     predictor/cli/validate_command_test.cpp)
   target_link_libraries(cli_tests PRIVATE contactfusion_cli)
 
+  contactfusion_add_test_binary(dds_tests
+    predictor/dds/cdr_test.cpp
+    predictor/dds/ros_names_test.cpp)
+  target_link_libraries(dds_tests PRIVATE contactfusion_dds)
+
   # Own binary: it replaces malloc to count allocations.
   contactfusion_add_test_binary(allocation_tests
     predictor/prediction/service_allocation_test.cpp
