@@ -107,6 +107,12 @@ if(CONTACTFUSION_BUILD_TESTS)
     predictor/dds/ros_names_test.cpp)
   target_link_libraries(dds_tests PRIVATE contactfusion_dds)
 
+  contactfusion_add_test_binary(server_tests
+    predictor/server/message_readings_test.cpp
+    predictor/server/input_monitor_test.cpp
+    predictor/server/prediction_server_test.cpp)
+  target_link_libraries(server_tests PRIVATE contactfusion_server contactfusion_client)
+
   # Own binary: it replaces malloc to count allocations.
   contactfusion_add_test_binary(allocation_tests
     predictor/prediction/service_allocation_test.cpp

@@ -143,8 +143,8 @@ std::optional<Reading> ParseReading(const std::string& line, const std::string& 
         // As text (YAML or JSON) or an object; kept as text, so a recording writes it back as it came.
         auto it = j.find("settings");
         r.settings_text = it == j.end() ? "{}" : it->is_string() ? it->get<std::string>() : it->dump();
-        std::vector<std::string> errors;
-        r.settings = ParseSourceSettings(r.settings_text, where + ": settings", {}, &errors);
+        std::vector<std::string> errors;  // checked here; parsed again on the service's defaults in Deliver
+        ParseSourceSettings(r.settings_text, where + ": settings", {}, &errors);
         if (!errors.empty()) throw InputError(errors.front());
       }
     } else if (r.kind == Reading::Kind::kObjectPose) {
@@ -220,7 +220,14 @@ std::optional<Refusal> Deliver(const Reading& r, PredictionService* service) {
     case Reading::Kind::kObjectPose: return service->OnObjectPose(r.object, r.object_pose);
     case Reading::Kind::kTare: service->Tare(); return std::nullopt;
     case Reading::Kind::kReset: service->Reset(); return std::nullopt;
-    case Reading::Kind::kPlug: return service->Plug(r.source, r.settings, r.stamp);
+    case Reading::Kind::kPlug: {
+      // Keys left out keep the settings the service built the source with (its gating, ttl).
+      std::vector<std::string> errors;
+      const fusion::SourceSettings settings = ParseSourceSettings(
+          r.settings_text, "plug " + r.source + ": settings", service->BuiltSettings(r.source).value_or(fusion::SourceSettings{}), &errors);
+      if (!errors.empty()) return Refusal{RefusalKind::kInvalid, errors.front()};
+      return service->Plug(r.source, settings, r.stamp);
+    }
     case Reading::Kind::kUnplug: return service->Unplug(r.source, r.stamp);
   }
   return std::nullopt;

@@ -106,6 +106,7 @@ void PredictionService::Build(ServiceSetup setup) {
     // Its Support lives until the next prediction is due (and a half period more).
     plug("simulator", Source(support, std::max(0.01, 1.5 / config_.simulator_rate), 0.05 + 1.0 / config_.simulator_rate, false, false));
   }
+  built_settings_ = spec.sources;
   integrator_ = std::make_unique<fusion::Integrator>(spec);
   if (config_.inside_robot_margin > 0) {
     inside_robot_ = std::make_shared<InsideRobotRegion>(robot_spheres_.get(), config_.inside_robot_margin);
@@ -329,10 +330,20 @@ std::optional<Refusal> FirstReason(const fusion::UpdateResult& r) {
 
 std::optional<Refusal> PredictionService::Plug(const std::string& source, const fusion::SourceSettings& settings,
                                                    Timestamp stamp) {
+  // Only the service's own generators feed sources: any other name would never deliver.
+  static const char* const kGenerators[] = {"ft", "tactile", "range", "finger", "motion", "simulator"};
+  if (std::find(std::begin(kGenerators), std::end(kGenerators), source) == std::end(kGenerators))
+    return Counted(Refusal{RefusalKind::kUnknownName, "no generator '" + source + "' (ft, tactile, range, finger, motion, simulator)"});
   const fusion::UpdateResult r = integrator_->Plug(source, settings, stamp);
   if (!r.accepted) return Counted(FirstReason(r));
   if (r.cycle) OnCycle(r.cycle_stamp);
   return std::nullopt;
+}
+
+std::optional<fusion::SourceSettings> PredictionService::BuiltSettings(const std::string& source) const {
+  const auto it = built_settings_.find(source);
+  if (it == built_settings_.end()) return std::nullopt;
+  return it->second;
 }
 
 std::optional<Refusal> PredictionService::Unplug(const std::string& source, Timestamp stamp) {

@@ -264,14 +264,7 @@ struct PredictionServer::Impl {
       r.stamp = latest_stamp.value_or(Timestamp());
       r.source = dds::Text(q.source);
       r.settings_text = dds::Text(q.settings).empty() ? "{}" : dds::Text(q.settings);
-      std::vector<std::string> errors;
-      r.settings = predictor::ParseSourceSettings(r.settings_text, "plug " + r.source + ": settings", {}, &errors);
       monitor.Received(in_commands);
-      if (!errors.empty()) {
-        monitor.Refused(in_commands, Refusal{RefusalKind::kInvalid, errors.front()});
-        Reply(*plug, q, false, errors.front());
-        return;
-      }
       const auto why = Deliver(r, in_commands, "");
       Reply(*plug, q, !why, why ? "refused (" + std::string(NameOfEnum(why->kind)) + "): " + why->detail : "plugged " + r.source);
     });

@@ -37,6 +37,36 @@ TEST(ReadingsTest, ParsesEveryKind) {
   EXPECT_FALSE(ParseReading("  \t", "in.jsonl:2", "."));
 }
 
+// Plug and unplug (the server's services) are readings too, so a recording replays them.
+TEST(ReadingsTest, PlugAndUnplugRoundTripAndReachTheService) {
+  const Reading p = Parse(R"({"type": "plug", "stamp_ns": 10, "source": "tactile", "settings": "{ttl: 0.25}"})");
+  EXPECT_EQ(p.kind, Reading::Kind::kPlug);
+  EXPECT_EQ(p.source, "tactile");
+  EXPECT_EQ(p.settings_text, "{ttl: 0.25}");
+  const Reading again = Parse(FormatReading(p));
+  EXPECT_EQ(again.settings_text, p.settings_text);  // written back as it came
+  EXPECT_EQ(Parse(R"({"type": "plug", "stamp_ns": 10, "source": "ft", "settings": {"ttl": 0.5}})").settings_text, R"({"ttl":0.5})");
+  const Reading u = Parse(R"({"type": "unplug", "stamp_ns": 11, "source": "tactile"})");
+  EXPECT_EQ(u.kind, Reading::Kind::kUnplug);
+  EXPECT_EQ(Parse(FormatReading(u)).source, "tactile");
+  EXPECT_THROW(ParseReading(R"({"type": "plug", "stamp_ns": 1, "source": "ft", "settings": "{ttl: banana}"})", "in.jsonl:3", "."),
+               InputError);
+  EXPECT_THROW(ParseReading(R"({"type": "unplug", "stamp_ns": 1})", "in.jsonl:4", "."), InputError);
+  // Delivered: unplugged, then plugged again keeping the service's own settings for the rest.
+  PredictionService service(LoadServiceSetup(CONTACTFUSION_SOURCE_DIR "/config/service.yaml"));
+  const auto before = service.BuiltSettings("tactile");
+  ASSERT_TRUE(before);
+  EXPECT_FALSE(Deliver(u, &service));
+  EXPECT_FALSE(Deliver(p, &service));
+  for (const auto& s : service.Health())
+    if (s.name == "tactile") {
+      EXPECT_EQ(s.settings.ttl, std::chrono::milliseconds(250));
+      EXPECT_EQ(s.settings.silence_timeout, before->silence_timeout);
+      EXPECT_EQ(s.settings.Gates(s.type), before->Gates(before->type));
+    }
+  EXPECT_TRUE(Deliver(p, &service));  // already plugged
+}
+
 TEST(ReadingsTest, ANumberBeyondDoubleRangeIsAnErrorNotACrash) {
   EXPECT_THROWS_MESSAGE(ParseReading(R"({"type": "wrench", "stamp_ns": 1, "force": [1e400, 0, 0], "torque": [0, 0, 0]})", "r:3", "."),
                         InputError, "r:3: not valid JSON .*number overflow");

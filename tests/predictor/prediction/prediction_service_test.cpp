@@ -260,6 +260,13 @@ TEST(PredictionServiceTest, PlugAndUnplugAtRunTime) {
   s.gating = false;
   EXPECT_FALSE(service.Plug("finger", s, Timestamp(12)));
   EXPECT_EQ(service.Plug("finger", s, Timestamp(13))->detail, "already_plugged");
+  // A name no generator of the service feeds would never deliver: refused, naming them.
+  const auto sonar = service.Plug("sonar", s, Timestamp(14));
+  ASSERT_TRUE(sonar);
+  EXPECT_EQ(sonar->kind, RefusalKind::kUnknownName);
+  EXPECT_NE(sonar->detail.find("ft, tactile"), std::string::npos);
+  ASSERT_TRUE(service.BuiltSettings("ft"));
+  EXPECT_FALSE(service.BuiltSettings("sonar"));
 }
 
 // Touches of a mirror object at three distinct places refine its pose in the mirror.

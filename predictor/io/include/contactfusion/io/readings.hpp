@@ -44,8 +44,9 @@ struct Reading {
   std::string object;                  ///< object_pose: the object's name
   scene::PoseEstimate object_pose;     ///< object_pose
   std::string source;                  ///< plug, unplug: the source's name
-  std::string settings_text;           ///< plug: its settings as they came (YAML or JSON text)
-  fusion::SourceSettings settings;     ///< plug: settings_text parsed
+  /// plug: its settings as they came (YAML or JSON text); keys left out keep the settings the
+  /// service built the source with.
+  std::string settings_text;
 
   /// The joint names, or an empty list when there are none.
   const std::vector<std::string>& names() const;

@@ -154,6 +154,9 @@ class PredictionService {
   /// integrator's reason (unknown_source, already_plugged, invalid_settings) as the detail.
   std::optional<Refusal> Plug(const std::string& source, const fusion::SourceSettings& settings, Timestamp stamp);
   std::optional<Refusal> Unplug(const std::string& source, Timestamp stamp);
+  /// The settings `source` was plugged with when the service was built (its defaults, or the
+  /// fusion config's); none for a source it did not plug.
+  std::optional<fusion::SourceSettings> BuiltSettings(const std::string& source) const;
 
   /// The cycles completed since the last call, into `out` (replaced). The service keeps the
   /// vector handed in as storage for the next cycles, so a caller that passes the same vector
@@ -222,6 +225,7 @@ class PredictionService {
   std::map<int, std::size_t> refined_with_;
   std::map<int, scene::PoseEstimate> touch_prior_;  // the estimate before any touch refined it
 
+  std::map<std::string, fusion::SourceSettings> built_settings_;
   StageTimes times_;
   RefusalCounts refusals_;
   BatchRecorder* record_{nullptr};

@@ -1,0 +1,271 @@
+// The server in-process on its own DDS domain: readings in, cycles out; bad messages refused
+// and counted in diagnostics while it keeps cycling; the services answer as ROS 2's would.
+#include "contactfusion/server/prediction_server.hpp"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <sstream>
+#include <thread>
+
+#include "contactfusion/client/contacts_client.hpp"
+#include "contactfusion/dds/entity.hpp"
+#include "contactfusion/dds/ros_names.hpp"
+#include "contactfusion/server/reading_publisher.hpp"
+#include "predictor/dds/dds_test_env.hpp"
+
+namespace contactfusion::server {
+namespace {
+
+namespace msg = dds::msg;
+using namespace std::chrono_literals;
+using predictor::Reading;
+constexpr int kDomain = 43;
+const std::string kNs = "/server_test";
+
+struct RunningServer {
+  std::ostringstream log;
+  std::unique_ptr<PredictionServer> server;
+  std::atomic<bool> stop{false};
+  std::thread thread;
+  int rc{-1};
+  explicit RunningServer(const std::string& record = "") {
+    test::UseLoopbackDds();
+    ServerOptions o;
+    o.config = CONTACTFUSION_SOURCE_DIR "/config/service.yaml";
+    o.ns = kNs;
+    o.domain = kDomain;
+    o.record = record;
+    o.diagnostics_rate = 5;
+    server = std::make_unique<PredictionServer>(o, &log);
+    thread = std::thread([this] { rc = server->Run(stop); });
+  }
+  ~RunningServer() { Stop(); }
+  void Stop() {
+    if (!thread.joinable()) return;
+    stop = true;
+    thread.join();
+  }
+};
+
+// Readings of the resting robot: joint states and the gravity-only wrench at 1 kHz.
+struct Robot {
+  dds::Participant participant{kDomain};
+  ReadingPublisher publisher{participant, kNs, {}, {}};
+  std::shared_ptr<const std::vector<std::string>> names =
+      std::make_shared<const std::vector<std::string>>(std::vector<std::string>{"joint2", "joint4", "joint6", "joint7"});
+  std::int64_t t_ns{1'000'000'000};
+  void Step() {
+    t_ns += 1'000'000;
+    Reading j;
+    j.kind = Reading::Kind::kJointState;
+    j.stamp = Timestamp(t_ns);
+    j.joint_names = names;
+    j.joint_positions = {0.75, 1.45, 0.4, 0.6};
+    publisher.Publish(j);
+    Reading w;
+    w.kind = Reading::Kind::kWrench;
+    w.stamp = w.wrench.stamp = Timestamp(t_ns);
+    w.wrench.force_S = {0, 0, -5};
+    publisher.Publish(w);
+  }
+  bool WaitMatched() {
+    for (int i = 0; i < 500 && !publisher.Matched(); ++i) std::this_thread::sleep_for(10ms);
+    return publisher.Matched();
+  }
+};
+
+// The latest diagnostics value of `status`'s `key`, "" when not seen.
+struct Diagnostics {
+  dds::Participant participant{kDomain};
+  dds::Reader<msg::DiagnosticArray> reader{participant, msg::Descriptor<msg::DiagnosticArray>(),
+                                           dds::TopicName(kNs + "/diagnostics"), dds::kReliableQos};
+  std::map<std::string, std::map<std::string, std::string>> latest;
+  void Take() {
+    reader.Take([&](const msg::DiagnosticArray& d, const dds_sample_info_t&) {
+      for (std::uint32_t i = 0; i < d.status._length; ++i)
+        for (std::uint32_t k = 0; k < d.status._buffer[i].values._length; ++k)
+          latest[dds::Text(d.status._buffer[i].name)][dds::Text(d.status._buffer[i].values._buffer[k].key)] =
+              dds::Text(d.status._buffer[i].values._buffer[k].value);
+    });
+  }
+  std::string Value(const std::string& status, const std::string& key) {
+    Take();
+    auto s = latest.find(status);
+    if (s == latest.end()) return "";
+    auto v = s->second.find(key);
+    return v == s->second.end() ? "" : v->second;
+  }
+};
+
+template <class F>
+bool Eventually(F&& f, std::chrono::milliseconds within = 5s) {
+  const auto end = std::chrono::steady_clock::now() + within;
+  while (std::chrono::steady_clock::now() < end) {
+    if (f()) return true;
+    std::this_thread::sleep_for(5ms);
+  }
+  return f();
+}
+
+TEST(PredictionServerTest, CyclesPerWrenchReachAClientAndServicesAnswer) {
+  RunningServer s;
+  client::ContactsClient c({kNs, kDomain});
+  std::atomic<std::int64_t> newest{0};
+  c.OnContacts([&](const client::Contacts& x) { newest = x.stamp_ns; });
+  Robot robot;
+  ASSERT_TRUE(robot.WaitMatched());
+  ASSERT_TRUE(c.WaitForServer(5s));
+  const auto tare = c.Tare();
+  EXPECT_TRUE(tare.success) << tare.message;
+  EXPECT_NE(tare.message.find("bias"), std::string::npos);
+  for (int i = 0; i < 50; ++i) {
+    robot.Step();
+    std::this_thread::sleep_for(1ms);
+  }
+  EXPECT_TRUE(Eventually([&] { return newest.load() == robot.t_ns; })) << "newest cycle " << newest.load();
+  EXPECT_TRUE(c.Reset().success);
+  s.Stop();
+  EXPECT_EQ(s.rc, 0);
+  EXPECT_NE(s.log.str().find("cycles published"), std::string::npos) << s.log.str();
+}
+
+TEST(PredictionServerTest, BadMessagesAreRefusedAndCountedWhileItKeepsCycling) {
+  RunningServer s;
+  Robot robot;
+  Diagnostics diagnostics;
+  client::ContactsClient c({kNs, kDomain});
+  std::atomic<std::int64_t> newest{0};
+  c.OnContacts([&](const client::Contacts& x) { newest = x.stamp_ns; });
+  ASSERT_TRUE(robot.WaitMatched());
+  dds::Writer<msg::JointState> joints(robot.participant, msg::Descriptor<msg::JointState>(), dds::TopicName(kNs + "/joint_states"), dds::kSensorQos);
+  dds::Writer<msg::WrenchStamped> wrench(robot.participant, msg::Descriptor<msg::WrenchStamped>(), dds::TopicName(kNs + "/wrench"), dds::kSensorQos);
+  dds::Writer<msg::Image> depth(robot.participant, msg::Descriptor<msg::Image>(), dds::TopicName(kNs + "/depth/image"), dds::kSensorQos);
+  ASSERT_TRUE(Eventually([&] { return joints.Matched() > 0 && wrench.Matched() > 0 && depth.Matched() > 0; }));
+  char empty[] = "", elbow[] = "elbow", rgb[] = "rgb8";
+  for (int i = 0; i < 20; ++i) {
+    robot.Step();
+    // A NaN wrench, a joint state with one name and no position, an unknown joint, an RGB image.
+    msg::WrenchStamped w{};
+    w.header = {msg::TimeFromNs(robot.t_ns + 500'000), empty};
+    w.wrench.force.x = std::nan("");
+    wrench.Write(w);
+    std::vector<char*> names{elbow};
+    std::vector<double> none, one{0.1};
+    msg::JointState j{};
+    j.header = {msg::TimeFromNs(robot.t_ns + 600'000), empty};
+    dds::View(&j.name, names);
+    dds::View(&j.position, none);
+    joints.Write(j);
+    dds::View(&j.position, one);
+    j.header.stamp = msg::TimeFromNs(robot.t_ns + 700'000);
+    joints.Write(j);
+    std::vector<std::uint8_t> pixels(320 * 240 * 3);
+    msg::Image image{};
+    image.header = {msg::TimeFromNs(robot.t_ns), empty};
+    image.encoding = rgb;
+    image.width = 320;
+    image.height = 240;
+    image.step = 960;
+    dds::View(&image.data, pixels);
+    depth.Write(image);
+    std::this_thread::sleep_for(2ms);
+  }
+  // Still cycling on the good readings after all that.
+  for (int i = 0; i < 20; ++i) {
+    robot.Step();
+    std::this_thread::sleep_for(1ms);
+  }
+  EXPECT_TRUE(Eventually([&] { return newest.load() == robot.t_ns; }));
+  EXPECT_TRUE(Eventually([&] { return diagnostics.Value("contactfusion: input wrench", "refused_not_finite") == "20"; }, 3s))
+      << diagnostics.Value("contactfusion: input wrench", "refused_not_finite");
+  EXPECT_EQ(diagnostics.Value("contactfusion: input joint_states", "refused_wrong_size"), "20");
+  EXPECT_EQ(diagnostics.Value("contactfusion: input joint_states", "refused_unknown_name"), "20");
+  EXPECT_EQ(diagnostics.Value("contactfusion: input depth/image", "refused_invalid"), "20");
+  EXPECT_NE(diagnostics.Value("contactfusion: fusion", "cycle_time_p50_us"), "");
+  EXPECT_EQ(diagnostics.Value("contactfusion: source ft", "active"), "true");
+  s.Stop();
+  EXPECT_EQ(s.rc, 0);
+}
+
+TEST(PredictionServerTest, PlugAndUnplugAtRunTime) {
+  RunningServer s;
+  dds::Participant p(kDomain);
+  const std::string plug = kNs + "/plug", unplug = kNs + "/unplug";
+  dds::Writer<msg::PlugRequest> plug_q(p, msg::Descriptor<msg::PlugRequest>(), dds::RequestTopicName(plug), dds::kReliableQos);
+  dds::Reader<msg::PlugResponse> plug_r(p, msg::Descriptor<msg::PlugResponse>(), dds::ReplyTopicName(plug), dds::kReliableQos);
+  dds::Writer<msg::UnplugRequest> unplug_q(p, msg::Descriptor<msg::UnplugRequest>(), dds::RequestTopicName(unplug), dds::kReliableQos);
+  dds::Reader<msg::UnplugResponse> unplug_r(p, msg::Descriptor<msg::UnplugResponse>(), dds::ReplyTopicName(unplug), dds::kReliableQos);
+  ASSERT_TRUE(Eventually([&] { return plug_q.Matched() && plug_r.Matched() && unplug_q.Matched() && unplug_r.Matched(); }));
+  std::int64_t seq = 0;
+  auto call_unplug = [&](const char* source) {
+    msg::UnplugRequest q{7, ++seq, const_cast<char*>(source)};
+    unplug_q.Write(q);
+    std::optional<std::pair<bool, std::string>> reply;
+    Eventually([&] {
+      unplug_r.Take([&](const msg::UnplugResponse& r, const dds_sample_info_t&) {
+        if (r.client_guid == 7 && r.sequence_number == seq) reply = {r.success, dds::Text(r.message)};
+      });
+      return reply.has_value();
+    });
+    return reply;
+  };
+  auto call_plug = [&](const char* source, const char* settings) {
+    msg::PlugRequest q{7, ++seq, const_cast<char*>(source), const_cast<char*>(settings)};
+    plug_q.Write(q);
+    std::optional<std::pair<bool, std::string>> reply;
+    Eventually([&] {
+      plug_r.Take([&](const msg::PlugResponse& r, const dds_sample_info_t&) {
+        if (r.client_guid == 7 && r.sequence_number == seq) reply = {r.success, dds::Text(r.message)};
+      });
+      return reply.has_value();
+    });
+    return reply;
+  };
+  auto r = call_unplug("tactile");
+  ASSERT_TRUE(r);
+  EXPECT_TRUE(r->first) << r->second;
+  r = call_plug("tactile", "{ttl: 0.1, silence_timeout: 0.2}");
+  ASSERT_TRUE(r);
+  EXPECT_TRUE(r->first) << r->second;
+  r = call_plug("tactile", "");  // already plugged
+  ASSERT_TRUE(r);
+  EXPECT_FALSE(r->first);
+  EXPECT_NE(r->second.find("already_plugged"), std::string::npos) << r->second;
+  r = call_plug("sonar", "");
+  ASSERT_TRUE(r);
+  EXPECT_FALSE(r->first);
+  r = call_plug("tactile", "{ttl: banana}");
+  ASSERT_TRUE(r);
+  EXPECT_FALSE(r->first);
+  EXPECT_NE(r->second.find("ttl"), std::string::npos) << r->second;
+}
+
+TEST(PredictionServerTest, BadOptionsAreRefusedBeforeServing) {
+  test::UseLoopbackDds();
+  std::ostringstream log;
+  ServerOptions o;
+  o.config = CONTACTFUSION_SOURCE_DIR "/config/service.yaml";
+  o.domain = kDomain;
+  o.ns = "/bad//ns";
+  EXPECT_THROW(PredictionServer(o, &log), std::invalid_argument);
+  o.ns = "/ok";
+  o.remaps = {"joint_states"};
+  EXPECT_THROW(PredictionServer(o, &log), std::invalid_argument);
+  o.remaps = {};
+  o.record = "/nonexistent/folder/record.jsonl";
+  EXPECT_THROW(PredictionServer(o, &log), std::runtime_error);
+}
+
+TEST(ContactsClientTest, TareWithoutAServerSaysSo) {
+  test::UseLoopbackDds();
+  client::ContactsClient c({"/nobody_here", kDomain});
+  const auto r = c.Tare(100ms);
+  EXPECT_FALSE(r.success);
+  EXPECT_NE(r.message.find("no server answers"), std::string::npos) << r.message;
+  EXPECT_FALSE(c.WaitForServer(50ms));
+}
+
+}  // namespace
+}  // namespace contactfusion::server
