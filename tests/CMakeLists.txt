@@ -180,6 +180,15 @@ if(CONTACTFUSION_BUILD_TESTS)
             ${CMAKE_CURRENT_BINARY_DIR}/serve_simrobot 11)
   set_tests_properties(server.serve_and_simrobot_match_replay PROPERTIES PASS_REGULAR_EXPRESSION "serve/simrobot: ok" TIMEOUT 600)
 
+  # Another vendor on the wire: a Fast DDS process reads contacts and diagnostics and
+  # publishes a joint state the server accepts; its contacts equal the Cyclone client's.
+  add_subdirectory(interop)
+  add_test(NAME server.fastdds_peer_interoperates
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/interop/fastdds_interop_test.py ${cf} $<TARGET_FILE:fastdds_peer>
+            ${PROJECT_SOURCE_DIR}/tests/predictor/validation/data/validation_reduced.yaml
+            ${CMAKE_CURRENT_BINARY_DIR}/fastdds_interop 12)
+  set_tests_properties(server.fastdds_peer_interoperates PROPERTIES PASS_REGULAR_EXPRESSION "fastdds interop: ok" TIMEOUT 600)
+
   # Installed: the binary, libraries, headers, CMake package and data under a fresh prefix;
   # a downstream project fuses through the installed package; the installed command runs
   # from outside the clone.
