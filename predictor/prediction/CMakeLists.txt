@@ -7,5 +7,6 @@ contactfusion_library(contactfusion_prediction prediction
   src/surprise_detector.cpp
   src/force_apportioning.cpp
   src/touch_episodes.cpp
+  src/depth_preparer.cpp
   src/prediction_service.cpp)
 target_link_libraries(contactfusion_prediction PUBLIC contactfusion_generators)

@@ -19,3 +19,11 @@ target_link_libraries(contactfusion_service_bench PRIVATE contactfusion_predicti
 target_include_directories(contactfusion_service_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_options(contactfusion_service_bench PRIVATE ${CONTACTFUSION_WARNINGS})
 target_compile_definitions(contactfusion_service_bench PRIVATE CONTACTFUSION_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The server end to end (spawns `contactfusion serve`, ddsperf and the service bench).
+add_executable(contactfusion_server_latency_bench server_latency_bench.cpp)
+target_link_libraries(contactfusion_server_latency_bench PRIVATE contactfusion_cli)
+target_compile_options(contactfusion_server_latency_bench PRIVATE ${CONTACTFUSION_WARNINGS})
+target_compile_definitions(contactfusion_server_latency_bench PRIVATE CONTACTFUSION_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  CONTACTFUSION_BINARY="$<TARGET_FILE:contactfusion>" CONTACTFUSION_BENCH_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+add_dependencies(contactfusion_server_latency_bench contactfusion contactfusion_service_bench)

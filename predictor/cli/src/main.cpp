@@ -107,6 +107,8 @@ int Run(int argc, char** argv) {
   serve_cmd->add_option("--markers-rate", serve.markers_rate, "Hz of the RViz markers (default 10; 0: none)");
   serve_cmd->add_option("--frame", serve.frame_id, "the world frame's name in the headers (default world)");
   serve_cmd->add_option("--remap", serve.remaps, "FROM:=TO: read or write topic FROM (e.g. joint_states) as TO");
+  bool depth_inline = false;
+  serve_cmd->add_flag("--depth-inline", depth_inline, "prepare depth images on the fusion thread (they then delay the F/T cycles)");
 
   contactfusion::predictor::SimRobotOptions simrobot;
   CLI::App* simrobot_cmd = app.add_subcommand("simrobot", "Publish the validation world's robot live for a running server");
@@ -120,6 +122,8 @@ int Run(int argc, char** argv) {
   simrobot_cmd->add_option("--wait", simrobot.wait_s, "seconds to wait for the server (default 10)");
   simrobot_cmd->add_option("--output", simrobot.output, "write every cycle received here (JSON Lines)");
   simrobot_cmd->add_option("--jobs", simrobot.jobs, "threads simulating the touches first (default 2)");
+  simrobot_cmd->add_flag("--latency", simrobot.latency, "measure each wrench's latency to its cycle's contacts (p50, p99, max)");
+  simrobot_cmd->add_option("--duration", simrobot.duration_s, "stop after this many seconds of published stream (default: all touches)");
 
   try {
     app.parse(argc, argv);
@@ -132,7 +136,10 @@ int Run(int argc, char** argv) {
   if (*inspect_cmd) return contactfusion::predictor::RunInspect(inspect, std::cout, std::cerr);
   if (*render_cmd) return contactfusion::predictor::RunRender(render, std::cout, std::cerr);
   if (*calibrate_cmd) return contactfusion::predictor::RunCalibrateFt(calibrate, std::cin, std::cout, std::cerr);
-  if (*serve_cmd) return contactfusion::predictor::RunServe(serve, std::cout, std::cerr);
+  if (*serve_cmd) {
+    serve.depth_thread = !depth_inline;
+    return contactfusion::predictor::RunServe(serve, std::cout, std::cerr);
+  }
   if (*simrobot_cmd) return contactfusion::predictor::RunSimRobot(simrobot, std::cout, std::cerr);
   if (*replay_cmd) return contactfusion::predictor::RunReplay(replay, std::cin, std::cout, std::cerr);
   if (*validate_cmd) {

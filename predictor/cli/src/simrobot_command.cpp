@@ -10,6 +10,7 @@
 #include <mutex>
 #include <ostream>
 #include <thread>
+#include <unordered_map>
 
 #include "contactfusion/cli/data_dir.hpp"
 #include "contactfusion/client/contacts_client.hpp"
@@ -64,7 +65,15 @@ struct Received {
   std::condition_variable changed;
   std::int64_t newest_ns{-1};
   std::vector<client::Contacts> cycles;
+  std::unordered_map<std::int64_t, Clock::time_point> published;  // wrench stamp → publish time
+  std::vector<double> latencies_us;
 };
+
+double Percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size())))];
+}
 
 }  // namespace
 
@@ -106,7 +115,13 @@ int RunSimRobot(const SimRobotOptions& options, std::ostream& out, std::ostream&
     return 2;
   }
   client->OnContacts([&](const client::Contacts& c) {
+    const auto now = Clock::now();
     std::lock_guard<std::mutex> lock(received.mutex);
+    if (options.latency)
+      if (auto it = received.published.find(c.stamp_ns); it != received.published.end()) {
+        received.latencies_us.push_back(std::chrono::duration<double, std::micro>(now - it->second).count());
+        received.published.erase(it);
+      }
     received.newest_ns = std::max(received.newest_ns, c.stamp_ns);
     received.cycles.push_back(c);
     received.changed.notify_all();
@@ -130,7 +145,8 @@ int RunSimRobot(const SimRobotOptions& options, std::ostream& out, std::ostream&
   const auto wall_start = Clock::now();
   double skipped_s = 0;  // the gaps between touches are not waited for in real time
   std::optional<double> previous_s;
-  for (std::size_t ti = 0; ti < run.touches.size(); ++ti) {
+  bool out_of_time = false;
+  for (std::size_t ti = 0; ti < run.touches.size() && !out_of_time; ++ti) {
     const SimulatedTouch& touch = run.touches[ti];
     double next_pose_s = -1;
     for (std::size_t k = 0; k < touch.readings.size(); ++k) {
@@ -138,6 +154,10 @@ int RunSimRobot(const SimRobotOptions& options, std::ostream& out, std::ostream&
       const double t = ToSeconds(r.stamp);
       if (previous_s && t - *previous_s > 0.1) skipped_s += t - *previous_s - 0.001;
       previous_s = t;
+      if (options.duration_s > 0 && t - ToSeconds(run.touches.front().readings.front().stamp) - skipped_s > options.duration_s) {
+        out_of_time = true;
+        break;
+      }
       if (!options.fast) std::this_thread::sleep_until(wall_start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(t - ToSeconds(run.touches.front().readings.front().stamp) - skipped_s)));
       if (t >= next_pose_s) {  // the perception's estimates, at 10 Hz
         for (const auto& [name, pose] : run.mirror_poses) {
@@ -155,6 +175,10 @@ int RunSimRobot(const SimRobotOptions& options, std::ostream& out, std::ostream&
         const auto result = client->Tare();
         if (!result.success) err << "contactfusion simrobot: tare: " << result.message << '\n';
         continue;
+      }
+      if (options.latency && r.kind == Reading::Kind::kWrench) {
+        std::lock_guard<std::mutex> lock(received.mutex);
+        received.published[r.stamp.ns()] = Clock::now();
       }
       publisher->Publish(r);
       if (k == 0) {  // the fusion starts afresh at each touch, as in the validation
@@ -207,6 +231,7 @@ int RunSimRobot(const SimRobotOptions& options, std::ostream& out, std::ostream&
     }
     out << std::endl;
   }
+  char line[240];
   std::this_thread::sleep_for(std::chrono::milliseconds(200));  // the last cycles in flight
   {
     std::lock_guard<std::mutex> lock(received.mutex);
@@ -214,9 +239,17 @@ int RunSimRobot(const SimRobotOptions& options, std::ostream& out, std::ostream&
       if (output.is_open()) output << CycleJson(received.cycles[written]).dump() << '\n';
   }
   client->OnContacts(nullptr);
+  if (options.latency) {
+    std::lock_guard<std::mutex> lock(received.mutex);
+    const auto& v = received.latencies_us;
+    std::snprintf(line, sizeof line, "contactfusion simrobot: latency wrench published -> its contacts received: p50 %.0f us, p99 %.0f us, max %.0f us over %zu cycles; %zu never arrived\n",
+                  Percentile(v, 0.5), Percentile(v, 0.99), v.empty() ? 0.0 : *std::max_element(v.begin(), v.end()), v.size(), received.published.size());
+    out << line;
+    if (options.latencies_us) *options.latencies_us = v;
+    if (options.lost) *options.lost = received.published.size();
+  }
   RowResult row;
   SummarizeTouches(outcomes, scenario.protocol.detect_radius, 0.02, &row);
-  char line[240];
   std::snprintf(line, sizeof line,
                 "contactfusion simrobot: %d of %d touches detected, error %.2f cm, recall %.2f, precision %.2f; "
                 "%llu wrenches sent, %llu cycles received",

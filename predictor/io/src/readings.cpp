@@ -109,7 +109,7 @@ std::optional<Reading> ParseReading(const std::string& line, const std::string& 
     Reading r;
     r.stamp = Stamp(j, where);
     const std::optional<Reading::Kind> kind = ParseEnumName<Reading::Kind>(type);
-    if (!kind) Fail(where, "type", "got \"" + type + "\", expected joint_state, wrench, tactile, depth, object_pose, tare, reset, plug or unplug");
+    if (!kind) Fail(where, "type", "got \"" + type + "\", expected joint_state, wrench, tactile, depth, object_pose, tare, reset, plug, unplug or depth_commit");
     r.kind = *kind;
     if (r.kind == Reading::Kind::kJointState) {
       const json& n = Field(j, "name", where, "an array of joint names");
@@ -135,6 +135,10 @@ std::optional<Reading> ParseReading(const std::string& line, const std::string& 
       }
     } else if (r.kind == Reading::Kind::kDepth) {
       r.depth = ReadDepth(j, r.stamp, where, dir);
+      if (auto it = j.find("deferred"); it != j.end()) {
+        if (!it->is_boolean()) Fail(where, "deferred", "expected true or false");
+        r.deferred = it->get<bool>();
+      }
     } else if (r.kind == Reading::Kind::kPlug || r.kind == Reading::Kind::kUnplug) {
       const json& source = Field(j, "source", where, "a source name");
       if (!source.is_string()) Fail(where, "source", "expected a source name");
@@ -189,6 +193,7 @@ std::string FormatReading(const Reading& r, const std::string& depth_file) {
       j["width"] = r.depth ? r.depth->width : 0;
       j["height"] = r.depth ? r.depth->height : 0;
       j["raw"] = depth_file;
+      if (r.deferred) j["deferred"] = true;
       break;
     case Reading::Kind::kObjectPose: {
       j["object"] = r.object;
@@ -206,7 +211,8 @@ std::string FormatReading(const Reading& r, const std::string& depth_file) {
       break;
     case Reading::Kind::kUnplug: j["source"] = r.source; break;
     case Reading::Kind::kTare:
-    case Reading::Kind::kReset: break;
+    case Reading::Kind::kReset:
+    case Reading::Kind::kDepthCommit: break;
   }
   return j.dump();
 }
@@ -216,7 +222,10 @@ std::optional<Refusal> Deliver(const Reading& r, PredictionService* service) {
     case Reading::Kind::kJointState: return service->OnJointState(r.stamp, r.names(), r.joint_positions);
     case Reading::Kind::kWrench: return service->OnWrench(r.wrench);
     case Reading::Kind::kTactile: return service->OnTactile(r.tactile);
-    case Reading::Kind::kDepth: return r.depth ? service->OnDepth(*r.depth) : std::optional<Refusal>(Refusal{RefusalKind::kInvalid, "no image"});
+    case Reading::Kind::kDepth:
+      if (!r.depth) return Refusal{RefusalKind::kInvalid, "no image"};
+      return r.deferred ? service->DeferDepth(r.depth) : service->OnDepth(*r.depth);
+    case Reading::Kind::kDepthCommit: return service->CommitDeferredDepth();
     case Reading::Kind::kObjectPose: return service->OnObjectPose(r.object, r.object_pose);
     case Reading::Kind::kTare: service->Tare(); return std::nullopt;
     case Reading::Kind::kReset: service->Reset(); return std::nullopt;

@@ -89,7 +89,7 @@ void PredictionService::Build(ServiceSetup setup) {
   }
   robot_spheres_ = std::make_unique<scene::SphereModel>(robot.model);
   if (robot.depth_camera) {
-    range_ = std::make_unique<generators::RangeGenerator>(robot, robot_spheres_.get(), generators_config_.range, grid);
+    depth_ = std::make_unique<DepthPreparer>(robot, generators_config_.range, grid);
     // A depth image arrives late (a Kinect: ≈ 40 ms) every 33 ms: its entries must outlive
     // delay + period, or the evidence blinks off before each new image.
     plug("range", Source(regular, 0.1, 0.2, false, false));
@@ -282,25 +282,46 @@ std::optional<Refusal> PredictionService::OnTactile(const generators::TactileRea
 }
 
 std::optional<Refusal> PredictionService::OnDepth(const generators::DepthImage& image) {
-  if (!range_) return Counted(Refusal{RefusalKind::kNotConfigured, "no depth camera in the robot config"});
+  if (!depth_) return Counted(Refusal{RefusalKind::kNotConfigured, "no depth camera in the robot config"});
   if (!Fused("range")) return std::nullopt;  // read but not fused: skip the 3 ms of work
-  if (auto e = range_->Generate(image, mirror_->kinematics(), &batch_)) return Counted(std::move(e));
-  if (seen_through_) {
-    const scene::DepthCamera& cam = *mirror_->robot().depth_camera;
-    const Eigen::Isometry3d X_WC = cam.link < 0 ? cam.X_LC : Eigen::Isometry3d(mirror_->kinematics().X_WL[cam.link] * cam.X_LC);
-    seen_through_->Update(image, X_WC);
-  }
+  depth_->Prepare(image, mirror_->kinematics(), &prepared_);
+  return CommitDepth(image, &prepared_);
+}
+
+DepthPreparer* PredictionService::depth_preparer() { return depth_ && Fused("range") ? depth_.get() : nullptr; }
+
+std::optional<Refusal> PredictionService::CommitDepth(const generators::DepthImage& image, PreparedDepth* prepared) {
+  if (!depth_) return Counted(Refusal{RefusalKind::kNotConfigured, "no depth camera in the robot config"});
+  if (!Fused("range")) return std::nullopt;
+  if (prepared->refusal) return Counted(std::move(*prepared->refusal));
+  if (seen_through_) seen_through_->Update(image, prepared->X_WC);
   if (simulator_) {  // what the camera sees of the objects narrows the prediction
-    if (!range_->scene_points().empty()) {
-      simulator_->Observe(range_->scene_points());
+    if (!prepared->scene_points.empty()) {
+      simulator_->Observe(prepared->scene_points);
     } else {  // scene points off: the object points near the robot
       observed_.clear();
-      for (const fusion::Hypothesis& h : batch_.hypotheses) observed_.push_back(h.p_W);
+      for (const fusion::Hypothesis& h : prepared->batch.hypotheses) observed_.push_back(h.p_W);
       simulator_->Observe(observed_);
     }
   }
-  Add("range", &batch_);
+  Add("range", &prepared->batch);
   return std::nullopt;
+}
+
+std::optional<Refusal> PredictionService::DeferDepth(std::shared_ptr<const generators::DepthImage> image) {
+  if (!depth_) return Counted(Refusal{RefusalKind::kNotConfigured, "no depth camera in the robot config"});
+  if (!image) return Counted(Refusal{RefusalKind::kInvalid, "no image"});
+  Deferred d{std::move(image), {}};
+  if (Fused("range")) depth_->Prepare(*d.image, mirror_->kinematics(), &d.prepared);
+  deferred_.push_back(std::move(d));
+  return std::nullopt;
+}
+
+std::optional<Refusal> PredictionService::CommitDeferredDepth() {
+  if (deferred_.empty()) return Counted(Refusal{RefusalKind::kInvalid, "a depth commit without a deferred depth image before it"});
+  Deferred d = std::move(deferred_.front());
+  deferred_.pop_front();
+  return CommitDepth(*d.image, &d.prepared);
 }
 
 std::optional<Refusal> PredictionService::OnObjectPose(const std::string& object, const scene::PoseEstimate& estimate) {

@@ -95,6 +95,10 @@ void InputMonitor::Report(const predictor::PredictionService& service, double pe
     value(k, "cycles", std::to_string(cycle_us_.size()));
     value(k, "cycle_time_p50_us", Number(p50));
     value(k, "cycle_time_p99_us", Number(p99));
+    value(k, "wrench_to_taken_p50_us", Number(Quantile(taken_us_, 0.5)));
+    value(k, "wrench_to_taken_p99_us", Number(Quantile(taken_us_, 0.99)));
+    value(k, "wrench_to_contacts_p50_us", Number(Quantile(published_us_, 0.5)));
+    value(k, "wrench_to_contacts_p99_us", Number(Quantile(published_us_, 0.99)));
     status_[k].level = cycle_us_.empty() ? kStale : kOk;
     status_[k].name = text("contactfusion: fusion");
     status_[k].message = text(cycle_us_.empty() ? "no cycle (no F/T reading) this period" : "cycling");
@@ -132,6 +136,10 @@ void InputMonitor::Report(const predictor::PredictionService& service, double pe
   for (Input& in : inputs_) in.in_period = 0;
   all_cycle_us_.insert(all_cycle_us_.end(), cycle_us_.begin(), cycle_us_.end());
   cycle_us_.clear();
+  all_taken_us_.insert(all_taken_us_.end(), taken_us_.begin(), taken_us_.end());
+  all_published_us_.insert(all_published_us_.end(), published_us_.begin(), published_us_.end());
+  taken_us_.clear();
+  published_us_.clear();
 }
 
 }  // namespace contactfusion::server

@@ -2,7 +2,11 @@
 
 #include <algorithm>
 #include <chrono>
+#include <condition_variable>
+#include <deque>
 #include <functional>
+#include <mutex>
+#include <thread>
 #include <optional>
 #include <ostream>
 
@@ -45,6 +49,8 @@ struct Pending {
   std::string line;  // its codec line when it came through the codec (object poses)
   int input{0};
   std::uint64_t arrival{0};
+  dds_time_t sent{0};      // the writer's clock when it was written (DDS source timestamp)
+  dds_time_t received{0};  // ours when it was taken
 };
 
 // A ROS 2 service on its request and reply topics.
@@ -58,6 +64,83 @@ struct Service {
 };
 
 }  // namespace
+
+// A depth image's expensive half, computed on the depth thread (DepthPreparer).
+struct DepthJob {
+  std::shared_ptr<const generators::DepthImage> image;
+  scene::KinematicsData kinematics;  // where the image entered the stream
+  predictor::PreparedDepth prepared;
+};
+
+// Images are prepared off the fusion thread, one at a time in order, and committed back on
+// it, so an image's milliseconds never delay the 1 kHz F/T cycles.
+class DepthThread {
+ public:
+  // At most this many images wait: a camera faster than the work gets images dropped.
+  static constexpr std::size_t kMaxQueued = 2;
+  DepthThread(predictor::DepthPreparer* preparer, std::function<void()> done) : preparer_(preparer), done_(std::move(done)) {
+    thread_ = std::thread([this] { Loop(); });
+  }
+  ~DepthThread() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      stop_ = true;
+    }
+    wake_.notify_all();
+    thread_.join();
+  }
+  bool Busy() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return queued_.size() >= kMaxQueued;
+  }
+  void Push(DepthJob job) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      queued_.push_back(std::move(job));
+      ++in_flight_;
+    }
+    wake_.notify_all();
+  }
+  // The prepared jobs, oldest first.
+  void TakeDone(std::deque<DepthJob>* out) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    while (!done_jobs_.empty()) {
+      out->push_back(std::move(done_jobs_.front()));
+      done_jobs_.pop_front();
+      --in_flight_;
+    }
+  }
+  bool Idle() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return in_flight_ == 0;
+  }
+
+ private:
+  void Loop() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    for (;;) {
+      wake_.wait(lock, [&] { return stop_ || !queued_.empty(); });
+      if (queued_.empty()) return;  // stopping, nothing left
+      DepthJob job = std::move(queued_.front());
+      queued_.pop_front();
+      lock.unlock();
+      preparer_->Prepare(*job.image, job.kinematics, &job.prepared);
+      lock.lock();
+      done_jobs_.push_back(std::move(job));
+      lock.unlock();
+      done_();
+      lock.lock();
+    }
+  }
+  predictor::DepthPreparer* preparer_;
+  std::function<void()> done_;
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  std::deque<DepthJob> queued_, done_jobs_;
+  std::size_t in_flight_{0};
+  bool stop_{false};
+  std::thread thread_;
+};
 
 struct PredictionServer::Impl {
   ServerOptions options;
@@ -97,6 +180,9 @@ struct PredictionServer::Impl {
   std::vector<predictor::AttributedContact> latest_contacts;
   std::optional<Timestamp> latest_stamp, latest_cycle;
   std::uint64_t arrivals{0}, cycles{0}, publish_failures{0};
+  std::unique_ptr<dds::WaitSet> waitset;
+  std::unique_ptr<DepthThread> depth_thread;
+  std::deque<DepthJob> depth_done;
 
   Impl(const ServerOptions& o, std::ostream* l)
       : options(o), log(l), participant(o.domain), cycle_messages(o.frame_id), marker_messages(o.frame_id) {
@@ -146,6 +232,10 @@ struct PredictionServer::Impl {
     markers.emplace(participant, msg::Descriptor<msg::MarkerArray>(), topic("markers", "visualization_msgs/msg/MarkerArray", "reliable", "out"), reliable);
     diagnostics.emplace(participant, msg::Descriptor<msg::DiagnosticArray>(), topic("diagnostics", "diagnostic_msgs/msg/DiagnosticArray", "reliable", "out"), reliable);
     if (!options.record.empty()) recorder = std::make_unique<ReadingRecorder>(options.record);
+    waitset = std::make_unique<dds::WaitSet>(participant);
+    if (options.depth_thread)
+      if (predictor::DepthPreparer* preparer = service->depth_preparer())
+        depth_thread = std::make_unique<DepthThread>(preparer, [this] { waitset->Wake(); });
   }
 
   void Warn(const std::optional<std::string>& w) {
@@ -153,7 +243,7 @@ struct PredictionServer::Impl {
   }
 
   // A converted message: refused (counted) or queued for delivery.
-  void Queue(int input, std::optional<Refusal> why, Reading&& r, std::string line = "") {
+  void Queue(int input, std::optional<Refusal> why, Reading&& r, std::string line = "", dds_time_t sent = 0) {
     if (why) {
       monitor.Refused(input, *why, true);
       return;
@@ -164,6 +254,8 @@ struct PredictionServer::Impl {
     p.line = std::move(line);
     p.input = input;
     p.arrival = arrivals++;
+    p.sent = sent;
+    p.received = dds_time();
   }
 
   void TakeInputs() {
@@ -172,10 +264,10 @@ struct PredictionServer::Impl {
       auto why = joint_reader.Read(m, &r);
       Queue(in_joints, why, std::move(r));
     });
-    wrench->Take([&](const msg::WrenchStamped& m, const dds_sample_info_t&) {
+    wrench->Take([&](const msg::WrenchStamped& m, const dds_sample_info_t& info) {
       Reading r;
       auto why = ReadWrench(m, &r);
-      Queue(in_wrench, why, std::move(r));
+      Queue(in_wrench, why, std::move(r), "", info.source_timestamp);
     });
     tactile->Take([&](const msg::TactileArray& m, const dds_sample_info_t&) {
       Reading r;
@@ -206,8 +298,41 @@ struct PredictionServer::Impl {
       });
   }
 
+  // A depth image goes to the depth thread (recorded as deferred, committed when it is done).
+  void DeferDepth(const Reading& r, int input) {
+    if (depth_thread->Busy()) {  // not recorded: a replay never sees it either
+      monitor.Refused(input, Refusal{RefusalKind::kInvalid, "the depth thread is still busy with earlier images: dropped"});
+      return;
+    }
+    Reading deferred = r;
+    deferred.deferred = true;
+    if (recorder) recorder->Write(deferred);
+    depth_thread->Push(DepthJob{r.depth, service->mirror().kinematics(), {}});
+  }
+
+  // Prepared images back into the fusion, in their order.
+  void CommitDepth() {
+    if (!depth_thread) return;
+    depth_thread->TakeDone(&depth_done);
+    while (!depth_done.empty()) {
+      DepthJob job = std::move(depth_done.front());
+      depth_done.pop_front();
+      Reading commit;
+      commit.kind = Reading::Kind::kDepthCommit;
+      commit.stamp = job.image->stamp;
+      if (recorder) recorder->Write(commit);
+      if (auto why = service->CommitDepth(*job.image, &job.prepared)) monitor.Refused(in_depth, *why);
+      service->TakeCycles(&taken);
+      for (const predictor::CycleOutput& c : taken) Publish(c);
+    }
+  }
+
   // Hands one reading to the service (recording it first), publishing the cycles it completes.
   std::optional<Refusal> Deliver(const Reading& r, int input, const std::string& line) {
+    if (r.kind == Reading::Kind::kDepth && depth_thread) {
+      DeferDepth(r, input);
+      return std::nullopt;
+    }
     if (recorder) recorder->Write(r, line);
     const auto t0 = Clock::now();
     const std::optional<Refusal> why = predictor::Deliver(r, service.get());
@@ -280,6 +405,7 @@ struct PredictionServer::Impl {
   }
 
   void Poll() {
+    CommitDepth();
     TakeCommands();
     pending.clear();
     TakeInputs();
@@ -292,12 +418,18 @@ struct PredictionServer::Impl {
       if (KindRank(x.reading.kind) != KindRank(y.reading.kind)) return KindRank(x.reading.kind) < KindRank(y.reading.kind);
       return x.arrival < y.arrival;
     });
-    for (std::size_t i : order) Deliver(pending[i].reading, pending[i].input, pending[i].line);
+    for (std::size_t i : order) {
+      const Pending& p = pending[i];
+      Deliver(p.reading, p.input, p.line);
+      if (p.sent > 0) {  // a wrench: its way from the robot's write to its contacts written
+        const dds_time_t now = dds_time();
+        monitor.WrenchLatency((p.received - p.sent) / 1e3, (now - p.sent) / 1e3);
+      }
+    }
   }
 
   int Run(const std::atomic<bool>& stop) {
-    dds::WaitSet waitset(participant);
-    auto attach = [&](dds_entity_t c) { waitset.Attach(c); };
+    auto attach = [&](dds_entity_t c) { waitset->Attach(c); };
     attach(joint_states->condition());
     attach(wrench->condition());
     attach(tactile->condition());
@@ -317,7 +449,7 @@ struct PredictionServer::Impl {
       const auto now = Clock::now();
       const auto next = std::min(next_diagnostics, next_markers);
       const auto wait = std::clamp(next - now, Clock::duration::zero(), Clock::duration(std::chrono::milliseconds(20)));
-      waitset.Wait(std::chrono::duration_cast<std::chrono::nanoseconds>(wait).count());
+      waitset->Wait(std::chrono::duration_cast<std::chrono::nanoseconds>(wait).count());
       Poll();
       const auto after = Clock::now();
       if (after >= next_markers) {
@@ -332,7 +464,11 @@ struct PredictionServer::Impl {
         while (next_diagnostics <= after) next_diagnostics += period(options.diagnostics_rate);
       }
     }
-    Poll();  // what arrived before the stop
+    Poll();  // what arrived before the stop, and the images still being prepared
+    while (depth_thread && !depth_thread->Idle()) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      CommitDepth();
+    }
     monitor.Report(*service, std::chrono::duration<double>(Clock::now() - last_diagnostics).count(), latest_stamp.value_or(Timestamp()));
     Summary();
     if (recorder && !recorder->Close()) {
@@ -347,6 +483,11 @@ struct PredictionServer::Impl {
     const auto& us = monitor.all_cycle_us();
     if (!us.empty()) *log << "; cycle time p50 " << Quantile(us, 0.5) << " us, p99 " << Quantile(us, 0.99) << " us";
     *log << '\n';
+    const auto& taken = monitor.all_taken_us();
+    const auto& published = monitor.all_published_us();
+    if (!taken.empty())
+      *log << "contactfusion serve: wrench written -> taken p50 " << Quantile(taken, 0.5) << " us, p99 " << Quantile(taken, 0.99)
+           << " us; -> its contacts written p50 " << Quantile(published, 0.5) << " us, p99 " << Quantile(published, 0.99) << " us\n";
     for (const auto& t : monitor.totals())
       if (t.received > 0 || t.refused > 0)
         *log << "contactfusion serve:   " << t.name << ": " << t.received << " received, " << t.refused << " refused\n";

@@ -7,6 +7,7 @@
 /// object poses at 10 Hz), calls tare and reset where the protocol does, and prints the
 /// contacts a running `contactfusion serve` returns, with their error against the truth.
 
+#include <cstdint>
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -25,6 +26,12 @@ struct SimRobotOptions {
   bool fast{false};
   double wait_s{10};      ///< for the server to appear
   std::string output;     ///< write every cycle received here (JSON Lines), "" for none
+  /// Measure each wrench's latency: from its publish to its cycle's contacts received.
+  bool latency{false};
+  double duration_s{0};   ///< stop publishing after this long (s of the published stream; 0: all touches)
+  /// With `latency`: every wrench's latency (µs), in order, and how many cycles never came.
+  std::vector<double>* latencies_us{nullptr};
+  std::uint64_t* lost{nullptr};
 };
 
 /// @return 0; 2 for a bad scenario or option; 4 when no server answered within wait_s;

@@ -11,6 +11,9 @@
 /// to the readings file), object_pose (object, position, orientation x y z w, optional
 /// covariance: 36 numbers, row-major, position then rotation), tare, reset, plug (source,
 /// settings: the source settings as YAML or JSON text, or an object) or unplug (source).
+/// A depth reading with "deferred": true is prepared where it stands and handed to the fusion
+/// at the next depth_commit line: what `contactfusion serve` records when it computes images
+/// off the 1 kHz thread, so a replay hands them in where the server did.
 
 #include <array>
 #include <filesystem>
@@ -32,7 +35,7 @@ namespace contactfusion::predictor {
 
 /// One reading of one sensor (or a command), in delivery order.
 struct Reading {
-  enum class Kind { kJointState, kWrench, kTactile, kDepth, kObjectPose, kTare, kReset, kPlug, kUnplug };
+  enum class Kind { kJointState, kWrench, kTactile, kDepth, kObjectPose, kTare, kReset, kPlug, kUnplug, kDepthCommit };
   Kind kind{Kind::kTare};
   Timestamp stamp;
   /// joint_state: the names (shared: a recording repeats the same list at 1 kHz) and positions.
@@ -41,6 +44,7 @@ struct Reading {
   generators::WrenchReading wrench;    ///< wrench
   generators::TactileReading tactile;  ///< tactile
   std::shared_ptr<const generators::DepthImage> depth;  ///< depth
+  bool deferred{false};  ///< depth: handed to the fusion at the next depth_commit
   std::string object;                  ///< object_pose: the object's name
   scene::PoseEstimate object_pose;     ///< object_pose
   std::string source;                  ///< plug, unplug: the source's name
@@ -52,10 +56,11 @@ struct Reading {
   const std::vector<std::string>& names() const;
 };
 
-constexpr std::array<EnumName<Reading::Kind>, 9> EnumNames(Reading::Kind*) {
+constexpr std::array<EnumName<Reading::Kind>, 10> EnumNames(Reading::Kind*) {
   using K = Reading::Kind;
   return {{{K::kJointState, "joint_state"}, {K::kWrench, "wrench"}, {K::kTactile, "tactile"}, {K::kDepth, "depth"},
-           {K::kObjectPose, "object_pose"}, {K::kTare, "tare"}, {K::kReset, "reset"}, {K::kPlug, "plug"}, {K::kUnplug, "unplug"}}};
+           {K::kObjectPose, "object_pose"}, {K::kTare, "tare"}, {K::kReset, "reset"}, {K::kPlug, "plug"}, {K::kUnplug, "unplug"},
+           {K::kDepthCommit, "depth_commit"}}};
 }
 
 /// The reading's type name as the codec writes it ("joint_state", "wrench", ...).

@@ -7,6 +7,7 @@
 /// given input stream (no wall clock). Built from loaded values (ServiceSetup); the io folder
 /// loads them from a service YAML file (LoadServiceSetup).
 
+#include <deque>
 #include <map>
 #include <memory>
 #include <optional>
@@ -25,6 +26,7 @@
 #include "contactfusion/generators/simulator_support_generator.hpp"
 #include "contactfusion/prediction/contact_attribution.hpp"
 #include "contactfusion/prediction/contact_confidence.hpp"
+#include "contactfusion/prediction/depth_preparer.hpp"
 #include "contactfusion/prediction/force_apportioning.hpp"
 #include "contactfusion/prediction/null_regions.hpp"
 #include "contactfusion/prediction/surprise_detector.hpp"
@@ -146,6 +148,17 @@ class PredictionService {
   std::optional<Refusal> OnWrench(const generators::WrenchReading& reading);
   std::optional<Refusal> OnTactile(const generators::TactileReading& reading);
   std::optional<Refusal> OnDepth(const generators::DepthImage& image);
+  /// OnDepth in two halves, for a caller that computes the expensive one on another thread:
+  /// depth_preparer()->Prepare(image, a copy of mirror().kinematics() taken where the image
+  /// entered the stream, &prepared), then, on the fusion thread, CommitDepth. The preparer is
+  /// nullptr when range is not fused (or no camera); never touched by the service itself
+  /// except in OnDepth and DeferDepth, which must then not run concurrently with Prepare.
+  DepthPreparer* depth_preparer();
+  std::optional<Refusal> CommitDepth(const generators::DepthImage& image, PreparedDepth* prepared);
+  /// The same split within one thread (a replay of such a stream): prepares now, with the
+  /// current kinematics, and commits at the next CommitDeferredDepth (oldest first).
+  std::optional<Refusal> DeferDepth(std::shared_ptr<const generators::DepthImage> image);
+  std::optional<Refusal> CommitDeferredDepth();
   std::optional<Refusal> OnObjectPose(const std::string& object, const scene::PoseEstimate& estimate);
   /// Takes the next wrench as the F/T bias; captures the finger references.
   void Tare();
@@ -197,7 +210,13 @@ class PredictionService {
   std::unique_ptr<scene::SphereModel> robot_spheres_;
   std::unique_ptr<generators::ForceTorqueGenerator> ft_;
   std::unique_ptr<generators::TactileGenerator> tactile_;
-  std::unique_ptr<generators::RangeGenerator> range_;
+  std::unique_ptr<DepthPreparer> depth_;
+  PreparedDepth prepared_;  // OnDepth's, reused
+  struct Deferred {
+    std::shared_ptr<const generators::DepthImage> image;
+    PreparedDepth prepared;
+  };
+  std::deque<Deferred> deferred_;
   std::unique_ptr<generators::FingerPoseGenerator> finger_;
   std::unique_ptr<generators::MotionSupportGenerator> motion_;
   std::unique_ptr<generators::SimulatorSupportGenerator> simulator_;

@@ -39,6 +39,12 @@ class InputMonitor {
   void Refused(int i, const Refusal& why, bool on_arrival = false);
   /// The wall-clock time a cycle took (µs).
   void CycleTime(double us) { cycle_us_.push_back(us); }
+  /// A wrench's way (µs, from the writer's DDS source timestamp: the same clock on one host,
+  /// synchronised clocks across hosts): until it was taken, and until its contacts were written.
+  void WrenchLatency(double to_taken_us, double to_published_us) {
+    taken_us_.push_back(to_taken_us);
+    published_us_.push_back(to_published_us);
+  }
   /// The report of the period since the previous one, `period_s` long (rates, cycle p50/p99),
   /// with each fused source's health. Starts a new period.
   void Report(const predictor::PredictionService& service, double period_s, Timestamp now);
@@ -51,6 +57,9 @@ class InputMonitor {
   std::vector<Totals> totals() const;
   /// The cycle times of every period so far (µs), for the final summary.
   const std::vector<double>& all_cycle_us() const { return all_cycle_us_; }
+  /// The wrench latencies (µs) of every period so far: to taken, to contacts published.
+  const std::vector<double>& all_taken_us() const { return all_taken_us_; }
+  const std::vector<double>& all_published_us() const { return all_published_us_; }
 
  private:
   struct Input {
@@ -62,7 +71,7 @@ class InputMonitor {
     int far_in_a_row{0};
   };
   std::vector<Input> inputs_;
-  std::vector<double> cycle_us_, all_cycle_us_;
+  std::vector<double> cycle_us_, all_cycle_us_, taken_us_, published_us_, all_taken_us_, all_published_us_;
   // The message and what it views (rebuilt once per period).
   dds::msg::DiagnosticArray array_{};
   std::string frame_;

@@ -23,6 +23,9 @@ struct ServerOptions {
   double diagnostics_rate{1};      ///< Hz
   std::string frame_id{"world"};   ///< the world frame's name in every header
   std::vector<std::string> remaps; ///< FROM:=TO, FROM one of the relative names of topics()
+  /// Depth images are prepared on a thread of their own (false: on the fusion thread, where an
+  /// image's milliseconds delay the F/T cycles behind it).
+  bool depth_thread{true};
 };
 
 /// One topic or service of the server, as the README's table lists it.
