@@ -95,6 +95,7 @@ int main(int argc, char** argv) {
   // 2. The server and the robot.
   const pid_t serve = Spawn({CONTACTFUSION_BINARY, "serve", "--namespace", "/bench", "--domain", "22"}, tmp + "/serve.log");
   contactfusion::predictor::SimRobotOptions o;
+  o.scenario = dir + "/config/scenarios/builtin.yaml";
   o.ns = "/bench";
   o.domain = 22;
   o.touches = static_cast<int>(seconds / 3) + 2;  // a touch publishes about 3-4 s
@@ -130,6 +131,10 @@ int main(int argc, char** argv) {
     bench99 = std::stod(m[2]);
   }
 
+  {  // every wrench's latency, in order, for a closer look
+    std::ofstream f(tmp + "/latencies_us.txt");
+    for (double v : latency) f << v << '\n';
+  }
   const double lat50 = Percentile(latency, 0.5), lat99 = Percentile(latency, 0.99);
   const double lat_max = latency.empty() ? 0 : *std::max_element(latency.begin(), latency.end());
   std::printf("server latency, %.0f s at 1 kHz (%zu cycles): wrench published -> its contacts received\n", seconds, latency.size());
