@@ -180,6 +180,16 @@ if(CONTACTFUSION_BUILD_TESTS)
             ${CMAKE_CURRENT_BINARY_DIR}/serve_simrobot 11)
   set_tests_properties(server.serve_and_simrobot_match_replay PROPERTIES PASS_REGULAR_EXPRESSION "serve/simrobot: ok" TIMEOUT 600)
 
+  # The example controller (config/examples/controller) built in the tree, beside the server
+  # and the simulated robot: it stops at a confident contact.
+  add_executable(example_controller ${PROJECT_SOURCE_DIR}/config/examples/controller/example_controller.cpp)
+  target_link_libraries(example_controller PRIVATE contactfusion_client)
+  target_compile_options(example_controller PRIVATE ${CONTACTFUSION_WARNINGS})
+  add_test(NAME server.example_controller_stops_at_a_contact
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/server/example_controller_test.py ${cf} $<TARGET_FILE:example_controller>
+            ${PROJECT_SOURCE_DIR}/tests/predictor/validation/data/validation_reduced.yaml 13)
+  set_tests_properties(server.example_controller_stops_at_a_contact PROPERTIES PASS_REGULAR_EXPRESSION "example controller: ok" TIMEOUT 600)
+
   # Another vendor on the wire: a Fast DDS process reads contacts and diagnostics and
   # publishes a joint state the server accepts; its contacts equal the Cyclone client's.
   add_subdirectory(interop)
