@@ -22,4 +22,11 @@ grep -q -- "--scenario" validate_help.txt
 grep -q '"centroid"' fuse.json
 "$prefix/bin/contactfusion" replay "$prefix/share/contactfusion/config/examples/readings.jsonl" > replay.json
 grep -q '"link":"finger1_distal"' replay.json
+# The example controller builds against the installed client library and runs (no server here).
+"$cmake" -S "$prefix/share/contactfusion/config/examples/controller" -B "$work/controller" -DCMAKE_PREFIX_PATH="$prefix" \
+  -DCMAKE_BUILD_TYPE=Release > "$work/controller_configure.log" 2>&1 || { cat "$work/controller_configure.log"; exit 1; }
+"$cmake" --build "$work/controller" -j 2 > "$work/controller_build.log" 2>&1 || { tail -40 "$work/controller_build.log"; exit 1; }
+CYCLONEDDS_URI="file://$prefix/share/contactfusion/config/cyclonedds_loopback.xml" \
+  "$work/controller/example_controller" --namespace /install_test --domain 14 --seconds 0.3 > controller.txt || true
+grep -q "no contactfusion server on namespace /install_test" controller.txt
 echo "install test: ok"
