@@ -180,6 +180,15 @@ if(CONTACTFUSION_BUILD_TESTS)
             ${CMAKE_CURRENT_BINARY_DIR}/serve_simrobot 11)
   set_tests_properties(server.serve_and_simrobot_match_replay PROPERTIES PASS_REGULAR_EXPRESSION "serve/simrobot: ok" TIMEOUT 600)
 
+  # Across hosts: the same two processes in two network namespaces joined by a veth pair
+  # (skipped, with the reason, where namespaces cannot be made).
+  add_test(NAME server.serve_and_simrobot_across_network_namespaces
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/server/netns_test.py ${cf}
+            ${PROJECT_SOURCE_DIR}/tests/predictor/validation/data/validation_reduced.yaml
+            ${CMAKE_CURRENT_BINARY_DIR}/serve_simrobot_netns 15)
+  set_tests_properties(server.serve_and_simrobot_across_network_namespaces PROPERTIES
+    PASS_REGULAR_EXPRESSION "netns test: ok" SKIP_RETURN_CODE 77 TIMEOUT 600)
+
   # The example controller (config/examples/controller) built in the tree, beside the server
   # and the simulated robot: it stops at a confident contact.
   add_executable(example_controller ${PROJECT_SOURCE_DIR}/config/examples/controller/example_controller.cpp)

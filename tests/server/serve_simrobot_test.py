@@ -15,9 +15,9 @@ import sys
 import time
 
 
-def main():
-    binary, scenario, workdir, domain = sys.argv[1:5]
-    touches = sys.argv[sys.argv.index("--touches") + 1] if "--touches" in sys.argv else "2"
+def run(binary, scenario, workdir, domain, touches="2", serve_prefix=(), robot_prefix=(), serve_env=None, robot_env=None):
+    """serve and simrobot (each under its command prefix and environment), then the replay
+    comparison; returns the exit status."""
     work = pathlib.Path(workdir)
     work.mkdir(parents=True, exist_ok=True)
     record, received, replayed = work / "record.jsonl", work / "received.jsonl", work / "replay.json"
@@ -28,12 +28,12 @@ def main():
     config = pathlib.Path(binary).resolve().parent.parent / "share/contactfusion/config/cyclonedds_loopback.xml"
     env.setdefault("CYCLONEDDS_URI", "file://" + str(config))
     ns = "/serve_test"
-    serve = subprocess.Popen([binary, "serve", "--namespace", ns, "--domain", domain, "--record", str(record)],
-                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
+    serve = subprocess.Popen([*serve_prefix, binary, "serve", "--namespace", ns, "--domain", domain, "--record", str(record)],
+                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=serve_env or env)
     try:
-        robot = subprocess.run([binary, "simrobot", "--scenario", scenario, "--touches", touches, "--fast",
+        robot = subprocess.run([*robot_prefix, binary, "simrobot", "--scenario", scenario, "--touches", touches, "--fast",
                                 "--namespace", ns, "--domain", domain, "--output", str(received), "--wait", "20"],
-                               capture_output=True, text=True, env=env, timeout=600)
+                               capture_output=True, text=True, env=robot_env or env, timeout=600)
         print(robot.stdout)
         print(robot.stderr, file=sys.stderr)
         if robot.returncode != 0:
@@ -71,6 +71,12 @@ def main():
         return 1
     print("serve/simrobot: ok")
     return 0
+
+
+def main():
+    binary, scenario, workdir, domain = sys.argv[1:5]
+    touches = sys.argv[sys.argv.index("--touches") + 1] if "--touches" in sys.argv else "2"
+    return run(binary, scenario, workdir, domain, touches)
 
 
 if __name__ == "__main__":

@@ -1,0 +1,2 @@
+string name
+geometry_msgs/PoseWithCovariance pose
