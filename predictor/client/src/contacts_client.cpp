@@ -99,7 +99,7 @@ struct ContactsClient::Impl {
   explicit Impl(const ClientOptions& o)
       : participant(o.domain),
         ns(dds::NormalizeNamespace(o.ns)),
-        contacts(participant, msg::Descriptor<msg::ContactArray>(), dds::TopicName(dds::ResolveName(ns, "contacts")), dds::kReliableQos),
+        contacts(participant, msg::Descriptor<msg::ContactArray>(), dds::TopicName(dds::ResolveName(ns, "contacts")), dds::kCyclesQos),
         tare(participant, dds::ResolveName(ns, "tare")),
         reset(participant, dds::ResolveName(ns, "reset")),
         waitset(participant) {

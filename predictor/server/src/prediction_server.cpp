@@ -226,7 +226,7 @@ struct PredictionServer::Impl {
     reset.emplace(participant, name("reset", "std_srvs/srv/Trigger", "reliable", "service"));
     plug.emplace(participant, name("plug", "contactfusion_msgs/srv/Plug", "reliable", "service"));
     unplug.emplace(participant, name("unplug", "contactfusion_msgs/srv/Unplug", "reliable", "service"));
-    contacts.emplace(participant, msg::Descriptor<msg::ContactArray>(), topic("contacts", "contactfusion_msgs/msg/ContactArray", "reliable", "out"), reliable);
+    contacts.emplace(participant, msg::Descriptor<msg::ContactArray>(), topic("contacts", "contactfusion_msgs/msg/ContactArray", "reliable", "out"), dds::kCyclesQos);
     surprises.emplace(participant, msg::Descriptor<msg::SurpriseArray>(), topic("surprises", "contactfusion_msgs/msg/SurpriseArray", "reliable", "out"), reliable);
     refined.emplace(participant, msg::Descriptor<msg::ObjectPoseArray>(), topic("refined_poses", "contactfusion_msgs/msg/ObjectPoseArray", "reliable", "out"), reliable);
     markers.emplace(participant, msg::Descriptor<msg::MarkerArray>(), topic("markers", "visualization_msgs/msg/MarkerArray", "reliable", "out"), reliable);

@@ -60,6 +60,10 @@ inline constexpr Qos kSensorQos{false, 5};
 /// What the server reads sensors with: best effort as ROS 2 sensors publish (history is not
 /// matched between ends), but 100 deep, so a slow cycle (a depth image) loses no reading.
 inline constexpr Qos kSensorInputQos{false, 100};
+/// What the server writes cycles with and the client reads them with: reliable as ROS 2's
+/// default profile, but deep enough for a burst of cycles after a slow moment (keep-last 10
+/// would overwrite cycles not yet acknowledged; depth is not matched either).
+inline constexpr Qos kCyclesQos{true, 200};
 inline constexpr Qos kReliableQos{true, 10};
 
 /// One domain participant. `domain` < 0: Cyclone's default (CYCLONEDDS_URI, else domain 0).
