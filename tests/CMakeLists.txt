@@ -67,6 +67,7 @@ if(CONTACTFUSION_BUILD_TESTS)
     predictor/prediction/force_apportioning_test.cpp
     predictor/prediction/touch_episodes_test.cpp
     predictor/prediction/contact_confidence_test.cpp
+    predictor/prediction/depth_preparer_test.cpp
     predictor/prediction/prediction_service_test.cpp)
   target_link_libraries(prediction_tests PRIVATE contactfusion_prediction contactfusion_io contactfusion_cli)
 
