@@ -181,6 +181,13 @@ if(CONTACTFUSION_BUILD_TESTS)
             ${CMAKE_CURRENT_BINARY_DIR}/serve_simrobot 11)
   set_tests_properties(server.serve_and_simrobot_match_replay PROPERTIES PASS_REGULAR_EXPRESSION "serve/simrobot: ok" TIMEOUT 600)
 
+  # Multi-robot sharing: robot A's server sees and shares, robot B's feels and fuses A's.
+  add_test(NAME server.sharing_raises_the_other_robots_contacts
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/server/share_test.py ${cf}
+            ${PROJECT_SOURCE_DIR}/tests/predictor/validation/data/validation_reduced.yaml
+            ${CMAKE_CURRENT_BINARY_DIR}/share 16)
+  set_tests_properties(server.sharing_raises_the_other_robots_contacts PROPERTIES PASS_REGULAR_EXPRESSION "share test: ok" TIMEOUT 600)
+
   # Across hosts: the same two processes in two network namespaces joined by a veth pair
   # (skipped, with the reason, where namespaces cannot be made).
   add_test(NAME server.serve_and_simrobot_across_network_namespaces

@@ -107,6 +107,9 @@ int Run(int argc, char** argv) {
   serve_cmd->add_option("--markers-rate", serve.markers_rate, "Hz of the RViz markers (default 10; 0: none)");
   serve_cmd->add_option("--frame", serve.frame_id, "the world frame's name in the headers (default world)");
   serve_cmd->add_option("--remap", serve.remaps, "FROM:=TO: read or write topic FROM (e.g. joint_states) as TO");
+  serve_cmd->add_flag("--share", serve.share, "publish this server's hypothesis batches on hypotheses (multi-robot sharing)");
+  serve_cmd->add_option("--share-from", serve.share_from,
+                        "NS[=x,y,z,roll,pitch,yaw]: fuse that server's shared batches (its world in ours: m, degrees)");
   bool depth_inline = false;
   serve_cmd->add_flag("--depth-inline", depth_inline, "prepare depth images on the fusion thread (they then delay the F/T cycles)");
 

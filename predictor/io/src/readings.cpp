@@ -109,7 +109,7 @@ std::optional<Reading> ParseReading(const std::string& line, const std::string& 
     Reading r;
     r.stamp = Stamp(j, where);
     const std::optional<Reading::Kind> kind = ParseEnumName<Reading::Kind>(type);
-    if (!kind) Fail(where, "type", "got \"" + type + "\", expected joint_state, wrench, tactile, depth, object_pose, tare, reset, plug, unplug or depth_commit");
+    if (!kind) Fail(where, "type", "got \"" + type + "\", expected joint_state, wrench, tactile, depth, object_pose, tare, reset, plug, unplug, depth_commit or shared_batch");
     r.kind = *kind;
     if (r.kind == Reading::Kind::kJointState) {
       const json& n = Field(j, "name", where, "an array of joint names");
@@ -150,6 +150,22 @@ std::optional<Reading> ParseReading(const std::string& line, const std::string& 
         std::vector<std::string> errors;  // checked here; parsed again on the service's defaults in Deliver
         ParseSourceSettings(r.settings_text, where + ": settings", {}, &errors);
         if (!errors.empty()) throw InputError(errors.front());
+      }
+    } else if (r.kind == Reading::Kind::kSharedBatch) {
+      const json& source = Field(j, "source", where, "a source name");
+      if (!source.is_string()) Fail(where, "source", "expected a source name");
+      r.source = source.get<std::string>();
+      const json& type = Field(j, "batch_type", where, "regular, support or null");
+      const auto t = type.is_string() ? fusion::ParseType(type.get<std::string>()) : std::nullopt;
+      if (!t) Fail(where, "batch_type", "expected regular, support or null");
+      r.batch.type = *t;
+      r.batch.stamp = r.stamp;
+      const json& hs = Field(j, "hypotheses", where, "an array of [x, y, z, likelihood]");
+      if (!hs.is_array()) Fail(where, "hypotheses", "expected an array of [x, y, z, likelihood]");
+      for (std::size_t i = 0; i < hs.size(); ++i) {
+        json wrapper = {{"h", hs[i]}};
+        const auto v = Numbers(wrapper, "h", where + ": hypotheses[" + std::to_string(i) + "]", 4);
+        r.batch.hypotheses.push_back({Eigen::Vector3d(v[0], v[1], v[2]), v[3], std::nullopt});
       }
     } else if (r.kind == Reading::Kind::kObjectPose) {
       const json& obj = Field(j, "object", where, "an object name");
@@ -210,6 +226,14 @@ std::string FormatReading(const Reading& r, const std::string& depth_file) {
       j["settings"] = r.settings_text;
       break;
     case Reading::Kind::kUnplug: j["source"] = r.source; break;
+    case Reading::Kind::kSharedBatch: {
+      j["source"] = r.source;
+      j["batch_type"] = std::string(fusion::TypeName(r.batch.type));
+      json hs = json::array();
+      for (const fusion::Hypothesis& h : r.batch.hypotheses) hs.push_back({h.p_W.x(), h.p_W.y(), h.p_W.z(), h.likelihood});
+      j["hypotheses"] = std::move(hs);
+      break;
+    }
     case Reading::Kind::kTare:
     case Reading::Kind::kReset:
     case Reading::Kind::kDepthCommit: break;
@@ -226,6 +250,7 @@ std::optional<Refusal> Deliver(const Reading& r, PredictionService* service) {
       if (!r.depth) return Refusal{RefusalKind::kInvalid, "no image"};
       return r.deferred ? service->DeferDepth(r.depth) : service->OnDepth(*r.depth);
     case Reading::Kind::kDepthCommit: return service->CommitDeferredDepth();
+    case Reading::Kind::kSharedBatch: return service->OnSharedBatch(r.source, r.batch);
     case Reading::Kind::kObjectPose: return service->OnObjectPose(r.object, r.object_pose);
     case Reading::Kind::kTare: service->Tare(); return std::nullopt;
     case Reading::Kind::kReset: service->Reset(); return std::nullopt;

@@ -361,6 +361,27 @@ std::optional<Refusal> PredictionService::Plug(const std::string& source, const 
   return std::nullopt;
 }
 
+std::optional<Refusal> PredictionService::OnSharedBatch(const std::string& source, fusion::HypothesisBatch batch) {
+  static const char* const kGenerators[] = {"ft", "tactile", "range", "finger", "motion", "simulator"};
+  if (source.empty() || std::find(std::begin(kGenerators), std::end(kGenerators), source) != std::end(kGenerators))
+    return Counted(Refusal{RefusalKind::kInvalid, "a shared source needs a name of its own, not '" + source + "'"});
+  for (const fusion::Hypothesis& h : batch.hypotheses)
+    if (!h.p_W.allFinite() || !std::isfinite(h.likelihood))
+      return Counted(Refusal{RefusalKind::kNotFinite, "shared batch of '" + source + "': a non-finite hypothesis"});
+  if (!integrator_->FindSource(source)) {
+    fusion::SourceSettings settings;
+    settings.type = batch.type;
+    settings.gating = false;  // another robot's evidence never holds this robot's cycles
+    settings.silence_timeout = std::chrono::milliseconds(500);
+    const fusion::UpdateResult r = integrator_->Plug(source, settings, batch.stamp);
+    if (!r.accepted) return Counted(FirstReason(r));
+    if (record_ != nullptr) record_->OnPlug(source, settings, batch.stamp);
+    if (r.cycle) OnCycle(r.cycle_stamp);
+  }
+  Add(source, &batch);
+  return std::nullopt;
+}
+
 std::optional<fusion::SourceSettings> PredictionService::BuiltSettings(const std::string& source) const {
   const auto it = built_settings_.find(source);
   if (it == built_settings_.end()) return std::nullopt;

@@ -1,11 +1,13 @@
 #include "contactfusion/server/prediction_server.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <chrono>
 #include <condition_variable>
 #include <deque>
 #include <functional>
 #include <mutex>
+#include <sstream>
 #include <thread>
 #include <optional>
 #include <ostream>
@@ -142,6 +144,72 @@ class DepthThread {
   std::thread thread_;
 };
 
+// --share: every batch the service fuses from its own generators, published as it is fused.
+class BatchSharer : public predictor::BatchRecorder {
+ public:
+  explicit BatchSharer(dds::Writer<msg::HypothesisBatch>* writer) : writer_(writer) {}
+  void OnPlug(const std::string&, const fusion::SourceSettings&, Timestamp) override {}
+  void OnBatch(const std::string& source, const fusion::HypothesisBatch& batch) override {
+    if (batch.hypotheses.empty() || source.find('/') != std::string::npos) return;  // nothing, or shared with us
+    hypotheses_.resize(batch.hypotheses.size());
+    for (std::size_t i = 0; i < batch.hypotheses.size(); ++i) {
+      const Eigen::Vector3d& p = batch.hypotheses[i].p_W;
+      hypotheses_[i] = {{p.x(), p.y(), p.z()}, batch.hypotheses[i].likelihood};
+    }
+    source_ = source;
+    msg::HypothesisBatch m{};
+    m.header.stamp = msg::TimeFromNs(batch.stamp.ns());
+    m.header.frame_id = dds::View(frame_);
+    m.source = dds::View(source_);
+    m.type = static_cast<std::uint8_t>(batch.type);
+    dds::View(&m.hypotheses, hypotheses_);
+    writer_->Write(m);
+  }
+
+ private:
+  dds::Writer<msg::HypothesisBatch>* writer_;
+  std::vector<msg::Hypothesis> hypotheses_;
+  std::string source_, frame_;
+};
+
+// Another server whose batches are fused here.
+struct SharePeer {
+  std::string prefix;  // source names: prefix + generator
+  Eigen::Isometry3d X_WP;  // its world in ours
+  dds::Reader<msg::HypothesisBatch> reader;
+};
+
+
+std::pair<std::string, Eigen::Isometry3d> ParseSharePeer(const std::string& spec) {
+  const std::size_t eq = spec.find('=');
+  const std::string ns = dds::NormalizeNamespace(spec.substr(0, eq));
+  if (ns == "/") throw std::invalid_argument("--share-from '" + spec + "': name the other server's namespace");
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  if (eq != std::string::npos) {
+    std::vector<double> v;
+    std::stringstream in(spec.substr(eq + 1));
+    std::string item;
+    while (std::getline(in, item, ',')) {
+      try {
+        std::size_t used = 0;
+        v.push_back(std::stod(item, &used));
+        if (used != item.size()) throw std::invalid_argument(item);
+      } catch (const std::exception&) {
+        throw std::invalid_argument("--share-from '" + spec + "': '" + item + "' is not a number");
+      }
+    }
+    if (v.size() != 6) throw std::invalid_argument("--share-from '" + spec + "': expected NS=x,y,z,roll,pitch,yaw (m, degrees)");
+    for (double x : v)
+      if (!std::isfinite(x)) throw std::invalid_argument("--share-from '" + spec + "': a non-finite number");
+    const double d = M_PI / 180;
+    X.translation() = Eigen::Vector3d(v[0], v[1], v[2]);
+    X.linear() = (Eigen::AngleAxisd(v[5] * d, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(v[4] * d, Eigen::Vector3d::UnitY()) *
+                  Eigen::AngleAxisd(v[3] * d, Eigen::Vector3d::UnitX())).toRotationMatrix();
+  }
+  return {ns, X};
+}
+
+
 struct PredictionServer::Impl {
   ServerOptions options;
   std::ostream* log;
@@ -180,6 +248,10 @@ struct PredictionServer::Impl {
   std::vector<predictor::AttributedContact> latest_contacts;
   std::optional<Timestamp> latest_stamp, latest_cycle;
   std::uint64_t arrivals{0}, cycles{0}, publish_failures{0};
+  std::optional<dds::Writer<msg::HypothesisBatch>> hypotheses;
+  std::unique_ptr<BatchSharer> sharer;
+  std::vector<std::unique_ptr<SharePeer>> peers;
+  int in_shared{0};
   std::unique_ptr<dds::WaitSet> waitset;
   std::unique_ptr<DepthThread> depth_thread;
   std::deque<DepthJob> depth_done;
@@ -231,6 +303,20 @@ struct PredictionServer::Impl {
     refined.emplace(participant, msg::Descriptor<msg::ObjectPoseArray>(), topic("refined_poses", "contactfusion_msgs/msg/ObjectPoseArray", "reliable", "out"), reliable);
     markers.emplace(participant, msg::Descriptor<msg::MarkerArray>(), topic("markers", "visualization_msgs/msg/MarkerArray", "reliable", "out"), reliable);
     diagnostics.emplace(participant, msg::Descriptor<msg::DiagnosticArray>(), topic("diagnostics", "diagnostic_msgs/msg/DiagnosticArray", "reliable", "out"), reliable);
+    if (options.share) {
+      hypotheses.emplace(participant, msg::Descriptor<msg::HypothesisBatch>(),
+                         topic("hypotheses", "contactfusion_msgs/msg/HypothesisBatch", "reliable", "out"), dds::kCyclesQos);
+      sharer = std::make_unique<BatchSharer>(&*hypotheses);
+      service->Record(sharer.get());
+    }
+    in_shared = monitor.AddInput("shared batches");
+    for (const std::string& spec : options.share_from) {
+      auto [ns_from, X] = ParseSharePeer(spec);
+      const std::string ros = ns_from + "/hypotheses";
+      topics.push_back({ros, "contactfusion_msgs/msg/HypothesisBatch", "reliable", "in"});
+      peers.push_back(std::make_unique<SharePeer>(SharePeer{ns_from.substr(1) + "/", X,
+          dds::Reader<msg::HypothesisBatch>(participant, msg::Descriptor<msg::HypothesisBatch>(), dds::TopicName(ros), dds::kCyclesQos)}));
+    }
     if (!options.record.empty()) recorder = std::make_unique<ReadingRecorder>(options.record);
     waitset = std::make_unique<dds::WaitSet>(participant);
     if (options.depth_thread)
@@ -289,6 +375,22 @@ struct PredictionServer::Impl {
         Queue(in_poses, why, std::move(r), std::move(line));
       }
     });
+    for (auto& peer : peers)
+      peer->reader.Take([&](const msg::HypothesisBatch& m, const dds_sample_info_t&) {
+        Reading r;
+        r.kind = Reading::Kind::kSharedBatch;
+        r.stamp = r.batch.stamp = Timestamp(msg::NsFromTime(m.header.stamp));
+        r.source = peer->prefix + dds::Text(m.source);
+        std::optional<Refusal> why;
+        if (m.type > 2) why = Refusal{RefusalKind::kInvalid, "batch type " + std::to_string(m.type) + " (expected 0, 1 or 2)"};
+        r.batch.type = static_cast<fusion::HypothesisType>(m.type);
+        r.batch.hypotheses.resize(m.hypotheses._length);
+        for (std::uint32_t i = 0; i < m.hypotheses._length && !why; ++i) {
+          const auto& h = m.hypotheses._buffer[i];
+          r.batch.hypotheses[i] = {peer->X_WP * Eigen::Vector3d(h.position.x, h.position.y, h.position.z), h.likelihood, std::nullopt};
+        }
+        Queue(in_shared, why, std::move(r));
+      });
     for (auto& [object, reader] : object_pose)
       reader.Take([&](const msg::PoseWithCovarianceStamped& m, const dds_sample_info_t&) {
         Reading r;
@@ -435,6 +537,7 @@ struct PredictionServer::Impl {
     attach(tactile->condition());
     attach(depth->condition());
     attach(object_poses->condition());
+    for (auto& peer : peers) attach(peer->reader.condition());
     for (auto& [object, reader] : object_pose) attach(reader.condition());
     attach(tare->requests.condition());
     attach(reset->requests.condition());

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 
 #include "contactfusion/io/service_config_yaml.hpp"
@@ -65,6 +66,41 @@ TEST(ReadingsTest, PlugAndUnplugRoundTripAndReachTheService) {
       EXPECT_EQ(s.settings.Gates(s.type), before->Gates(before->type));
     }
   EXPECT_TRUE(Deliver(p, &service));  // already plugged
+}
+
+// Another robot's shared batch: round trip, then fused under its own source name.
+TEST(ReadingsTest, SharedBatchRoundTripsAndIsFusedAsItsOwnSource) {
+  const Reading r = Parse(R"({"type": "shared_batch", "stamp_ns": 20, "source": "a/range", "batch_type": "regular",
+                              "hypotheses": [[0.6, 0.1, 0.9, 0.75], [0.61, 0.1, 0.9, 0.5]]})");
+  EXPECT_EQ(r.kind, Reading::Kind::kSharedBatch);
+  ASSERT_EQ(r.batch.hypotheses.size(), 2u);
+  EXPECT_EQ(r.batch.hypotheses[0].likelihood, 0.75);
+  EXPECT_EQ(r.batch.stamp, Timestamp(20));
+  const Reading again = Parse(FormatReading(r));
+  EXPECT_EQ(again.source, "a/range");
+  EXPECT_EQ(again.batch.hypotheses[1].p_W, r.batch.hypotheses[1].p_W);
+  EXPECT_THROW(ParseReading(R"({"type": "shared_batch", "stamp_ns": 1, "source": "a/x", "batch_type": "loud", "hypotheses": []})",
+                            "in.jsonl:5", "."), InputError);
+  EXPECT_THROW(ParseReading(R"({"type": "shared_batch", "stamp_ns": 1, "source": "a/x", "batch_type": "regular", "hypotheses": [[1, 2]]})",
+                            "in.jsonl:6", "."), InputError);
+  PredictionService service(LoadServiceSetup(CONTACTFUSION_SOURCE_DIR "/config/service.yaml"));
+  EXPECT_FALSE(Deliver(r, &service));
+  bool plugged = false;
+  for (const auto& s : service.Health())
+    if (s.name == "a/range") {
+      plugged = true;
+      EXPECT_FALSE(s.gating);  // another robot never holds this one's cycles
+      EXPECT_EQ(s.batches, 1u);
+    }
+  EXPECT_TRUE(plugged);
+  Reading own = r;
+  own.source = "range";  // a generator's name is this robot's own
+  const auto why = Deliver(own, &service);
+  ASSERT_TRUE(why);
+  EXPECT_EQ(why->kind, RefusalKind::kInvalid);
+  own.source = "b/range";
+  own.batch.hypotheses[0].likelihood = std::nan("");
+  EXPECT_EQ(Deliver(own, &service)->kind, RefusalKind::kNotFinite);
 }
 
 TEST(ReadingsTest, ANumberBeyondDoubleRangeIsAnErrorNotACrash) {

@@ -258,6 +258,18 @@ TEST(PredictionServerTest, BadOptionsAreRefusedBeforeServing) {
   EXPECT_THROW(PredictionServer(o, &log), std::runtime_error);
 }
 
+TEST(PredictionServerTest, SharePeerSpecGivesTheOtherWorldsPose) {
+  const auto [ns, X] = ParseSharePeer("/robot_a=1,2,3,0,0,90");
+  EXPECT_EQ(ns, "/robot_a");
+  EXPECT_TRUE(X.translation().isApprox(Eigen::Vector3d(1, 2, 3)));
+  EXPECT_TRUE((X.linear() * Eigen::Vector3d::UnitX()).isApprox(Eigen::Vector3d::UnitY(), 1e-12));  // yaw 90°
+  EXPECT_TRUE(ParseSharePeer("robot_b").second.isApprox(Eigen::Isometry3d::Identity()));
+  EXPECT_THROW(ParseSharePeer("/a=1,2,3"), std::invalid_argument);
+  EXPECT_THROW(ParseSharePeer("/a=1,2,3,0,0,x"), std::invalid_argument);
+  EXPECT_THROW(ParseSharePeer("/"), std::invalid_argument);
+  EXPECT_THROW(ParseSharePeer("/a=1,2,3,0,0,inf"), std::invalid_argument);
+}
+
 TEST(ContactsClientTest, TareWithoutAServerSaysSo) {
   test::UseLoopbackDds();
   client::ContactsClient c({"/nobody_here", kDomain});

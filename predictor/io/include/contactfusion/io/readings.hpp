@@ -13,7 +13,9 @@
 /// settings: the source settings as YAML or JSON text, or an object) or unplug (source).
 /// A depth reading with "deferred": true is prepared where it stands and handed to the fusion
 /// at the next depth_commit line: what `contactfusion serve` records when it computes images
-/// off the 1 kHz thread, so a replay hands them in where the server did.
+/// off the 1 kHz thread, so a replay hands them in where the server did. shared_batch (source,
+/// batch_type regular|support|null, hypotheses [[x, y, z, likelihood], ...]) is another robot's
+/// server's batch, positions in this robot's world frame (`serve --share-from`).
 
 #include <array>
 #include <filesystem>
@@ -35,7 +37,7 @@ namespace contactfusion::predictor {
 
 /// One reading of one sensor (or a command), in delivery order.
 struct Reading {
-  enum class Kind { kJointState, kWrench, kTactile, kDepth, kObjectPose, kTare, kReset, kPlug, kUnplug, kDepthCommit };
+  enum class Kind { kJointState, kWrench, kTactile, kDepth, kObjectPose, kTare, kReset, kPlug, kUnplug, kDepthCommit, kSharedBatch };
   Kind kind{Kind::kTare};
   Timestamp stamp;
   /// joint_state: the names (shared: a recording repeats the same list at 1 kHz) and positions.
@@ -47,7 +49,8 @@ struct Reading {
   bool deferred{false};  ///< depth: handed to the fusion at the next depth_commit
   std::string object;                  ///< object_pose: the object's name
   scene::PoseEstimate object_pose;     ///< object_pose
-  std::string source;                  ///< plug, unplug: the source's name
+  std::string source;                  ///< plug, unplug, shared_batch: the source's name
+  fusion::HypothesisBatch batch;       ///< shared_batch: another robot's hypotheses (this world's frame)
   /// plug: its settings as they came (YAML or JSON text); keys left out keep the settings the
   /// service built the source with.
   std::string settings_text;
@@ -56,11 +59,11 @@ struct Reading {
   const std::vector<std::string>& names() const;
 };
 
-constexpr std::array<EnumName<Reading::Kind>, 10> EnumNames(Reading::Kind*) {
+constexpr std::array<EnumName<Reading::Kind>, 11> EnumNames(Reading::Kind*) {
   using K = Reading::Kind;
   return {{{K::kJointState, "joint_state"}, {K::kWrench, "wrench"}, {K::kTactile, "tactile"}, {K::kDepth, "depth"},
            {K::kObjectPose, "object_pose"}, {K::kTare, "tare"}, {K::kReset, "reset"}, {K::kPlug, "plug"}, {K::kUnplug, "unplug"},
-           {K::kDepthCommit, "depth_commit"}}};
+           {K::kDepthCommit, "depth_commit"}, {K::kSharedBatch, "shared_batch"}}};
 }
 
 /// The reading's type name as the codec writes it ("joint_state", "wrench", ...).

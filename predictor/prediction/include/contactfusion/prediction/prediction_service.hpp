@@ -160,6 +160,10 @@ class PredictionService {
   std::optional<Refusal> DeferDepth(std::shared_ptr<const generators::DepthImage> image);
   std::optional<Refusal> CommitDeferredDepth();
   std::optional<Refusal> OnObjectPose(const std::string& object, const scene::PoseEstimate& estimate);
+  /// A batch of another robot's server (multi-robot sharing, paper §VII), its positions
+  /// already in this robot's world frame. Its source is plugged on first use under `source`
+  /// (which must not be one of this service's generators), typed by the batch, never gating.
+  std::optional<Refusal> OnSharedBatch(const std::string& source, fusion::HypothesisBatch batch);
   /// Takes the next wrench as the F/T bias; captures the finger references.
   void Tare();
   void Reset();

@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Geometry>
+
 namespace contactfusion::server {
 
 struct ServerOptions {
@@ -26,7 +28,17 @@ struct ServerOptions {
   /// Depth images are prepared on a thread of their own (false: on the fusion thread, where an
   /// image's milliseconds delay the F/T cycles behind it).
   bool depth_thread{true};
+  /// Publish this server's own hypothesis batches on `hypotheses` (multi-robot sharing).
+  bool share{false};
+  /// Other servers whose `hypotheses` are fused here: "NS" or "NS=x,y,z,roll,pitch,yaw" — their
+  /// world frame in this robot's (m, degrees; rotation about x, then y, then z, fixed axes).
+  /// Their sources are plugged as "<ns without the leading />/<generator>".
+  std::vector<std::string> share_from;
 };
+
+/// "NS" or "NS=x,y,z,roll,pitch,yaw" → the namespace and the pose of its world in ours.
+/// @throws std::invalid_argument saying what is wrong.
+std::pair<std::string, Eigen::Isometry3d> ParseSharePeer(const std::string& spec);
 
 /// One topic or service of the server, as the README's table lists it.
 struct TopicInfo {

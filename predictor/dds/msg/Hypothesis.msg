@@ -1,0 +1,2 @@
+geometry_msgs/Point position   # the sender's world frame (m)
+float64 likelihood
