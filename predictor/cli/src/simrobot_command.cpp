@@ -6,6 +6,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <cstdio>
+#include <deque>
 #include <fstream>
 #include <mutex>
 #include <ostream>
@@ -75,6 +76,20 @@ double Percentile(std::vector<double> v, double q) {
   return v[std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size())))];
 }
 
+// `r` with every stamp moved on by `offset_ns` (its image copied).
+Reading Shifted(const Reading& r, std::int64_t offset_ns) {
+  Reading s = r;
+  s.stamp = Timestamp(r.stamp.ns() + offset_ns);
+  s.wrench.stamp = Timestamp(r.wrench.stamp.ns() + offset_ns);
+  s.tactile.stamp = Timestamp(r.tactile.stamp.ns() + offset_ns);
+  if (r.depth) {
+    auto image = std::make_shared<generators::DepthImage>(*r.depth);
+    image->stamp = Timestamp(r.depth->stamp.ns() + offset_ns);
+    s.depth = std::move(image);
+  }
+  return s;
+}
+
 }  // namespace
 
 int RunSimRobot(const SimRobotOptions& options, std::ostream& out, std::ostream& err) {
@@ -100,6 +115,14 @@ int RunSimRobot(const SimRobotOptions& options, std::ostream& out, std::ostream&
     }
   }
   Received received;
+  std::ofstream latency_file;
+  if (!options.latency_file.empty()) {
+    latency_file.open(options.latency_file, std::ios::trunc);
+    if (!latency_file.good()) {
+      err << "contactfusion simrobot: " << options.latency_file << ": cannot write the latencies\n";
+      return 1;
+    }
+  }
   std::unique_ptr<dds::Participant> participant;
   std::unique_ptr<client::ContactsClient> client;
   std::unique_ptr<server::ReadingPublisher> publisher;
@@ -120,6 +143,7 @@ int RunSimRobot(const SimRobotOptions& options, std::ostream& out, std::ostream&
     if (options.latency)
       if (auto it = received.published.find(c.stamp_ns); it != received.published.end()) {
         received.latencies_us.push_back(std::chrono::duration<double, std::micro>(now - it->second).count());
+        if (latency_file.is_open()) latency_file << c.stamp_ns << ' ' << received.latencies_us.back() << '\n';
         received.published.erase(it);
       }
     received.newest_ns = std::max(received.newest_ns, c.stamp_ns);
@@ -140,17 +164,23 @@ int RunSimRobot(const SimRobotOptions& options, std::ostream& out, std::ostream&
 
   std::uint64_t wrenches = 0, lost = 0;
   std::vector<TouchOutcome> outcomes;
-  std::vector<TouchRowResult> results(run.touches.size());
+  std::deque<TouchRowResult> results;  // stable addresses for outcomes
   std::size_t written = 0;
+  // --repeat: the touches again, every stamp moved on by the span of one pass (a soak).
+  const std::int64_t first_ns = run.touches.empty() ? 0 : run.touches.front().readings.front().stamp.ns();
+  const std::int64_t span_ns = run.touches.empty() ? 0 : run.touches.back().readings.back().stamp.ns() - first_ns + 1'000'000'000;
   const auto wall_start = Clock::now();
   double skipped_s = 0;  // the gaps between touches are not waited for in real time
   std::optional<double> previous_s;
   bool out_of_time = false;
+  for (int pass = 0; pass < std::max(1, options.repeat) && !out_of_time; ++pass)
   for (std::size_t ti = 0; ti < run.touches.size() && !out_of_time; ++ti) {
     const SimulatedTouch& touch = run.touches[ti];
+    const std::int64_t offset_ns = pass * span_ns;
     double next_pose_s = -1;
+    Reading shifted;
     for (std::size_t k = 0; k < touch.readings.size(); ++k) {
-      const Reading& r = touch.readings[k];
+      const Reading& r = pass == 0 ? touch.readings[k] : (shifted = Shifted(touch.readings[k], offset_ns));
       const double t = ToSeconds(r.stamp);
       if (previous_s && t - *previous_s > 0.1) skipped_s += t - *previous_s - 0.001;
       previous_s = t;
@@ -202,9 +232,10 @@ int RunSimRobot(const SimRobotOptions& options, std::ostream& out, std::ostream&
       out << "touch " << touch.index << " (" << touch.object << "): not scored: " << touch.drop_reason << '\n';
       continue;
     }
-    TouchRowResult& result = results[ti];
+    TouchRowResult& result = results.emplace_back();
+    const double stop_s = touch.stop_s + static_cast<double>(offset_ns) * 1e-9;
     for (const client::Contacts& c : received.cycles) {
-      if (static_cast<double>(c.stamp_ns) * 1e-9 < touch.stop_s - 1e-9) continue;
+      if (static_cast<double>(c.stamp_ns) * 1e-9 < stop_s - 1e-9) continue;
       for (const client::Contact& a : c.contacts) {
         ReportedContact rc;
         rc.centroid_W = Eigen::Vector3d(a.point_world[0], a.point_world[1], a.point_world[2]);
@@ -230,6 +261,8 @@ int RunSimRobot(const SimRobotOptions& options, std::ostream& out, std::ostream&
       out << line;
     }
     out << std::endl;
+    received.cycles.clear();  // scored and written: a long run keeps no more than one touch's
+    written = 0;
   }
   char line[240];
   std::this_thread::sleep_for(std::chrono::milliseconds(200));  // the last cycles in flight

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <chrono>
 #include <cstdio>
 
 #include "contactfusion/dds/entity.hpp"
@@ -36,6 +37,7 @@ std::optional<std::string> InputMonitor::Received(int i, Timestamp stamp) {
   Input& in = inputs_[static_cast<std::size_t>(i)];
   ++in.received;
   ++in.in_period;
+  in.last_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
   std::optional<Timestamp> others;  // the newest stamp of the other inputs
   for (const Input& o : inputs_)
     if (&o != &in && o.last && (!others || *o.last > *others)) others = o.last;
@@ -59,6 +61,23 @@ void InputMonitor::Received(int i) {
   Input& in = inputs_[static_cast<std::size_t>(i)];
   ++in.received;
   ++in.in_period;
+}
+
+std::vector<std::string> InputMonitor::CheckSilence(double now_s) {
+  std::vector<std::string> out;
+  for (Input& in : inputs_) {
+    if (in.last_wall_s < 0) continue;  // never sent: nothing to miss
+    const double quiet = now_s - in.last_wall_s;
+    if (!in.silent && quiet > kSilentSeconds) {
+      in.silent = true;
+      out.push_back(in.name + ": silent for " + Number(quiet) + " s (last stamp " + (in.last ? Number(ToSeconds(*in.last)) : "none") +
+                    " s); its publisher may have stopped");
+    } else if (in.silent && quiet <= kSilentSeconds) {
+      in.silent = false;
+      out.push_back(in.name + ": resumed");
+    }
+  }
+  return out;
 }
 
 void InputMonitor::Refused(int i, const Refusal& why, bool on_arrival) {
@@ -111,7 +130,8 @@ void InputMonitor::Report(const predictor::PredictionService& service, double pe
     value(k, "last_stamp", in.last ? Number(ToSeconds(*in.last)) : std::string("none"));
     for (std::size_t r = 0; r < kRefusalKinds; ++r)
       if (in.by_kind[r] > 0) value(k, std::string("refused_") + std::string(NameOfEnum(static_cast<RefusalKind>(r))), std::to_string(in.by_kind[r]));
-    status_[k].level = in.in_period == 0 ? kStale : (in.refused > 0 ? kWarn : kOk);
+    value(k, "silent", in.silent ? "true" : "false");
+    status_[k].level = in.in_period == 0 || in.silent ? kStale : (in.refused > 0 ? kWarn : kOk);
     status_[k].name = text("contactfusion: input " + in.name);
     status_[k].message = text(in.in_period == 0 ? "silent this period" : (in.refused > 0 ? "some messages refused" : "ok"));
     ++k;

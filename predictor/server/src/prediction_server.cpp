@@ -555,6 +555,8 @@ struct PredictionServer::Impl {
       waitset->Wait(std::chrono::duration_cast<std::chrono::nanoseconds>(wait).count());
       Poll();
       const auto after = Clock::now();
+      for (const std::string& w : monitor.CheckSilence(std::chrono::duration<double>(after.time_since_epoch()).count()))
+        *log << "contactfusion serve: " << w << std::endl;
       if (after >= next_markers) {
         marker_messages.Fill(*service, latest_contacts, latest_cycle.value_or(Timestamp()));
         markers->Write(marker_messages.markers());

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+
 namespace contactfusion::server {
 namespace {
 
@@ -39,6 +41,25 @@ TEST(InputMonitorTest, WarnsWhenAnInputStaysFarFromTheOthersNotOnAJumpTheyAllMak
     }
   }
   EXPECT_EQ(warnings, 1);
+}
+
+double Now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+
+TEST(InputMonitorTest, ReportsAnInputThatFallsSilentAndWhenItResumes) {
+  InputMonitor m;
+  const int a = m.AddInput("wrench"), b = m.AddInput("depth/image");
+  EXPECT_TRUE(m.CheckSilence(Now() + 10).empty());  // nobody sent yet: nothing to miss
+  m.Received(a, S(1));
+  EXPECT_TRUE(m.CheckSilence(Now()).empty());
+  auto w = m.CheckSilence(Now() + InputMonitor::kSilentSeconds + 0.1);
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_NE(w[0].find("wrench: silent for"), std::string::npos) << w[0];
+  EXPECT_TRUE(m.CheckSilence(Now() + 5).empty());  // said once
+  m.Received(a, S(2));
+  w = m.CheckSilence(Now());
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_EQ(w[0], "wrench: resumed");
+  (void)b;
 }
 
 TEST(InputMonitorTest, QuantileOfTheCycleTimes) {

@@ -32,6 +32,8 @@ struct SimRobotOptions {
   /// With `latency`: every wrench's latency (µs), in order, and how many cycles never came.
   std::vector<double>* latencies_us{nullptr};
   std::uint64_t* lost{nullptr};
+  std::string latency_file;  ///< with `latency`: "stamp_ns latency_us" per cycle received, as they come
+  int repeat{1};             ///< publish the touches this many times, stamps moved on each pass (a soak)
 };
 
 /// @return 0; 2 for a bad scenario or option; 4 when no server answered within wait_s;

@@ -34,6 +34,11 @@ class InputMonitor {
   std::optional<std::string> Received(int i, Timestamp stamp);
   /// A message of input `i` without a stamp of its own (a command) arrived.
   void Received(int i);
+  /// An input that has sent before and then nothing for this long (wall clock) is reported
+  /// silent — a publisher that died — and reported again when it resumes.
+  static constexpr double kSilentSeconds = 0.5;
+  /// The inputs that fell silent or resumed since the last call (`now_s`: a steady clock).
+  std::vector<std::string> CheckSilence(double now_s);
   /// Input `i`'s message was refused: by the service (after Received), or on arrival by the
   /// conversion (`on_arrival`: counted as received too).
   void Refused(int i, const Refusal& why, bool on_arrival = false);
@@ -69,6 +74,8 @@ class InputMonitor {
     std::optional<Timestamp> last;
     bool warned_backwards{false}, warned_far{false};
     int far_in_a_row{0};
+    double last_wall_s{-1};  // when a message last arrived (steady clock); -1: never
+    bool silent{false};
   };
   std::vector<Input> inputs_;
   std::vector<double> cycle_us_, all_cycle_us_, taken_us_, published_us_, all_taken_us_, all_published_us_;
