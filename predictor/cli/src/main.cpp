@@ -128,6 +128,7 @@ int Run(int argc, char** argv) {
   simrobot_cmd->add_flag("--latency", simrobot.latency, "measure each wrench's latency to its cycle's contacts (p50, p99, max)");
   simrobot_cmd->add_option("--latency-file", simrobot.latency_file, "with --latency: every cycle's 'stamp_ns latency_us', as received");
   simrobot_cmd->add_option("--repeat", simrobot.repeat, "publish the touches N times, stamps moved on each pass (default 1)");
+  simrobot_cmd->add_option("--time-offset", simrobot.time_offset_s, "seconds added to every stamp (a robot restarted later)");
   simrobot_cmd->add_option("--duration", simrobot.duration_s, "stop after this many seconds of published stream (default: all touches)");
 
   try {

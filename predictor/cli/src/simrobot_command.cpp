@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <chrono>
 #include <condition_variable>
 #include <cstdio>
@@ -169,6 +170,7 @@ int RunSimRobot(const SimRobotOptions& options, std::ostream& out, std::ostream&
   // --repeat: the touches again, every stamp moved on by the span of one pass (a soak).
   const std::int64_t first_ns = run.touches.empty() ? 0 : run.touches.front().readings.front().stamp.ns();
   const std::int64_t span_ns = run.touches.empty() ? 0 : run.touches.back().readings.back().stamp.ns() - first_ns + 1'000'000'000;
+  const double origin_s = static_cast<double>(first_ns) * 1e-9 + options.time_offset_s;  // the first stamp published
   const auto wall_start = Clock::now();
   double skipped_s = 0;  // the gaps between touches are not waited for in real time
   std::optional<double> previous_s;
@@ -176,19 +178,19 @@ int RunSimRobot(const SimRobotOptions& options, std::ostream& out, std::ostream&
   for (int pass = 0; pass < std::max(1, options.repeat) && !out_of_time; ++pass)
   for (std::size_t ti = 0; ti < run.touches.size() && !out_of_time; ++ti) {
     const SimulatedTouch& touch = run.touches[ti];
-    const std::int64_t offset_ns = pass * span_ns;
+    const std::int64_t offset_ns = pass * span_ns + static_cast<std::int64_t>(std::llround(options.time_offset_s * 1e9));
     double next_pose_s = -1;
     Reading shifted;
     for (std::size_t k = 0; k < touch.readings.size(); ++k) {
-      const Reading& r = pass == 0 ? touch.readings[k] : (shifted = Shifted(touch.readings[k], offset_ns));
+      const Reading& r = offset_ns == 0 ? touch.readings[k] : (shifted = Shifted(touch.readings[k], offset_ns));
       const double t = ToSeconds(r.stamp);
       if (previous_s && t - *previous_s > 0.1) skipped_s += t - *previous_s - 0.001;
       previous_s = t;
-      if (options.duration_s > 0 && t - ToSeconds(run.touches.front().readings.front().stamp) - skipped_s > options.duration_s) {
+      if (options.duration_s > 0 && t - origin_s - skipped_s > options.duration_s) {
         out_of_time = true;
         break;
       }
-      if (!options.fast) std::this_thread::sleep_until(wall_start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(t - ToSeconds(run.touches.front().readings.front().stamp) - skipped_s)));
+      if (!options.fast) std::this_thread::sleep_until(wall_start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(t - origin_s - skipped_s)));
       if (t >= next_pose_s) {  // the perception's estimates, at 10 Hz
         for (const auto& [name, pose] : run.mirror_poses) {
           Reading p;

@@ -27,6 +27,24 @@ double Quantile(std::vector<double> v, double q) {
   return v[i];
 }
 
+void DurationHistogram::Add(double us) {
+  const double v = std::isfinite(us) ? std::max(us, 1.0) : 1e8;
+  const int bin = std::min(kBins - 1, static_cast<int>(std::log(v) / std::log(1.01)));
+  ++bins_[static_cast<std::size_t>(bin)];
+  ++count_;
+}
+
+double DurationHistogram::Quantile(double q) const {
+  if (count_ == 0) return 0;
+  const std::uint64_t rank = std::min(count_, static_cast<std::uint64_t>(std::ceil(q * static_cast<double>(count_))) + (q > 0 ? 0 : 1));
+  std::uint64_t seen = 0;
+  for (int b = 0; b < kBins; ++b) {
+    seen += bins_[static_cast<std::size_t>(b)];
+    if (seen >= rank) return std::pow(1.01, b + 0.5);  // the bin's middle
+  }
+  return std::pow(1.01, kBins);
+}
+
 int InputMonitor::AddInput(std::string name) {
   inputs_.push_back(Input{});
   inputs_.back().name = std::move(name);
@@ -154,10 +172,10 @@ void InputMonitor::Report(const predictor::PredictionService& service, double pe
   array_.header.frame_id = dds::View(frame_);
   dds::View(&array_.status, status_);
   for (Input& in : inputs_) in.in_period = 0;
-  all_cycle_us_.insert(all_cycle_us_.end(), cycle_us_.begin(), cycle_us_.end());
+  all_cycle_us_.Add(cycle_us_);
   cycle_us_.clear();
-  all_taken_us_.insert(all_taken_us_.end(), taken_us_.begin(), taken_us_.end());
-  all_published_us_.insert(all_published_us_.end(), published_us_.begin(), published_us_.end());
+  all_taken_us_.Add(taken_us_);
+  all_published_us_.Add(published_us_);
   taken_us_.clear();
   published_us_.clear();
 }

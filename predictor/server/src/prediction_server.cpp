@@ -586,13 +586,13 @@ struct PredictionServer::Impl {
   void Summary() {
     *log << "contactfusion serve: " << cycles << " cycles published";
     const auto& us = monitor.all_cycle_us();
-    if (!us.empty()) *log << "; cycle time p50 " << Quantile(us, 0.5) << " us, p99 " << Quantile(us, 0.99) << " us";
+    if (us.count() > 0) *log << "; cycle time p50 " << us.Quantile(0.5) << " us, p99 " << us.Quantile(0.99) << " us";
     *log << '\n';
     const auto& taken = monitor.all_taken_us();
     const auto& published = monitor.all_published_us();
-    if (!taken.empty())
-      *log << "contactfusion serve: wrench written -> taken p50 " << Quantile(taken, 0.5) << " us, p99 " << Quantile(taken, 0.99)
-           << " us; -> its contacts written p50 " << Quantile(published, 0.5) << " us, p99 " << Quantile(published, 0.99) << " us\n";
+    if (taken.count() > 0)
+      *log << "contactfusion serve: wrench written -> taken p50 " << taken.Quantile(0.5) << " us, p99 " << taken.Quantile(0.99)
+           << " us; -> its contacts written p50 " << published.Quantile(0.5) << " us, p99 " << published.Quantile(0.99) << " us\n";
     for (const auto& t : monitor.totals())
       if (t.received > 0 || t.refused > 0)
         *log << "contactfusion serve:   " << t.name << ": " << t.received << " received, " << t.refused << " refused\n";

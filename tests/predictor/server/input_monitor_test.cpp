@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cmath>
 
 namespace contactfusion::server {
 namespace {
@@ -70,6 +71,17 @@ TEST(InputMonitorTest, QuantileOfTheCycleTimes) {
   EXPECT_EQ(Quantile(v, 0.99), 99);
   EXPECT_EQ(Quantile(v, 1.0), 100);
   EXPECT_EQ(Quantile(v, 0.0), 1);
+}
+
+TEST(InputMonitorTest, HistogramQuantilesWithinOnePercentInConstantMemory) {
+  DurationHistogram h;
+  EXPECT_EQ(h.Quantile(0.5), 0);
+  for (int i = 1; i <= 10000; ++i) h.Add(i);
+  EXPECT_EQ(h.count(), 10000u);
+  EXPECT_NEAR(h.Quantile(0.5), 5000, 5000 * 0.01);
+  EXPECT_NEAR(h.Quantile(0.99), 9900, 9900 * 0.01);
+  h.Add(std::nan(""));  // counted at the top, not lost or a crash
+  EXPECT_GT(h.Quantile(1.0), 1e7);
 }
 
 TEST(InputMonitorTest, CountsRefusalsByReasonAndArrivals) {

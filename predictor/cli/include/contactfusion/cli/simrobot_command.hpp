@@ -34,6 +34,7 @@ struct SimRobotOptions {
   std::uint64_t* lost{nullptr};
   std::string latency_file;  ///< with `latency`: "stamp_ns latency_us" per cycle received, as they come
   int repeat{1};             ///< publish the touches this many times, stamps moved on each pass (a soak)
+  double time_offset_s{0};   ///< added to every stamp (a restarted robot whose clock went on)
 };
 
 /// @return 0; 2 for a bad scenario or option; 4 when no server answered within wait_s;

@@ -19,6 +19,24 @@
 
 namespace contactfusion::server {
 
+/// A fixed-size histogram of durations (µs), 1 % wide bins from 1 µs to 100 s: quantiles of
+/// a run of any length in constant memory (a server runs for days).
+class DurationHistogram {
+ public:
+  void Add(double us);
+  void Add(const std::vector<double>& us) {
+    for (double v : us) Add(v);
+  }
+  /// The q-quantile (0..1) to within a bin (1 %); 0 when empty.
+  double Quantile(double q) const;
+  std::uint64_t count() const { return count_; }
+
+ private:
+  static constexpr int kBins = 1853;  // ln(1e8) / ln(1.01)
+  std::array<std::uint64_t, kBins> bins_{};
+  std::uint64_t count_{0};
+};
+
 class InputMonitor {
  public:
   /// An input whose stamps lie this far from the newest of the other inputs' ...
@@ -61,10 +79,10 @@ class InputMonitor {
   };
   std::vector<Totals> totals() const;
   /// The cycle times of every period so far (µs), for the final summary.
-  const std::vector<double>& all_cycle_us() const { return all_cycle_us_; }
+  const DurationHistogram& all_cycle_us() const { return all_cycle_us_; }
   /// The wrench latencies (µs) of every period so far: to taken, to contacts published.
-  const std::vector<double>& all_taken_us() const { return all_taken_us_; }
-  const std::vector<double>& all_published_us() const { return all_published_us_; }
+  const DurationHistogram& all_taken_us() const { return all_taken_us_; }
+  const DurationHistogram& all_published_us() const { return all_published_us_; }
 
  private:
   struct Input {
@@ -78,7 +96,8 @@ class InputMonitor {
     bool silent{false};
   };
   std::vector<Input> inputs_;
-  std::vector<double> cycle_us_, all_cycle_us_, taken_us_, published_us_, all_taken_us_, all_published_us_;
+  std::vector<double> cycle_us_, taken_us_, published_us_;  // this period's
+  DurationHistogram all_cycle_us_, all_taken_us_, all_published_us_;
   // The message and what it views (rebuilt once per period).
   dds::msg::DiagnosticArray array_{};
   std::string frame_;
