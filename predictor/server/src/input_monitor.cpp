@@ -158,6 +158,8 @@ void InputMonitor::Report(const predictor::PredictionService& service, double pe
     value(k, "active", s.active ? "true" : "false");
     value(k, "batches", std::to_string(s.batches));
     value(k, "last_stamp", s.last_stamp ? Number(ToSeconds(*s.last_stamp)) : std::string("none"));
+    for (fusion::RejectReason r : fusion::kAllRejectReasons)  // the fusion's own rejections, since plugged
+      if (s.rejected[r] > 0) value(k, "rejected_" + std::string(fusion::ReasonName(r)), std::to_string(s.rejected[r]));
     status_[k].level = s.active ? kOk : kStale;
     status_[k].name = text("contactfusion: source " + s.name);
     status_[k].message = text(s.active ? "active" : "inactive");

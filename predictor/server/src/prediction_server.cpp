@@ -596,6 +596,11 @@ struct PredictionServer::Impl {
     for (const auto& t : monitor.totals())
       if (t.received > 0 || t.refused > 0)
         *log << "contactfusion serve:   " << t.name << ": " << t.received << " received, " << t.refused << " refused\n";
+    for (const fusion::SourceStatus& st : service->Health())
+      for (fusion::RejectReason r : fusion::kAllRejectReasons)
+        if (st.rejected[r] > 0)
+          *log << "contactfusion serve:   source " << st.name << ": " << st.rejected[r] << " rejected by the fusion ("
+               << fusion::ReasonName(r) << ")\n";
     if (publish_failures > 0) *log << "contactfusion serve: " << publish_failures << " messages could not be published\n";
   }
 };
