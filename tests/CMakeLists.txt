@@ -114,11 +114,16 @@ if(CONTACTFUSION_BUILD_TESTS)
     predictor/server/prediction_server_test.cpp)
   target_link_libraries(server_tests PRIVATE contactfusion_server contactfusion_client)
 
-  # Own binary: it replaces malloc to count allocations.
-  contactfusion_add_test_binary(allocation_tests
-    predictor/prediction/service_allocation_test.cpp
-    bench/allocation_counter.cpp)
-  target_link_libraries(allocation_tests PRIVATE contactfusion_prediction contactfusion_io)
+  # Own binary: it replaces malloc to count allocations — which a sanitizer's allocator does
+  # too, so it is left out of sanitizer builds (scripts/check.sh).
+  if(CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+    message(STATUS "allocation_tests left out: a sanitizer replaces malloc (${CMAKE_CXX_FLAGS})")
+  else()
+    contactfusion_add_test_binary(allocation_tests
+      predictor/prediction/service_allocation_test.cpp
+      bench/allocation_counter.cpp)
+    target_link_libraries(allocation_tests PRIVATE contactfusion_prediction contactfusion_io)
+  endif()
 
   # The layers: no #include of a higher layer, and each folder includes only what its
   # target links (the table in scripts/check_layers.py, the same as the CMake link lines).

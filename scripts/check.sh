@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# The whole CTest suite under a sanitizer, in a build folder of its own:
+#   scripts/check.sh asan    AddressSanitizer + UndefinedBehaviorSanitizer (GCC)
+#   scripts/check.sh ubsan   UndefinedBehaviorSanitizer alone
+#   scripts/check.sh tsan    ThreadSanitizer (the threaded parts: validation jobs, the server)
+# Any report fails the run (halt_on_error). allocation_tests replace malloc to count
+# allocations, which fights the sanitizers' allocators: left out here, said so.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+kind=${1:-asan}
+case "$kind" in
+  asan) flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer" ;;
+  ubsan) flags="-fsanitize=undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer" ;;
+  tsan) flags="-fsanitize=thread -fno-omit-frame-pointer" ;;
+  *) echo "check: expected asan, ubsan or tsan, got '$kind'" >&2; exit 2 ;;
+esac
+bash scripts/install_deps.sh
+dir=build-$kind
+jobs=$(nproc 2>/dev/null || echo 2)
+start=$(date +%s)
+cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCONTACTFUSION_BUILD_BENCHMARKS=OFF \
+  -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_C_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="$flags" \
+  -DCMAKE_SHARED_LINKER_FLAGS="$flags" > "$dir.log" 2>&1 || { cat "$dir.log"; exit 1; }
+cmake --build "$dir" -j "$jobs" >> "$dir.log" 2>&1 || { tail -50 "$dir.log"; echo "check: build failed ($dir.log)" >&2; exit 1; }
+built=$(date +%s)
+export ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:abort_on_error=0
+export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
+export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1
+echo "check: $kind: allocation_tests are not built (they replace malloc, as the sanitizer does); install.downstream is left out (a project built without the sanitizer cannot link its libraries)"
+(cd "$dir" && ctest --output-on-failure -j "$jobs" -E "install.downstream" --timeout 1200)
+end=$(date +%s)
+echo "check: $kind: ok (build $((built - start)) s, tests $((end - built)) s)"
