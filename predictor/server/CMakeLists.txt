@@ -6,5 +6,6 @@ contactfusion_library(contactfusion_server server
   src/input_monitor.cpp
   src/reading_recorder.cpp
   src/reading_publisher.cpp
+  src/hypothesis_sharing.cpp
   src/prediction_server.cpp)
 target_link_libraries(contactfusion_server PUBLIC contactfusion_io contactfusion_dds)

@@ -21,6 +21,8 @@
 #include "contactfusion/io/service_config_yaml.hpp"
 #include "contactfusion/prediction/prediction_service.hpp"
 #include "contactfusion/server/cycle_messages.hpp"
+#include "contactfusion/server/depth_thread.hpp"
+#include "contactfusion/server/hypothesis_sharing.hpp"
 #include "contactfusion/server/input_monitor.hpp"
 #include "contactfusion/server/marker_messages.hpp"
 #include "contactfusion/server/message_readings.hpp"
@@ -66,149 +68,6 @@ struct Service {
 };
 
 }  // namespace
-
-// A depth image's expensive half, computed on the depth thread (DepthPreparer).
-struct DepthJob {
-  std::shared_ptr<const generators::DepthImage> image;
-  scene::KinematicsData kinematics;  // where the image entered the stream
-  predictor::PreparedDepth prepared;
-};
-
-// Images are prepared off the fusion thread, one at a time in order, and committed back on
-// it, so an image's milliseconds never delay the 1 kHz F/T cycles.
-class DepthThread {
- public:
-  // At most this many images wait: a camera faster than the work gets images dropped.
-  static constexpr std::size_t kMaxQueued = 2;
-  DepthThread(predictor::DepthPreparer* preparer, std::function<void()> done) : preparer_(preparer), done_(std::move(done)) {
-    thread_ = std::thread([this] { Loop(); });
-  }
-  ~DepthThread() {
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      stop_ = true;
-    }
-    wake_.notify_all();
-    thread_.join();
-  }
-  bool Busy() {
-    std::lock_guard<std::mutex> lock(mutex_);
-    return queued_.size() >= kMaxQueued;
-  }
-  void Push(DepthJob job) {
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      queued_.push_back(std::move(job));
-      ++in_flight_;
-    }
-    wake_.notify_all();
-  }
-  // The prepared jobs, oldest first.
-  void TakeDone(std::deque<DepthJob>* out) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    while (!done_jobs_.empty()) {
-      out->push_back(std::move(done_jobs_.front()));
-      done_jobs_.pop_front();
-      --in_flight_;
-    }
-  }
-  bool Idle() {
-    std::lock_guard<std::mutex> lock(mutex_);
-    return in_flight_ == 0;
-  }
-
- private:
-  void Loop() {
-    std::unique_lock<std::mutex> lock(mutex_);
-    for (;;) {
-      wake_.wait(lock, [&] { return stop_ || !queued_.empty(); });
-      if (queued_.empty()) return;  // stopping, nothing left
-      DepthJob job = std::move(queued_.front());
-      queued_.pop_front();
-      lock.unlock();
-      preparer_->Prepare(*job.image, job.kinematics, &job.prepared);
-      lock.lock();
-      done_jobs_.push_back(std::move(job));
-      lock.unlock();
-      done_();
-      lock.lock();
-    }
-  }
-  predictor::DepthPreparer* preparer_;
-  std::function<void()> done_;
-  std::mutex mutex_;
-  std::condition_variable wake_;
-  std::deque<DepthJob> queued_, done_jobs_;
-  std::size_t in_flight_{0};
-  bool stop_{false};
-  std::thread thread_;
-};
-
-// --share: every batch the service fuses from its own generators, published as it is fused.
-class BatchSharer : public predictor::BatchRecorder {
- public:
-  explicit BatchSharer(dds::Writer<msg::HypothesisBatch>* writer) : writer_(writer) {}
-  void OnPlug(const std::string&, const fusion::SourceSettings&, Timestamp) override {}
-  void OnBatch(const std::string& source, const fusion::HypothesisBatch& batch) override {
-    if (batch.hypotheses.empty() || source.find('/') != std::string::npos) return;  // nothing, or shared with us
-    hypotheses_.resize(batch.hypotheses.size());
-    for (std::size_t i = 0; i < batch.hypotheses.size(); ++i) {
-      const Eigen::Vector3d& p = batch.hypotheses[i].p_W;
-      hypotheses_[i] = {{p.x(), p.y(), p.z()}, batch.hypotheses[i].likelihood};
-    }
-    source_ = source;
-    msg::HypothesisBatch m{};
-    m.header.stamp = msg::TimeFromNs(batch.stamp.ns());
-    m.header.frame_id = dds::View(frame_);
-    m.source = dds::View(source_);
-    m.type = static_cast<std::uint8_t>(batch.type);
-    dds::View(&m.hypotheses, hypotheses_);
-    writer_->Write(m);
-  }
-
- private:
-  dds::Writer<msg::HypothesisBatch>* writer_;
-  std::vector<msg::Hypothesis> hypotheses_;
-  std::string source_, frame_;
-};
-
-// Another server whose batches are fused here.
-struct SharePeer {
-  std::string prefix;  // source names: prefix + generator
-  Eigen::Isometry3d X_WP;  // its world in ours
-  dds::Reader<msg::HypothesisBatch> reader;
-};
-
-
-std::pair<std::string, Eigen::Isometry3d> ParseSharePeer(const std::string& spec) {
-  const std::size_t eq = spec.find('=');
-  const std::string ns = dds::NormalizeNamespace(spec.substr(0, eq));
-  if (ns == "/") throw std::invalid_argument("--share-from '" + spec + "': name the other server's namespace");
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  if (eq != std::string::npos) {
-    std::vector<double> v;
-    std::stringstream in(spec.substr(eq + 1));
-    std::string item;
-    while (std::getline(in, item, ',')) {
-      try {
-        std::size_t used = 0;
-        v.push_back(std::stod(item, &used));
-        if (used != item.size()) throw std::invalid_argument(item);
-      } catch (const std::exception&) {
-        throw std::invalid_argument("--share-from '" + spec + "': '" + item + "' is not a number");
-      }
-    }
-    if (v.size() != 6) throw std::invalid_argument("--share-from '" + spec + "': expected NS=x,y,z,roll,pitch,yaw (m, degrees)");
-    for (double x : v)
-      if (!std::isfinite(x)) throw std::invalid_argument("--share-from '" + spec + "': a non-finite number");
-    const double d = M_PI / 180;
-    X.translation() = Eigen::Vector3d(v[0], v[1], v[2]);
-    X.linear() = (Eigen::AngleAxisd(v[5] * d, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(v[4] * d, Eigen::Vector3d::UnitY()) *
-                  Eigen::AngleAxisd(v[3] * d, Eigen::Vector3d::UnitX())).toRotationMatrix();
-  }
-  return {ns, X};
-}
-
 
 struct PredictionServer::Impl {
   ServerOptions options;

@@ -12,6 +12,7 @@
 #include "contactfusion/client/contacts_client.hpp"
 #include "contactfusion/dds/entity.hpp"
 #include "contactfusion/dds/ros_names.hpp"
+#include "contactfusion/server/hypothesis_sharing.hpp"
 #include "contactfusion/server/reading_publisher.hpp"
 #include "predictor/dds/dds_test_env.hpp"
 

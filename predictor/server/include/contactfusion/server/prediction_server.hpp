@@ -12,8 +12,6 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Geometry>
-
 namespace contactfusion::server {
 
 struct ServerOptions {
@@ -36,9 +34,6 @@ struct ServerOptions {
   std::vector<std::string> share_from;
 };
 
-/// "NS" or "NS=x,y,z,roll,pitch,yaw" → the namespace and the pose of its world in ours.
-/// @throws std::invalid_argument saying what is wrong.
-std::pair<std::string, Eigen::Isometry3d> ParseSharePeer(const std::string& spec);
 
 /// One topic or service of the server, as the README's table lists it.
 struct TopicInfo {
