@@ -339,6 +339,13 @@ void PredictionService::Tare() {
 }
 
 namespace {
+// The sources the service's own generators feed (Plug accepts only these; a shared source
+// must be named otherwise).
+bool IsGeneratorName(const std::string& source) {
+  static const char* const kGenerators[] = {"ft", "tactile", "range", "finger", "motion", "simulator"};
+  return std::find(std::begin(kGenerators), std::end(kGenerators), source) != std::end(kGenerators);
+}
+
 // The integrator's reason for refusing a plug or unplug, as a refusal.
 std::optional<Refusal> FirstReason(const fusion::UpdateResult& r) {
   for (fusion::RejectReason reason : fusion::kAllRejectReasons)
@@ -352,8 +359,7 @@ std::optional<Refusal> FirstReason(const fusion::UpdateResult& r) {
 std::optional<Refusal> PredictionService::Plug(const std::string& source, const fusion::SourceSettings& settings,
                                                    Timestamp stamp) {
   // Only the service's own generators feed sources: any other name would never deliver.
-  static const char* const kGenerators[] = {"ft", "tactile", "range", "finger", "motion", "simulator"};
-  if (std::find(std::begin(kGenerators), std::end(kGenerators), source) == std::end(kGenerators))
+  if (!IsGeneratorName(source))
     return Counted(Refusal{RefusalKind::kUnknownName, "no generator '" + source + "' (ft, tactile, range, finger, motion, simulator)"});
   const fusion::UpdateResult r = integrator_->Plug(source, settings, stamp);
   if (!r.accepted) return Counted(FirstReason(r));
@@ -362,8 +368,7 @@ std::optional<Refusal> PredictionService::Plug(const std::string& source, const 
 }
 
 std::optional<Refusal> PredictionService::OnSharedBatch(const std::string& source, fusion::HypothesisBatch batch) {
-  static const char* const kGenerators[] = {"ft", "tactile", "range", "finger", "motion", "simulator"};
-  if (source.empty() || std::find(std::begin(kGenerators), std::end(kGenerators), source) != std::end(kGenerators))
+  if (source.empty() || IsGeneratorName(source))
     return Counted(Refusal{RefusalKind::kInvalid, "a shared source needs a name of its own, not '" + source + "'"});
   for (const fusion::Hypothesis& h : batch.hypotheses)
     if (!h.p_W.allFinite() || !std::isfinite(h.likelihood))
