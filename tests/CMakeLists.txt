@@ -19,7 +19,9 @@ if(CONTACTFUSION_BUILD_TESTS)
 
   contactfusion_add_test_binary(common_tests
     fusion/common/enum_names_test.cpp
-    fusion/common/yaml_archive_test.cpp)
+    fusion/common/yaml_archive_test.cpp
+    fusion/common/output_file_test.cpp
+    fusion/common/utf8_test.cpp)
   target_link_libraries(common_tests PRIVATE contactfusion_common)
 
   contactfusion_add_test_binary(fusion_tests

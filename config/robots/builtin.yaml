@@ -11,6 +11,7 @@ robot:
       joint_name: hand_mount      # the fixed joint created
   base_pose: {xyz: [0, 0, 0], rpy: [0, 0, 0]}     # root link (torso) in the world
   package_paths: []               # extra folders for package:// mesh URIs
+  allowed_paths: []               # further folders meshes may come from (besides the URDFs' own and the package paths)
   force_torque:                   # sensor frame S on a link; wrench = environment on hand, in S
     link: ft_sensor
     pose: {xyz: [0, 0, 0], rpy: [0, 0, 0]}

@@ -3,6 +3,7 @@
 # mesh (path relative to this file, optional mesh_scale), box [x, y, z], cylinder
 # [radius, length] or sphere (radius); pose {xyz, rpy} places its frame in the world;
 # environment: true marks benign permanent geometry (never a contact target).
+allowed_paths: [../../meshes]   # folders meshes may come from besides this file's own
 objects:
   - name: table
     box: [0.8, 1.0, 0.05]

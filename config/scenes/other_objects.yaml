@@ -1,6 +1,7 @@
 # A second scene for the validation (config/scenarios/other_objects.yaml): the table and three
 # objects of about the built-in ones' size but other shapes (meshes/generate_other_objects.py),
 # in the built-in objects' places. Same format as builtin_objects.yaml.
+allowed_paths: [../../meshes]   # folders meshes may come from besides this file's own
 objects:
   - name: table
     box: [0.8, 1.0, 0.05]

@@ -2,6 +2,7 @@
 contactfusion_library(contactfusion_io io
   src/fuse_config.cpp
   src/fuse_records.cpp
+  src/json_line.cpp
   src/readings.cpp
   src/confidence_config_yaml.cpp
   src/generators_config_yaml.cpp

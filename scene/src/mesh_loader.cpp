@@ -80,6 +80,15 @@ std::vector<std::string> SplitPathList(const char* value) {
   return out;
 }
 
+std::vector<std::string> SearchPaths(const MeshSearch& search) {
+  std::vector<std::string> paths = search.package_paths;
+  if (search.use_environment) {
+    for (const char* var : {"CONTACTFUSION_PACKAGE_PATH", "ROS_PACKAGE_PATH"})
+      for (auto& p : SplitPathList(std::getenv(var))) paths.push_back(p);
+  }
+  return paths;
+}
+
 }  // namespace
 
 std::shared_ptr<const TriangleMesh> LoadMesh(const std::string& path, const Eigen::Vector3d& scale) {
@@ -121,12 +130,7 @@ std::vector<std::string> MeshCandidates(const std::string& uri, const MeshSearch
     const auto slash = rest_all.find('/');
     const std::string name = rest_all.substr(0, slash);
     const std::string rest = slash == std::string::npos ? std::string() : rest_all.substr(slash + 1);
-    std::vector<std::string> paths = search.package_paths;
-    if (search.use_environment) {
-      for (const char* var : {"CONTACTFUSION_PACKAGE_PATH", "ROS_PACKAGE_PATH"})
-        for (auto& p : SplitPathList(std::getenv(var))) paths.push_back(p);
-    }
-    for (const auto& p : paths) {
+    for (const auto& p : SearchPaths(search)) {
       out.push_back((fs::path(p) / name / rest).string());
       if (fs::path(p).filename() == name) out.push_back((fs::path(p) / rest).string());
     }
@@ -142,10 +146,45 @@ std::vector<std::string> MeshCandidates(const std::string& uri, const MeshSearch
   return out;
 }
 
+namespace {
+
+bool IsUnder(const fs::path& file, const fs::path& folder) {
+  auto f = file.begin();
+  for (auto d = folder.begin(); d != folder.end(); ++d, ++f) {
+    if (d->empty()) continue;  // a trailing separator
+    if (f == file.end() || *f != *d) return false;
+  }
+  return true;
+}
+
+// The file, symbolic links and ".." resolved, must lie under a folder the user gave.
+void CheckAllowed(const std::string& uri, const std::string& file, const MeshSearch& search) {
+  std::error_code ec;
+  const fs::path real = fs::canonical(file, ec);
+  std::vector<std::string> roots = SearchPaths(search);
+  roots.push_back(search.model_dir);
+  roots.insert(roots.end(), search.allowed_paths.begin(), search.allowed_paths.end());
+  std::string listed;
+  for (const auto& root : roots) {
+    if (root.empty()) continue;
+    const fs::path folder = fs::weakly_canonical(root, ec);
+    if (!ec && !real.empty() && IsUnder(real, folder)) return;
+    listed += "\n    " + root;
+  }
+  throw LoadError("mesh '" + uri + "' is " + (real.empty() ? file : real.string()) +
+                  ", outside the folders meshes may come from:" + listed +
+                  "\n  (add its folder to allowed_paths in the robot config or scene file, or pass inspect --allow-path)");
+}
+
+}  // namespace
+
 std::string ResolveMeshUri(const std::string& uri, const MeshSearch& search) {
   const std::vector<std::string> candidates = MeshCandidates(uri, search);
-  for (const auto& c : candidates)
-    if (fs::is_regular_file(c)) return c;
+  for (const auto& c : candidates) {
+    if (!fs::is_regular_file(c)) continue;
+    CheckAllowed(uri, c, search);
+    return c;
+  }
   std::string tried;
   for (const auto& c : candidates) tried += "\n    " + c;
   throw LoadError("mesh '" + uri + "' not found; tried:" + tried);

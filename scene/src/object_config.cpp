@@ -17,7 +17,7 @@ std::vector<SceneObject> BuildObjects(const SceneObjectsConfig& config, const st
     const std::string where = source + ": objects[" + std::to_string(i) + "]" + (c.name.empty() ? "" : " ('" + c.name + "')");
     CF_THROW_UNLESS(!c.name.empty(), where, ".name: expected a name");
     for (const auto& o : out) CF_THROW_UNLESS(o.name != c.name, where, ".name: '", c.name, "' is used twice");
-    const int kinds = !c.mesh.empty() + !c.box.empty() + !c.cylinder.empty() + (c.sphere > 0);
+    const int kinds = !c.mesh.empty() + !c.box.empty() + !c.cylinder.empty() + (c.sphere != 0);
     CF_THROW_UNLESS(kinds == 1, where, ": expected exactly one of mesh, box, cylinder, sphere (got ", kinds, ")");
     CF_THROW_UNLESS(c.pose.xyz.allFinite() && c.pose.rpy.allFinite(), where, ".pose: expected finite xyz and rpy");
     auto finite = [](const std::vector<double>& v) {
@@ -37,9 +37,11 @@ std::vector<SceneObject> BuildObjects(const SceneObjectsConfig& config, const st
         Eigen::Vector3d::Constant(c.rotation_sigma * c.rotation_sigma);
     PlacedGeometry shape;
     if (!c.mesh.empty()) {
-      const std::filesystem::path p(c.mesh);
-      const std::string path = p.is_absolute() ? p.string() : (std::filesystem::path(config_dir) / p).lexically_normal().string();
       try {
+        MeshSearch search{config_dir, {}, true, {}};
+        for (const auto& a : config.allowed_paths)
+          search.allowed_paths.push_back((std::filesystem::path(config_dir) / a).lexically_normal().string());
+        const std::string path = std::filesystem::path(ResolveMeshUri(c.mesh, search)).lexically_normal().string();
         shape.geometry = Geometry::Mesh(LoadMesh(path, c.mesh_scale), path);
       } catch (const LoadError& e) {
         throw LoadError(where + ".mesh: " + e.what());
@@ -55,6 +57,7 @@ std::vector<SceneObject> BuildObjects(const SceneObjectsConfig& config, const st
                       ".cylinder: expected [radius, length] > 0 (m)");
       shape.geometry = Geometry::Cylinder(c.cylinder[0], c.cylinder[1]);
     } else {
+      CF_THROW_UNLESS(c.sphere > 0, where, ".sphere: expected a radius > 0 (m), got ", c.sphere);
       shape.geometry = Geometry::Sphere(c.sphere);
     }
     obj.shapes.push_back(shape);

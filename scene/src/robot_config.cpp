@@ -94,6 +94,7 @@ Robot BuildRobot(const RobotConfig& config, const std::string& config_dir, const
   }
   UrdfOptions options;
   for (const auto& p : config.package_paths) options.package_paths.push_back(Resolve(p, config_dir));
+  for (const auto& p : config.allowed_paths) options.allowed_paths.push_back(Resolve(p, config_dir));
   Robot robot;
   for (std::size_t i = 0; i < config.urdfs.size(); ++i) {
     const UrdfPartConfig& part = config.urdfs[i];
@@ -102,7 +103,7 @@ Robot BuildRobot(const RobotConfig& config, const std::string& config_dir, const
     std::string file;
     try {
       file = part.file.rfind("package://", 0) == 0 || part.file.rfind("file://", 0) == 0
-                 ? ResolveMeshUri(part.file, MeshSearch{config_dir, options.package_paths, true})
+                 ? ResolveMeshUri(part.file, MeshSearch{config_dir, options.package_paths, true, options.allowed_paths})
                  : Resolve(part.file, config_dir);
     } catch (const LoadError& e) {
       throw LoadError(source + ": urdfs[" + std::to_string(i) + "].file: " + std::string(e.what()).replace(0, 4, "URDF"));

@@ -14,7 +14,7 @@
 namespace contactfusion::scene {
 namespace {
 
-UrdfOptions NoEnv() { return UrdfOptions{{}, false, false}; }
+UrdfOptions NoEnv() { return UrdfOptions{{}, false, false, {}}; }
 
 // The URDF chain against Franka's published DH parameters (fk_reference.json).
 TEST(KinematicsTest, PandaMatchesDhReference) {

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include <cmath>
 #include <cstdint>
 #include <fstream>
@@ -108,6 +110,29 @@ TEST(MeshLoaderTest, ObjectsWithImpossibleValuesAreRefused) {
   flat.mesh = "box.stl";
   flat.mesh_scale = Eigen::Vector3d(1, 1, 0);
   EXPECT_THROWS_MESSAGE(build(flat), LoadError, ".mesh: .*expected three factors > 0");
+  ObjectConfig negative_sphere;
+  negative_sphere.sphere = -0.05;  // was read as "no shape given"
+  EXPECT_THROWS_MESSAGE(build(negative_sphere), LoadError, ".sphere: expected a radius > 0");
+}
+
+TEST(MeshLoaderTest, ObjectMeshesStayInTheSceneFoldersAllowed) {
+  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / "MeshLoaderTest.confined";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir / "scene");
+  std::filesystem::create_directories(dir / "meshes");
+  std::filesystem::copy_file(kMeshes + "box.stl", dir / "meshes" / "box.stl");
+  SceneObjectsConfig config;
+  ObjectConfig o;
+  o.name = "thing";
+  o.mesh = "/etc/passwd";  // was opened and read
+  config.objects.push_back(o);
+  const std::string scene = (dir / "scene").string();
+  EXPECT_THROWS_MESSAGE(BuildObjects(config, scene, "scene.yaml"), LoadError,
+                        "objects\\[0\\] \\('thing'\\).mesh: mesh '/etc/passwd' is /etc/passwd, outside the folders");
+  config.objects[0].mesh = "../meshes/box.stl";
+  EXPECT_THROWS_MESSAGE(BuildObjects(config, scene, "scene.yaml"), LoadError, "outside the folders meshes may come from");
+  config.allowed_paths = {"../meshes"};
+  EXPECT_EQ(BuildObjects(config, scene, "scene.yaml").size(), 1u);
 }
 
 TEST(MeshLoaderTest, CandidatesFollowDesignOrder) {

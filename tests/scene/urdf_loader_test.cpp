@@ -32,7 +32,7 @@ int CountMeshes(const RobotModel& m) {
 
 TEST(UrdfLoaderTest, PandaLoadsWithEveryMeshAndMimic) {
   CF_ROBOT_MODEL(path, "franka_panda/panda.urdf");
-  const RobotModel panda = LoadUrdf(path, UrdfOptions{{}, false, true});
+  const RobotModel panda = LoadUrdf(path, UrdfOptions{{}, false, true, {}});
   EXPECT_EQ(panda.name(), "panda");
   EXPECT_EQ(panda.links().size(), 13u);
   EXPECT_EQ(panda.joints().size(), 12u);
@@ -68,7 +68,7 @@ TEST(UrdfLoaderTest, KukaIiwaLoadsRelativeMeshUris) {
 TEST(UrdfLoaderTest, AllegroHandsLoadPackageUrisFromModelDir) {
   for (const char* file : {"allegro_hand/allegro_hand_description_right.urdf", "allegro_hand/allegro_hand_description_left.urdf"}) {
     CF_ROBOT_MODEL(path, file);
-    const RobotModel hand = LoadUrdf(path, UrdfOptions{{}, false, true});
+    const RobotModel hand = LoadUrdf(path, UrdfOptions{{}, false, true, {}});
     EXPECT_EQ(hand.num_positions(), 16) << file;
     EXPECT_EQ(hand.links().size(), 21u) << file;
     EXPECT_EQ(CountMeshes(hand), MeshElements(path)) << file;  // visual STLs
@@ -84,7 +84,7 @@ TEST(UrdfLoaderTest, ConfiguredPackagePathIsTriedFirst) {
   std::filesystem::create_directories(root);
   std::filesystem::remove(root / "allegro_hand_description");
   std::filesystem::create_directory_symlink(std::filesystem::path(path).parent_path(), root / "allegro_hand_description");
-  const RobotModel hand = LoadUrdf(path, UrdfOptions{{root.string()}, false, true});
+  const RobotModel hand = LoadUrdf(path, UrdfOptions{{root.string()}, false, true, {}});
   const auto& s = hand.links()[*hand.FindLink("base_link")].visuals.at(0).geometry;
   EXPECT_EQ(s.mesh_path, (root / "allegro_hand_description" / "meshes" / "base_link.STL").string());
 }
@@ -92,7 +92,7 @@ TEST(UrdfLoaderTest, ConfiguredPackagePathIsTriedFirst) {
 TEST(UrdfLoaderTest, MissingMeshNamesLinkUriAndEveryPathTried) {
   const std::string path = test::WriteTempFile("missing_mesh.urdf", R"(<robot name="r"><link name="base">
     <collision><geometry><mesh filename="package://pkg/meshes/gone.stl"/></geometry></collision></link></robot>)");
-  EXPECT_THROWS_MESSAGE(LoadUrdf(path, UrdfOptions{{"/opt/else"}, false, true}), LoadError,
+  EXPECT_THROWS_MESSAGE(LoadUrdf(path, UrdfOptions{{"/opt/else"}, false, true, {}}), LoadError,
                         "missing_mesh.urdf: link 'base' collision: mesh 'package://pkg/meshes/gone.stl' not found; "
                         "tried:\n    /opt/else/pkg/meshes/gone.stl\n    .*/pkg/meshes/gone.stl\n    .*/meshes/gone.stl");
 }
@@ -128,7 +128,8 @@ TEST(UrdfLoaderTest, PrimitivesAndScaledMeshes) {
       <collision><geometry><sphere radius="0.07"/></geometry></collision>
       <collision><geometry><mesh filename="file://)") + stl + R"(" scale="2 2 2"/></geometry></collision>
       </link></robot>)");
-  const RobotModel m = LoadUrdf(path);
+  const UrdfOptions allow_robots{{}, false, true, {CONTACTFUSION_ROBOTS_DIR}};  // the mesh lies outside /tmp
+  const RobotModel m = LoadUrdf(path, allow_robots);
   const auto& c = m.links()[0].collisions;
   ASSERT_EQ(c.size(), 4u);
   EXPECT_EQ(c[0].geometry.size, Eigen::Vector3d(0.1, 0.2, 0.3));
@@ -137,9 +138,72 @@ TEST(UrdfLoaderTest, PrimitivesAndScaledMeshes) {
   EXPECT_DOUBLE_EQ(c[2].geometry.radius, 0.07);
   ASSERT_EQ(c[3].geometry.kind, Geometry::Kind::kMesh);
   const RobotModel unscaled = LoadUrdf(test::WriteTempFile("unscaled.urdf", std::string(R"(<robot name="r"><link name="a">
-      <collision><geometry><mesh filename=")") + stl + R"("/></geometry></collision></link></robot>)"));
+      <collision><geometry><mesh filename=")") + stl + R"("/></geometry></collision></link></robot>)"), allow_robots);
   const auto a = c[3].geometry.Bounds(), b = unscaled.links()[0].collisions[0].geometry.Bounds();
   EXPECT_TRUE(a.sizes().isApprox(2 * b.sizes(), 1e-12));
+}
+
+// Hostile descriptions: each was accepted silently or crashed before.
+
+std::string OneLink(const std::string& inside) {
+  return "<robot name=\"r\"><link name=\"a\">" + inside + "</link></robot>";
+}
+
+TEST(UrdfLoaderTest, SizesMustBeFiniteAndPositive) {
+  EXPECT_THROWS_MESSAGE(ParseUrdf(OneLink("<collision><geometry><box size=\"-1 1 1\"/></geometry></collision>"), "/tmp", "neg.urdf"),
+                        LoadError, "neg.urdf: link 'a' collision: box size x -1: expected a finite length > 0");
+  EXPECT_THROWS_MESSAGE(ParseUrdf(OneLink("<visual><geometry><sphere radius=\"0\"/></geometry></visual>"), "/tmp", "zero.urdf"),
+                        LoadError, "link 'a' visual: sphere radius 0");
+  EXPECT_THROWS_MESSAGE(ParseUrdf(OneLink("<collision><geometry><cylinder radius=\"nan\" length=\"1\"/></geometry></collision>"),
+                                  "/tmp", "nan.urdf"),
+                        LoadError, "nan.urdf: malformed URDF: radius \\[nan\\] is not a valid float");  // urdfdom dropped it silently
+}
+
+TEST(UrdfLoaderTest, OriginsAndMassesMustBeFinite) {
+  EXPECT_THROWS_MESSAGE(ParseUrdf(OneLink("<collision><origin xyz=\"0 nan 0\"/><geometry><box size=\"1 1 1\"/></geometry></collision>"),
+                                  "/tmp", "o.urdf"),
+                        LoadError, "o.urdf: malformed URDF: .*Could not parse collision element for Link \\[a\\]");
+  EXPECT_THROWS_MESSAGE(ParseUrdf(OneLink("<inertial><mass value=\"-2\"/><inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"1\"/></inertial>"),
+                                  "/tmp", "m.urdf"),
+                        LoadError, "link 'a': inertial mass -2");
+}
+
+TEST(UrdfLoaderTest, DeeplyNestedXmlIsAnErrorNotAStackOverflow) {
+  std::string deep = "<robot name=\"r\"><link name=\"a\"/>";
+  for (int i = 0; i < 200000; ++i) deep += "<x>";
+  for (int i = 0; i < 200000; ++i) deep += "</x>";
+  deep += "</robot>";
+  EXPECT_THROWS_MESSAGE(ParseUrdf(deep, "/tmp", "deep.urdf"), LoadError, "deep.urdf: XML elements nested deeper than 256");
+  // Comments, self-closed elements and '>' inside attribute values do not count as levels.
+  std::string flat = "<robot name=\"r\"><!-- <a><a><a> --><link name=\"a\"/>";
+  for (int i = 0; i < 1000; ++i) flat += "<x note=\"a>b\"/>";
+  EXPECT_NO_THROW(ParseUrdf(flat + "</robot>", "/tmp", "flat.urdf"));
+}
+
+TEST(UrdfLoaderTest, AMeshOutsideTheAllowedFoldersIsNotOpened) {
+  // /etc/passwd was opened and read (it failed only as it is no mesh).
+  EXPECT_THROWS_MESSAGE(
+      ParseUrdf(OneLink("<visual><geometry><mesh filename=\"file:///etc/passwd\"/></geometry></visual>"), "/tmp/model", "p.urdf",
+                UrdfOptions{{}, false, true, {}}),
+      LoadError, "mesh 'file:///etc/passwd' is /etc/passwd, outside the folders meshes may come from:\n    /tmp/model");
+  // A relative path that climbs out, and a symbolic link inside that points out, are refused too.
+  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / "UrdfLoaderTest.confined";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir / "model");
+  const std::filesystem::path outside = dir / "outside.stl";
+  std::ofstream(outside) << "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid t\n";
+  std::filesystem::create_symlink(outside, dir / "model" / "link.stl");
+  const std::string model = (dir / "model").string();
+  EXPECT_THROWS_MESSAGE(ParseUrdf(OneLink("<visual><geometry><mesh filename=\"../outside.stl\"/></geometry></visual>"), model, "u.urdf",
+                                  UrdfOptions{{}, false, true, {}}),
+                        LoadError, "outside the folders meshes may come from");
+  EXPECT_THROWS_MESSAGE(ParseUrdf(OneLink("<visual><geometry><mesh filename=\"link.stl\"/></geometry></visual>"), model, "l.urdf",
+                                  UrdfOptions{{}, false, true, {}}),
+                        LoadError, "outside the folders meshes may come from");
+  // Allowed when the user names the folder.
+  const RobotModel ok = ParseUrdf(OneLink("<visual><geometry><mesh filename=\"../outside.stl\"/></geometry></visual>"), model,
+                                  "u.urdf", UrdfOptions{{}, false, true, {dir.string()}});
+  EXPECT_EQ(ok.links()[0].visuals.size(), 1u);
 }
 
 }  // namespace

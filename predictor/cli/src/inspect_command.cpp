@@ -51,7 +51,7 @@ Json ShapeJson(const scene::PlacedGeometry& s) {
 
 int RunInspect(const InspectOptions& options, std::ostream& out, std::ostream& err) {
   try {
-    const scene::Robot robot = LoadRobot(options.robot, options.package_paths);
+    const scene::Robot robot = LoadRobot(options.robot, options.package_paths, options.allowed_paths);
     const scene::RobotModel& m = robot.model;
     std::vector<std::string> names;
     std::vector<double> values;

@@ -57,6 +57,8 @@ int Run(int argc, char** argv) {
   inspect_cmd->add_option("robot", inspect.robot, "ROBOT.urdf or ROBOT.yaml (config/robots/)")->required();
   inspect_cmd->add_option("--joints", inspect.joints, "joint positions: name=value,name=value (rad, m)");
   inspect_cmd->add_option("--package-path", inspect.package_paths, "a folder holding packages for package:// URIs");
+  inspect_cmd->add_option("--allow-path", inspect.allowed_paths,
+                          "a folder meshes may also come from (besides the URDF's folder and the package paths)");
 
   contactfusion::predictor::RenderOptions render;
   CLI::App* render_cmd = app.add_subcommand("render", "Draw the robot and objects to a PNG by ray casting (Bullet)");

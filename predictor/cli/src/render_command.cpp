@@ -12,6 +12,7 @@
 
 #include "contactfusion/cli/data_dir.hpp"
 #include "contactfusion/common/error.hpp"
+#include "contactfusion/common/output_file.hpp"
 #include "contactfusion/io/joint_assignments.hpp"
 #include "contactfusion/io/robot_config_yaml.hpp"
 #include "contactfusion/io/scene_config_yaml.hpp"
@@ -76,8 +77,12 @@ int RunRender(const RenderOptions& options, std::ostream& out, std::ostream& err
 
     const std::string ids_png = WithSuffix(options.output, "_ids", ".png");
     const std::string legend_path = WithSuffix(options.output, "_ids", ".json");
-    scene::WritePngRgb(options.output, image.width, image.height, image.rgb);
-    scene::WritePngGray16(ids_png, image.width, image.height, image.ids);
+    WriteAtomically(options.output, ".png", [&](const std::string& tmp) {
+      scene::WritePngRgb(tmp, image.width, image.height, image.rgb);
+    });
+    WriteAtomically(ids_png, ".png", [&](const std::string& tmp) {
+      scene::WritePngGray16(tmp, image.width, image.height, image.ids);
+    });
     std::map<std::uint16_t, std::size_t> pixels;
     for (auto id : image.ids) ++pixels[id];
     nlohmann::ordered_json legend;
@@ -94,7 +99,12 @@ int RunRender(const RenderOptions& options, std::ostream& out, std::ostream& err
       bodies.push_back({{"id", id}, {"kind", "object"}, {"name", objects[o].name}, {"pixels", pixels[id]}});
     }
     legend["bodies"] = std::move(bodies);
-    std::ofstream(legend_path) << legend.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
+    WriteAtomically(legend_path, ".json", [&](const std::string& tmp) {
+      std::ofstream f(tmp);
+      f << legend.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
+      f.close();
+      CF_THROW_UNLESS(f.good(), legend_path, ": cannot write");
+    });
     out << "contactfusion render: wrote " << options.output << ", " << ids_png << ", " << legend_path << '\n';
     return 0;
   } catch (const LoadError& e) {

@@ -11,7 +11,7 @@
 
 #include "contactfusion/cli/command_input.hpp"
 #include "contactfusion/cli/data_dir.hpp"
-#include "contactfusion/cli/output_file.hpp"
+#include "contactfusion/common/output_file.hpp"
 #include "contactfusion/common/error.hpp"
 #include "contactfusion/io/fuse_records.hpp"
 #include "contactfusion/io/readings.hpp"

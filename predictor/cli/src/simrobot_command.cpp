@@ -17,6 +17,7 @@
 #include "contactfusion/cli/data_dir.hpp"
 #include "contactfusion/client/contacts_client.hpp"
 #include "contactfusion/common/error.hpp"
+#include "contactfusion/common/output_file.hpp"
 #include "contactfusion/io/robot_config_yaml.hpp"
 #include "contactfusion/io/scene_config_yaml.hpp"
 #include "contactfusion/server/reading_publisher.hpp"
@@ -107,9 +108,10 @@ int RunSimRobot(const SimRobotOptions& options, std::ostream& out, std::ostream&
     err << "contactfusion simrobot: " << e.what() << '\n';
     return 2;
   }
+  PendingFiles pending;  // renamed into place when the run has ended, so a failed run replaces nothing
   std::ofstream output;
   if (!options.output.empty()) {
-    output.open(options.output, std::ios::trunc);
+    output.open(pending.Add(options.output), std::ios::trunc);
     if (!output.good()) {
       err << "contactfusion simrobot: " << options.output << ": cannot write the output\n";
       return 1;
@@ -118,7 +120,7 @@ int RunSimRobot(const SimRobotOptions& options, std::ostream& out, std::ostream&
   Received received;
   std::ofstream latency_file;
   if (!options.latency_file.empty()) {
-    latency_file.open(options.latency_file, std::ios::trunc);
+    latency_file.open(pending.Add(options.latency_file), std::ios::trunc);
     if (!latency_file.good()) {
       err << "contactfusion simrobot: " << options.latency_file << ": cannot write the latencies\n";
       return 1;
@@ -299,6 +301,11 @@ int RunSimRobot(const SimRobotOptions& options, std::ostream& out, std::ostream&
       err << "contactfusion simrobot: " << options.output << ": cannot write the output\n";
       return 1;
     }
+  }
+  latency_file.close();
+  if (auto failure = pending.Commit()) {
+    err << "contactfusion simrobot: " << *failure << '\n';
+    return 1;
   }
   return 0;
 }

@@ -11,7 +11,7 @@
 #include "contactfusion/cli/progress_bar.hpp"
 #include "contactfusion/common/error.hpp"
 #include "contactfusion/validation/report.hpp"
-#include "contactfusion/cli/output_file.hpp"
+#include "contactfusion/common/output_file.hpp"
 #include "contactfusion/validation/confidence_fit.hpp"
 #include "contactfusion/validation/touch_metrics.hpp"
 #include "contactfusion/io/confidence_config_yaml.hpp"

@@ -2,6 +2,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "contactfusion/io/json_line.hpp"
+
 #include <limits>
 #include <set>
 
@@ -38,14 +40,9 @@ const json& Require(const json& object, const char* key, const std::string& wher
 
 Timestamp ReadStamp(const json& object, const std::string& where) {
   const json& j = Require(object, "stamp_ns", where, "", "an integer, nanoseconds");
-  if (j.is_number_unsigned()) {
-    const auto v = j.get<std::uint64_t>();
-    if (v > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max()))
-      Fail(where, "stamp_ns", "got " + Brief(j) + ", expected an integer that fits in int64");
-    return Timestamp(static_cast<std::int64_t>(v));
-  }
-  if (!j.is_number_integer()) Fail(where, "stamp_ns", "got " + Brief(j) + ", expected an integer (int64 nanoseconds)");
-  return Timestamp(j.get<std::int64_t>());
+  const std::optional<std::int64_t> ns = AsInt64(j);
+  if (!ns) Fail(where, "stamp_ns", "got " + Brief(j) + ", expected an integer that fits in int64 (nanoseconds)");
+  return Timestamp(*ns);
 }
 
 std::string ReadString(const json& object, const char* key, const std::string& where) {
@@ -64,12 +61,7 @@ Eigen::Vector3d ReadVector(const json& j, const std::string& where, const std::s
 
 std::optional<FuseRecord> ParseFuseRecord(const std::string& line, const std::string& where) {
   if (line.find_first_not_of(" \t\r") == std::string::npos) return std::nullopt;
-  json j;
-  try {
-    j = json::parse(line);
-  } catch (const json::exception& e) {  // also a number beyond double range (1e400)
-    throw InputError(where + ": not valid JSON (" + std::string(e.what()) + ")");
-  }
+  const json j = ParseJsonLine(line, where);
   if (!j.is_object()) Fail(where, "(record)", "got " + Brief(j) + ", expected a JSON object");
 
   FuseRecord r;

@@ -8,6 +8,7 @@
 
 #include "contactfusion/common/error.hpp"
 #include "contactfusion/io/fuse_config.hpp"
+#include "contactfusion/io/json_line.hpp"
 #include "contactfusion/scene/png_writer.hpp"
 
 namespace contactfusion::predictor {
@@ -27,8 +28,9 @@ const json& Field(const json& j, const char* key, const std::string& where, cons
 
 Timestamp Stamp(const json& j, const std::string& where) {
   const json& s = Field(j, "stamp_ns", where, "an integer, nanoseconds");
-  if (!s.is_number_integer()) Fail(where, "stamp_ns", "expected an integer (int64 nanoseconds)");
-  return Timestamp(s.get<std::int64_t>());
+  const std::optional<std::int64_t> ns = AsInt64(s);
+  if (!ns) Fail(where, "stamp_ns", "expected an integer that fits in int64 (nanoseconds)");
+  return Timestamp(*ns);
 }
 
 std::vector<double> Numbers(const json& j, const char* key, const std::string& where, std::size_t size) {
@@ -97,12 +99,7 @@ const std::vector<std::string>& Reading::names() const {
 
 std::optional<Reading> ParseReading(const std::string& line, const std::string& where, const std::filesystem::path& dir) {
   if (line.find_first_not_of(" \t\r") == std::string::npos) return std::nullopt;
-  json j;
-  try {
-    j = json::parse(line);
-  } catch (const json::exception& e) {  // also a number beyond double range (1e400)
-    throw InputError(where + ": not valid JSON (" + e.what() + ")");
-  }
+  const json j = ParseJsonLine(line, where);
   try {
     if (!j.is_object() || !j.contains("type") || !j["type"].is_string()) Fail(where, "type", "expected a reading type string");
     const std::string type = j["type"];

@@ -28,7 +28,8 @@ scene::RobotConfig LoadRobotConfig(const std::string& path) {
   return file.robot;
 }
 
-scene::Robot LoadRobot(const std::string& path, const std::vector<std::string>& package_paths) {
+scene::Robot LoadRobot(const std::string& path, const std::vector<std::string>& package_paths,
+                       const std::vector<std::string>& allowed_paths) {
   const std::filesystem::path p(path);
   const std::string ext = p.extension().string();
   scene::RobotConfig config;
@@ -39,6 +40,7 @@ scene::Robot LoadRobot(const std::string& path, const std::vector<std::string>& 
     config = LoadRobotConfig(path);
   }
   for (const auto& extra : package_paths) config.package_paths.push_back(std::filesystem::absolute(extra).string());
+  for (const auto& extra : allowed_paths) config.allowed_paths.push_back(std::filesystem::absolute(extra).string());
   return scene::BuildRobot(config, dir, path);
 }
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "contactfusion/common/error.hpp"
+#include "contactfusion/common/output_file.hpp"
 
 namespace contactfusion::predictor {
 
@@ -56,11 +57,13 @@ std::string Dump(const Json& json, int indent) {
 }
 
 void WriteFile(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  CF_THROW_UNLESS(out.good(), path, ": cannot open for writing");
-  out << text;
-  out.flush();
-  CF_THROW_UNLESS(out.good(), path, ": write failed");
+  WriteAtomically(path, std::filesystem::path(path).extension().string(), [&](const std::string& tmp) {
+    std::ofstream out(tmp, std::ios::binary);
+    CF_THROW_UNLESS(out.good(), path, ": cannot open for writing");
+    out << text;
+    out.close();
+    CF_THROW_UNLESS(out.good(), path, ": write failed");
+  });
 }
 
 std::string ReadScript(const std::string& path, const char* package) {

@@ -10,16 +10,18 @@
 namespace contactfusion::predictor {
 namespace {
 
-TEST(InspectCommandTest, InvalidUtf8InALinkNameGivesValidJson) {
-  // It aborted while writing the JSON (nlohmann's strict UTF-8 check).
+TEST(InspectCommandTest, InvalidUtf8InALinkNameIsAnErrorNamingTheLink) {
+  // It aborted while writing the JSON (nlohmann's strict UTF-8 check). Names go into JSON and
+  // DDS strings (UTF-8 by definition) and must match the driver's: refused where they enter.
   const std::string urdf = ::testing::TempDir() + "InspectCommandTest.bad_utf8.urdf";
   std::ofstream(urdf) << "<robot name=\"r\"><link name=\"ba\xff" "se\"/></robot>";
   InspectOptions o;
   o.robot = urdf;
   std::ostringstream out, err;
-  ASSERT_EQ(RunInspect(o, out, err), 0) << err.str();
-  const nlohmann::json doc = nlohmann::json::parse(out.str());  // throws if not valid UTF-8 JSON
-  EXPECT_EQ(doc["root"], "ba\xef\xbf\xbd" "se") << "the bad byte shown as U+FFFD";
+  ASSERT_EQ(RunInspect(o, out, err), 2);
+  EXPECT_NE(err.str().find("link 'ba"), std::string::npos) << err.str();
+  EXPECT_NE(err.str().find("not valid UTF-8"), std::string::npos) << err.str();
+  EXPECT_TRUE(out.str().empty());
 }
 
 TEST(InspectCommandTest, AFolderIsAnErrorNamingIt) {

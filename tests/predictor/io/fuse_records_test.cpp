@@ -84,6 +84,13 @@ TEST(FuseRecordsTest, ANumberBeyondDoubleRangeIsAnErrorNotACrash) {
                         "f:7: not valid JSON .*number overflow");
 }
 
+TEST(FuseRecordsTest, DeepNestingIsAnErrorNotAStackOverflow) {
+  // 100,000 balanced levels crashed while the error message printed the value.
+  const std::string deep = std::string(R"({"event": "tick", "stamp_ns": )") + std::string(100000, '[') + std::string(100000, ']') + "}";
+  EXPECT_THROWS_MESSAGE(ParseFuseRecord(deep, "f:2"), InputError, "f:2: nested deeper than 32 levels");
+  EXPECT_THROWS_MESSAGE(ParseFuseRecord(std::string(100000, '['), "f:3"), InputError, "f:3: nested deeper than 32");
+}
+
 TEST(FuseRecordsTest, FormatBatchRecordParsesBack) {
   fusion::HypothesisBatch b;
   b.stamp = Timestamp(123456789);

@@ -130,6 +130,17 @@ TEST(ReadingsTest, DepthFromARawFileRelativeToTheReadings) {
   EXPECT_THROW(Parse(R"({"type": "depth", "stamp_ns": 3, "width": 4, "height": 2, "raw": "ReadingsTest.depth.raw"})"), InputError);
 }
 
+TEST(ReadingsTest, StampsBeyondInt64AndDeepNestingAreLineErrors) {
+  // 2^63 was read as a negative stamp; deep nesting crashed.
+  EXPECT_THROWS_MESSAGE(ParseReading(R"({"type": "tare", "stamp_ns": 9223372036854775808})", "r:1", "."), InputError,
+                        "r:1: stamp_ns: expected an integer that fits in int64");
+  const auto max = ParseReading(R"({"type": "tare", "stamp_ns": 9223372036854775807})", "r:2", ".");
+  ASSERT_TRUE(max.has_value());
+  EXPECT_EQ(max->stamp.ns(), 9223372036854775807LL);
+  const std::string deep = std::string(R"({"type": "tare", "stamp_ns": )") + std::string(100000, '[') + std::string(100000, ']') + "}";
+  EXPECT_THROWS_MESSAGE(ParseReading(deep, "r:3", "."), InputError, "r:3: nested deeper than 32 levels");
+}
+
 TEST(ReadingsTest, MalformedLinesNameTheLineAndField) {
   auto message = [](const std::string& line) {
     try {
@@ -141,7 +152,7 @@ TEST(ReadingsTest, MalformedLinesNameTheLineAndField) {
   };
   EXPECT_EQ(message(R"({"type": "wrench", "stamp_ns": 1, "force": [1, 2], "torque": [0, 0, 0]})"),
             "in.jsonl:4: force: expected an array of 3 numbers");
-  EXPECT_EQ(message(R"({"type": "wrench", "stamp_ns": 1.5})"), "in.jsonl:4: stamp_ns: expected an integer (int64 nanoseconds)");
+  EXPECT_EQ(message(R"({"type": "wrench", "stamp_ns": 1.5})"), "in.jsonl:4: stamp_ns: expected an integer that fits in int64 (nanoseconds)");
   EXPECT_EQ(message(R"({"type": "jump", "stamp_ns": 1})").rfind("in.jsonl:4: type: got \"jump\"", 0), 0u);
   EXPECT_EQ(message("{not json").rfind("in.jsonl:4: not valid JSON", 0), 0u);
   EXPECT_EQ(message(R"({"type": "joint_state", "stamp_ns": 1, "name": ["a"], "position": [1, 2]})"),

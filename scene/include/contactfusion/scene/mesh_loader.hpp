@@ -24,6 +24,10 @@ struct MeshSearch {
   std::vector<std::string> package_paths;  ///< configured folders, each holding packages
   /// Also split CONTACTFUSION_PACKAGE_PATH and ROS_PACKAGE_PATH (colon-separated).
   bool use_environment{true};
+  /// Further folders meshes may come from. A mesh must lie (symbolic links followed) under
+  /// model_dir, a package path or one of these: a URDF naming file:///etc/passwd or
+  /// ../../secret must not make the program open it.
+  std::vector<std::string> allowed_paths;
 };
 
 /// The candidate files for `uri`, in the order they are tried: for package://NAME/rest,
@@ -32,7 +36,8 @@ struct MeshSearch {
 /// against model_dir.
 std::vector<std::string> MeshCandidates(const std::string& uri, const MeshSearch& search);
 
-/// The first existing candidate. @throws LoadError listing every path tried.
+/// The first existing candidate. @throws LoadError listing every path tried, or naming the
+/// folders allowed when the file found lies outside them.
 std::string ResolveMeshUri(const std::string& uri, const MeshSearch& search);
 
 }  // namespace contactfusion::scene

@@ -44,10 +44,14 @@ struct ObjectConfig {
 
 struct SceneObjectsConfig {
   std::vector<ObjectConfig> objects;
+  /// Folders besides the scene file's own that meshes may come from (relative to the file);
+  /// a mesh anywhere else is refused (MeshSearch).
+  std::vector<std::string> allowed_paths;
 
   template <class Archive>
   void Serialize(Archive* a) {
     a->Visit("objects", &objects);
+    a->Visit("allowed_paths", &allowed_paths);
   }
 };
 

@@ -143,6 +143,9 @@ struct RobotConfig {
   std::vector<UrdfPartConfig> urdfs;
   PoseConfig base_pose;                     ///< pose of the root link in the world
   std::vector<std::string> package_paths;   ///< for package:// URIs, relative to the config
+  /// Folders besides the URDFs' own and the package paths that meshes may come from
+  /// (relative to the config); a mesh anywhere else is refused.
+  std::vector<std::string> allowed_paths;
   std::optional<ForceTorqueConfig> force_torque;
   std::vector<TactilePadConfig> tactile_pads;
   std::optional<DepthCameraConfig> depth_camera;
@@ -158,6 +161,7 @@ struct RobotConfig {
     a->Visit("urdfs", &urdfs);
     a->Visit("base_pose", &base_pose);
     a->Visit("package_paths", &package_paths);
+    a->Visit("allowed_paths", &allowed_paths);
     a->Visit("force_torque", &force_torque);
     a->Visit("tactile_pads", &tactile_pads);
     a->Visit("depth_camera", &depth_camera);

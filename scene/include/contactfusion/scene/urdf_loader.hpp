@@ -13,6 +13,7 @@ struct UrdfOptions {
   std::vector<std::string> package_paths;  ///< searched first for package:// URIs
   bool use_environment{true};              ///< also CONTACTFUSION_PACKAGE_PATH, ROS_PACKAGE_PATH
   bool load_visual_meshes{true};
+  std::vector<std::string> allowed_paths;  ///< meshes may also come from these (MeshSearch)
 };
 
 /// Loads a URDF file: revolute, continuous, prismatic, fixed and mimic joints with limits;

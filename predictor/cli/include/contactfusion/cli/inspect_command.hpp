@@ -12,6 +12,7 @@ struct InspectOptions {
   std::string robot;                        ///< URDF or robot config YAML
   std::string joints;                       ///< "name=value,name=value" (rad or m)
   std::vector<std::string> package_paths;   ///< extra package folders
+  std::vector<std::string> allowed_paths;   ///< extra folders meshes may come from
 };
 
 /// Prints links, joints, meshes and link world poses at the configuration.

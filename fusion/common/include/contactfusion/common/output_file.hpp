@@ -1,8 +1,12 @@
 #pragma once
 /// @file
-/// The commands' one way to write an output file: into a temporary file beside it, then a
-/// rename, so a failed run leaves the previous file (or none) and never half of one — at once
-/// (WriteAtomically) or for files streamed over a whole run (PendingFiles).
+/// The commands' one way to write an output file: into a temporary file beside it, flushed to
+/// disk (fsync), then a rename, so a failed run or a power cut leaves the previous file (or
+/// none) and never half of one — at once (WriteAtomically) or for files streamed over a whole
+/// run (PendingFiles). `-` is standard output.
+
+#include <fcntl.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -14,7 +18,7 @@
 
 #include "contactfusion/common/error.hpp"
 
-namespace contactfusion::predictor {
+namespace contactfusion {
 
 /// Where an output named `path` really goes: through a symbolic link, the file it names (the
 /// link stays a link); `direct` for an existing device or pipe (/dev/stdout), which is written
@@ -25,6 +29,7 @@ struct OutputTarget {
 };
 
 inline OutputTarget ResolveOutput(const std::string& path) {
+  if (path == "-") return {"/dev/stdout", true};
   std::error_code ec;
   const std::filesystem::file_status st = std::filesystem::status(path, ec);
   if (std::filesystem::exists(st) && !std::filesystem::is_regular_file(st)) return {path, true};
@@ -33,6 +38,22 @@ inline OutputTarget ResolveOutput(const std::string& path) {
     if (!ec) return {target.string(), false};
   }
   return {path, false};
+}
+
+/// Flushes a written file to the disk, and after a rename the folder that holds the new name
+/// (what makes the rename itself survive a power cut). Best effort: a file system without
+/// fsync (some FUSE mounts) must not fail a run that wrote its data.
+inline void SyncToDisk(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return;
+  (void)::fsync(fd);
+  ::close(fd);
+}
+
+inline void RenameSynced(const std::string& from, const std::string& to, std::error_code& ec) {
+  SyncToDisk(from);
+  std::filesystem::rename(from, to, ec);
+  if (!ec) SyncToDisk(std::filesystem::absolute(to).parent_path().string());
 }
 
 /// Calls `write(temporary_path)` and renames the result onto the output `requested` names
@@ -55,7 +76,7 @@ void WriteAtomically(const std::string& requested, const std::string& suffix, Wr
     throw;
   }
   std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
+  RenameSynced(tmp, path, ec);
   if (ec) {
     std::remove(tmp.c_str());
     CF_THROW_UNLESS(false, path, ": cannot write (", ec.message(), ")");
@@ -85,7 +106,7 @@ class PendingFiles {
     std::optional<std::string> failure;
     for (const auto& [path, partial] : files_) {
       std::error_code ec;
-      if (!failure) std::filesystem::rename(partial, path, ec);
+      if (!failure) RenameSynced(partial, path, ec);
       if (ec) failure = path + ": cannot write (" + ec.message() + ")";
       std::remove(partial.c_str());  // no-op once renamed
     }
@@ -97,4 +118,4 @@ class PendingFiles {
   std::vector<std::pair<std::string, std::string>> files_;
 };
 
-}  // namespace contactfusion::predictor
+}  // namespace contactfusion
