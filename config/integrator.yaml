@@ -8,6 +8,13 @@ integrator:
   space:
     voxel_size: 0.005        # voxel edge (m), in [0.0001, 1]; the paper uses 5 mm
 
+  # What input may cost at most; beyond, input is refused and counted under its reason,
+  # never fatal (a runaway generator or a hostile peer cannot exhaust memory or time).
+  limits:
+    max_sources: 1024                 # plugged at once; a plug beyond: too_many_sources
+    max_hypotheses_per_batch: 1000000 # a 640 x 480 range image is 307,200; beyond: batch_too_large
+    max_voxels: 4000000               # voxels in the space (~0.5 GB); new ones beyond: space_full
+
   # Settings of a source plugged by a `plug` event that carries no settings of its own.
   default_source:
     # type: regular          # regular | support | null; unset: fixed by the first batch

@@ -6,6 +6,7 @@
 integrator:
   space:
     voxel_size: 0.005
+  limits: {max_sources: 1024, max_hypotheses_per_batch: 1000000, max_voxels: 4000000}   # as in integrator.yaml
 condenser:
   method: cluster
   t_low: 0.02

@@ -116,6 +116,19 @@ if(CONTACTFUSION_BUILD_TESTS)
     predictor/server/prediction_server_test.cpp)
   target_link_libraries(server_tests PRIVATE contactfusion_server contactfusion_client)
 
+  # The fuzz harnesses (tests/fuzz): one library for libFuzzer's binaries and for CTest's
+  # replay of their corpora and regressions.
+  add_library(contactfusion_fuzz_harnesses STATIC fuzz/text_harnesses.cpp fuzz/message_harnesses.cpp)
+  target_include_directories(contactfusion_fuzz_harnesses PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_options(contactfusion_fuzz_harnesses PRIVATE ${CONTACTFUSION_WARNINGS})
+  target_compile_definitions(contactfusion_fuzz_harnesses PUBLIC CONTACTFUSION_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_libraries(contactfusion_fuzz_harnesses PUBLIC contactfusion_io contactfusion_validation contactfusion_server)
+  contactfusion_add_test_binary(fuzz_corpus_tests fuzz/corpus_replay_test.cpp)
+  target_link_libraries(fuzz_corpus_tests PRIVATE contactfusion_fuzz_harnesses)
+  add_executable(fuzz_make_seeds fuzz/make_seeds.cpp)
+  target_link_libraries(fuzz_make_seeds PRIVATE contactfusion_fuzz_harnesses)
+  add_subdirectory(fuzz)
+
   # Own binary: it replaces malloc to count allocations — which a sanitizer's allocator does
   # too, so it is left out of sanitizer builds (scripts/check.sh).
   if(CMAKE_CXX_FLAGS MATCHES "-fsanitize")

@@ -12,6 +12,7 @@ robot:
   base_pose: {xyz: [0, 0, 0], rpy: [0, 0, 0]}     # root link (torso) in the world
   package_paths: []               # extra folders for package:// mesh URIs
   allowed_paths: []               # further folders meshes may come from (besides the URDFs' own and the package paths)
+  max_mesh_triangles: 2000000     # per mesh file; a larger one is refused (a file > 200 B per triangle unread)
   force_torque:                   # sensor frame S on a link; wrench = environment on hand, in S
     link: ft_sensor
     pose: {xyz: [0, 0, 0], rpy: [0, 0, 0]}

@@ -5,6 +5,7 @@ name: builtin
 robot: ../robots/builtin.yaml          # the true robot (the mirror's gets link-offset errors)
 objects: ../scenes/builtin_objects.yaml  # the true world: objects at their true poses, fixed
 service: ../service.yaml               # what watches it: generators, fusion, mirror objects
+max_seeds: 100                         # seeds one `validate --seeds A-B` run may have
 targets:            # objects touched; `directions: N` generates N approach directions (3 elevations ×
                     # azimuths over ±azimuth_span_deg/2 around +x, default 120), or `approaches:
                     # [[x, y, z], ...]` lists the motion directions; aim_height overrides protocol's

@@ -4,6 +4,7 @@
 # [radius, length] or sphere (radius); pose {xyz, rpy} places its frame in the world;
 # environment: true marks benign permanent geometry (never a contact target).
 allowed_paths: [../../meshes]   # folders meshes may come from besides this file's own
+max_mesh_triangles: 2000000     # per mesh file; a larger one is refused
 objects:
   - name: table
     box: [0.8, 1.0, 0.05]

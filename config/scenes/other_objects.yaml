@@ -2,6 +2,7 @@
 # objects of about the built-in ones' size but other shapes (meshes/generate_other_objects.py),
 # in the built-in objects' places. Same format as builtin_objects.yaml.
 allowed_paths: [../../meshes]   # folders meshes may come from besides this file's own
+max_mesh_triangles: 2000000     # per mesh file; a larger one is refused
 objects:
   - name: table
     box: [0.8, 1.0, 0.05]

@@ -63,6 +63,14 @@ ConfigProblems Validate(const IntegratorSpec& spec) {
     got << v;
     problems.push_back({"space.voxel_size", got.str(), "a voxel edge in [0.0001, 1] m"});
   }
+  const auto positive = [&](const char* key, int value) {
+    if (value < 1) problems.push_back({std::string("limits.") + key, std::to_string(value), "a whole number >= 1"});
+  };
+  positive("max_sources", spec.limits.max_sources);
+  positive("max_hypotheses_per_batch", spec.limits.max_hypotheses_per_batch);
+  positive("max_voxels", spec.limits.max_voxels);
+  if (spec.sources.size() > static_cast<std::size_t>(std::max(spec.limits.max_sources, 0)))
+    problems.push_back({"sources", std::to_string(spec.sources.size()) + " sources", "at most limits.max_sources"});
   for (auto& p : Validate(spec.default_source, "default_source")) problems.push_back(p);
   for (const auto& [name, settings] : spec.sources) {
     if (name.empty()) problems.push_back({"sources", "an empty name", "a non-empty source name"});
@@ -168,6 +176,10 @@ UpdateResult Integrator::Plug(std::string_view name, const SourceSettings& setti
     Count(nullptr, RejectReason::kInvalidSettings, 1, &result);
     return result;
   }
+  if (sources_.size() >= static_cast<std::size_t>(spec_.limits.max_sources)) {
+    Count(nullptr, RejectReason::kTooManySources, 1, &result);
+    return result;
+  }
   result.accepted = true;
   AdvanceClock(stamp);
   Source s;
@@ -233,6 +245,10 @@ UpdateResult Integrator::Add(const HypothesisBatch& batch) {
   }
   if (source->type && *source->type != batch.type) {
     Count(source, RejectReason::kTypeMismatch, 1, &result);
+    return result;
+  }
+  if (batch.hypotheses.size() > static_cast<std::size_t>(spec_.limits.max_hypotheses_per_batch)) {
+    Count(source, RejectReason::kBatchTooLarge, 1, &result);
     return result;
   }
   result.accepted = true;
@@ -337,7 +353,8 @@ void Integrator::FuseBuffered(Source& source, UpdateResult* result) {
   const HypothesisType type = *source.type;
   const bool sum = source.settings.single_contact;
   const bool regions = !null_regions_.empty();
-  std::uint64_t in_null = 0, nulled = 0;
+  std::uint64_t in_null = 0, nulled = 0, full = 0;
+  const std::size_t max_voxels = static_cast<std::size_t>(spec_.limits.max_voxels);
   for (const Buffered& h : source.buffer) {
     if (regions && type != HypothesisType::kNull && InNullRegion(space_.grid().CenterOf(h.key))) {
       ++in_null;
@@ -349,7 +366,13 @@ void Integrator::FuseBuffered(Source& source, UpdateResult* result) {
       ++in_null;
       continue;
     }
-    if (voxel == nullptr) std::tie(voxel, index) = space_.FindOrInsertIndexed(h.key);
+    if (voxel == nullptr) {
+      if (space_.size() >= max_voxels) {
+        ++full;
+        continue;
+      }
+      std::tie(voxel, index) = space_.FindOrInsertIndexed(h.key);
+    }
     auto [e, inserted] = UpsertEntry(*voxel, source.id);
     if (inserted || e->stamp != stamp) {
       // First hypothesis of this batch here: it replaces the source's older entry (the
@@ -381,6 +404,7 @@ void Integrator::FuseBuffered(Source& source, UpdateResult* result) {
     }
   }
   Count(&source, RejectReason::kInNull, in_null, result);
+  Count(&source, RejectReason::kSpaceFull, full, result);
   Count(&source, RejectReason::kNulled, nulled, result);
   if (source.settings.retention == Retention::kReplace) {
     // Remove the previous batches' entries. Done after inserting, so voxels the new batch

@@ -15,6 +15,9 @@ std::string_view ReasonName(RejectReason reason) {
     case RejectReason::kSuperseded: return "superseded";
     case RejectReason::kNulled: return "nulled";
     case RejectReason::kInNull: return "in_null";
+    case RejectReason::kTooManySources: return "too_many_sources";
+    case RejectReason::kBatchTooLarge: return "batch_too_large";
+    case RejectReason::kSpaceFull: return "space_full";
     case RejectReason::kCount: break;
   }
   return "?";
@@ -31,6 +34,7 @@ bool IsInvalidInput(RejectReason reason) {
     case RejectReason::kSuperseded:
     case RejectReason::kNulled:
     case RejectReason::kInNull:
+    case RejectReason::kSpaceFull:  // the input may be fine: the space is at its configured size
     case RejectReason::kCount: return false;
     default: return true;
   }

@@ -91,8 +91,16 @@ std::vector<std::string> SearchPaths(const MeshSearch& search) {
 
 }  // namespace
 
-std::shared_ptr<const TriangleMesh> LoadMesh(const std::string& path, const Eigen::Vector3d& scale) {
+std::shared_ptr<const TriangleMesh> LoadMesh(const std::string& path, const Eigen::Vector3d& scale, int max_triangles) {
   CF_THROW_UNLESS(fs::is_regular_file(path), path, ": mesh file not found");
+  // An ASCII STL spends about 250 bytes per triangle, a binary one 50, OBJ and DAE less:
+  // a file beyond 200 bytes per allowed triangle (and 1 MB) would exceed the limit anyway,
+  // and is refused before assimp reads it into memory.
+  std::error_code size_error;
+  const std::uintmax_t bytes = fs::file_size(path, size_error);
+  const std::uintmax_t max_bytes = std::max<std::uintmax_t>(std::uintmax_t{1} << 20, std::uintmax_t{200} * std::max(max_triangles, 0));
+  CF_THROW_UNLESS(size_error || bytes <= max_bytes, path, ": ", bytes, " bytes, more than a mesh of max_mesh_triangles (",
+                  max_triangles, ") can need");
   Assimp::Importer importer;
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   const aiScene* scene = importer.ReadFile(
@@ -112,6 +120,8 @@ std::shared_ptr<const TriangleMesh> LoadMesh(const std::string& path, const Eige
   auto mesh = std::make_shared<TriangleMesh>();
   Collect(scene, scene->mRootNode, root, true, mesh.get());
   CF_THROW_UNLESS(!mesh->triangles.empty(), path, ": mesh has no triangles");
+  CF_THROW_UNLESS(mesh->triangles.size() <= static_cast<std::size_t>(std::max(max_triangles, 0)), path, ": ",
+                  mesh->triangles.size(), " triangles, more than max_mesh_triangles (", max_triangles, ")");
   CF_THROW_UNLESS(scale.allFinite() && (scale.array() > 0).all(), path, ": mesh scale [", scale.x(), ", ", scale.y(), ", ",
                   scale.z(), "]: expected three factors > 0");
   for (std::size_t i = 0; i < mesh->vertices.size(); ++i)

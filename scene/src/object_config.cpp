@@ -42,7 +42,7 @@ std::vector<SceneObject> BuildObjects(const SceneObjectsConfig& config, const st
         for (const auto& a : config.allowed_paths)
           search.allowed_paths.push_back((std::filesystem::path(config_dir) / a).lexically_normal().string());
         const std::string path = std::filesystem::path(ResolveMeshUri(c.mesh, search)).lexically_normal().string();
-        shape.geometry = Geometry::Mesh(LoadMesh(path, c.mesh_scale), path);
+        shape.geometry = Geometry::Mesh(LoadMesh(path, c.mesh_scale, config.max_mesh_triangles), path);
       } catch (const LoadError& e) {
         throw LoadError(where + ".mesh: " + e.what());
       }

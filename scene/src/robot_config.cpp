@@ -52,6 +52,7 @@ Eigen::Vector3d TactilePad::TaxelInPad(int row, int col) const {
 ConfigProblems Validate(const RobotConfig& c) {
   ConfigProblems p;
   if (c.urdfs.empty()) p.push_back({"urdfs", "none", "at least one URDF"});
+  if (c.max_mesh_triangles < 1) p.push_back({"max_mesh_triangles", std::to_string(c.max_mesh_triangles), "a whole number >= 1"});
   for (std::size_t i = 0; i < c.urdfs.size(); ++i) {
     const std::string at = "urdfs[" + std::to_string(i) + "]";
     if (c.urdfs[i].file.empty()) p.push_back({at + ".file", "nothing", "a URDF path"});
@@ -95,6 +96,7 @@ Robot BuildRobot(const RobotConfig& config, const std::string& config_dir, const
   UrdfOptions options;
   for (const auto& p : config.package_paths) options.package_paths.push_back(Resolve(p, config_dir));
   for (const auto& p : config.allowed_paths) options.allowed_paths.push_back(Resolve(p, config_dir));
+  options.max_mesh_triangles = config.max_mesh_triangles;
   Robot robot;
   for (std::size_t i = 0; i < config.urdfs.size(); ++i) {
     const UrdfPartConfig& part = config.urdfs[i];

@@ -105,17 +105,19 @@ Eigen::Isometry3d ToIsometry(const urdf::Pose& pose) {
 
 class MeshCache {
  public:
+  explicit MeshCache(int max_triangles) : max_triangles_(max_triangles) {}
   std::shared_ptr<const TriangleMesh> Get(const std::string& path, const Eigen::Vector3d& scale) {
     std::ostringstream key;
     key << path << '|' << scale.transpose();
     auto it = cache_.find(key.str());
     if (it != cache_.end()) return it->second;
-    auto mesh = LoadMesh(path, scale);
+    auto mesh = LoadMesh(path, scale, max_triangles_);
     cache_[key.str()] = mesh;
     return mesh;
   }
 
  private:
+  int max_triangles_;
   std::map<std::string, std::shared_ptr<const TriangleMesh>> cache_;
 };
 
@@ -188,7 +190,7 @@ RobotModel ParseUrdf(const std::string& xml, const std::string& model_dir, const
   search.package_paths = options.package_paths;
   search.use_environment = options.use_environment;
   search.allowed_paths = options.allowed_paths;
-  MeshCache cache;
+  MeshCache cache(options.max_mesh_triangles);
 
   RobotModel model;
   CheckName(urdf->getName(), name + ": robot");

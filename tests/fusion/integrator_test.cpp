@@ -32,6 +32,51 @@ std::vector<SourceId> PlugAll(Integrator& in, const std::vector<std::pair<std::s
   return ids;
 }
 
+// Limits: beyond them input is refused and counted under its own reason.
+TEST(IntegratorTest, PlugsBeyondMaxSourcesAreRefusedAndCounted) {
+  IntegratorSpec spec;
+  spec.limits.max_sources = 3;
+  Integrator in(spec);
+  std::uint64_t refused = 0;
+  // 80,000 plugs took over a minute (a linear search per plug over every source plugged).
+  for (int i = 0; i < 80000; ++i)
+    refused += in.Plug("s" + std::to_string(i), Settings(kRegular), Ms(0)).rejected[RejectReason::kTooManySources];
+  EXPECT_EQ(in.Sources().size(), 3u);
+  EXPECT_EQ(refused, 79997u);
+  EXPECT_TRUE(IsInvalidInput(RejectReason::kTooManySources));
+}
+
+TEST(IntegratorTest, ABatchBeyondMaxHypothesesIsRefusedWhole) {
+  IntegratorSpec spec;
+  spec.limits.max_hypotheses_per_batch = 2;
+  Integrator in(spec);
+  const auto ids = PlugAll(in, {{"a", Settings(kRegular)}});
+  const UpdateResult big = in.Add(Batch(ids[0], 1, kRegular, {{Cell(1, 1, 1), 0.5}, {Cell(2, 1, 1), 0.5}, {Cell(3, 1, 1), 0.5}}));
+  EXPECT_FALSE(big.accepted);
+  EXPECT_EQ(big.rejected[RejectReason::kBatchTooLarge], 1u);
+  EXPECT_TRUE(in.Add(Batch(ids[0], 2, kRegular, {{Cell(1, 1, 1), 0.5}, {Cell(2, 1, 1), 0.5}})).accepted);
+}
+
+TEST(IntegratorTest, NewVoxelsBeyondMaxVoxelsAreDroppedAndCounted) {
+  IntegratorSpec spec;
+  spec.limits.max_voxels = 2;
+  Integrator in(spec);
+  const auto ids = PlugAll(in, {{"a", Settings(kRegular)}});
+  const UpdateResult r = in.Add(Batch(ids[0], 1, kRegular, {{Cell(1, 1, 1), 0.5}, {Cell(2, 1, 1), 0.5}, {Cell(3, 1, 1), 0.5}}));
+  EXPECT_TRUE(r.accepted);
+  EXPECT_TRUE(r.cycle);
+  EXPECT_EQ(r.rejected[RejectReason::kSpaceFull], 1u);
+  EXPECT_EQ(in.space().size(), 2u);
+  EXPECT_FALSE(IsInvalidInput(RejectReason::kSpaceFull)) << "the input may be fine; the space is at its size";
+}
+
+TEST(IntegratorTest, LimitsBelowOneAreConfigErrors) {
+  IntegratorSpec spec;
+  spec.limits.max_voxels = 0;
+  spec.limits.max_sources = -1;
+  EXPECT_THROWS_MESSAGE(Integrator{spec}, LoadError, "limits.max_sources: got -1(.|\n)*limits.max_voxels: got 0");
+}
+
 TEST(IntegratorTest, InvalidSpecThrowsListingEveryProblem) {
   IntegratorSpec spec;
   spec.space.voxel_size = 0;

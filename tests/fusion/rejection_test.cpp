@@ -16,7 +16,8 @@ TEST(RejectionTest, PublishedNamesAreUniqueAndParse) {
     EXPECT_EQ(ParseReason(name), r);
   }
   EXPECT_EQ(names.size(), kRejectReasonCount);
-  for (const char* required : {"nan", "likelihood_range", "unknown_source", "stale_stamp", "superseded", "nulled", "in_null"})
+  for (const char* required : {"nan", "likelihood_range", "unknown_source", "stale_stamp", "superseded", "nulled", "in_null",
+                               "too_many_sources", "batch_too_large", "space_full"})
     EXPECT_EQ(names.count(required), 1u) << required;
   EXPECT_FALSE(ParseReason("bogus"));
 }

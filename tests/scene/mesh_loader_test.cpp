@@ -115,6 +115,12 @@ TEST(MeshLoaderTest, ObjectsWithImpossibleValuesAreRefused) {
   EXPECT_THROWS_MESSAGE(build(negative_sphere), LoadError, ".sphere: expected a radius > 0");
 }
 
+TEST(MeshLoaderTest, MoreTrianglesThanTheLimitAreRefused) {
+  EXPECT_EQ(LoadMesh(kMeshes + "box.stl", Eigen::Vector3d::Ones(), 12)->triangles.size(), 12u);
+  EXPECT_THROWS_MESSAGE(LoadMesh(kMeshes + "box.stl", Eigen::Vector3d::Ones(), 11), LoadError,
+                        "box.stl: 12 triangles, more than max_mesh_triangles \\(11\\)");
+}
+
 TEST(MeshLoaderTest, ObjectMeshesStayInTheSceneFoldersAllowed) {
   const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / "MeshLoaderTest.confined";
   std::filesystem::remove_all(dir);

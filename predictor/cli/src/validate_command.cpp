@@ -19,7 +19,7 @@
 
 namespace contactfusion::predictor {
 
-std::vector<int> ParseSeeds(const ValidateOptions& o) {
+std::vector<int> ParseSeeds(const ValidateOptions& o, int max_seeds) {
   if (o.seeds.empty()) return {o.seed};
   // Each side whole digits and in range: "1-2x" or "1e3" is an error, not 1-2 or 1.
   auto number = [](std::string_view t, int* v) {
@@ -31,8 +31,8 @@ std::vector<int> ParseSeeds(const ValidateOptions& o) {
   int a = 0, b = 0;
   const bool ok = number(text.substr(0, dash), &a) && (dash == std::string_view::npos ? (b = a, true) : number(text.substr(dash + 1), &b));
   CF_THROW_UNLESS(ok, "--seeds: got '", o.seeds, "', expected A-B of whole numbers 0 to 2147483647 (e.g. 1-5)");
-  CF_THROW_UNLESS(a <= b && static_cast<long long>(b) - a < 100, "--seeds: got '", o.seeds,
-                  "', expected A-B with A <= B (at most 100 seeds)");
+  CF_THROW_UNLESS(a <= b && static_cast<long long>(b) - a < max_seeds, "--seeds: got '", o.seeds,
+                  "', expected A-B with A <= B (at most ", max_seeds, " seeds: the scenario's max_seeds)");
   std::vector<int> seeds;
   for (long long s = a; s <= b; ++s) seeds.push_back(static_cast<int>(s));  // long long: b may be INT_MAX
   return seeds;
@@ -123,7 +123,7 @@ int RunValidate(const ValidateOptions& options, std::ostream& out, std::ostream&
     const ScenarioConfig scenario = LoadScenario(path);
     CF_THROW_UNLESS(options.jobs >= 1 && options.jobs <= 64, "--jobs: expected 1..64, got ", options.jobs);
     ValidationOptions run;
-    run.seeds = ParseSeeds(options);
+    run.seeds = ParseSeeds(options, scenario.max_seeds);
     run.jobs = options.jobs;
     run.collect_confidence_samples = !options.fit_confidence.empty();
     ProgressBar bar(&err, options.progress);

@@ -144,4 +144,19 @@ std::optional<Refusal> ReadObjectPose(const std::string& object, const dds::msg:
   return std::nullopt;
 }
 
+std::optional<Refusal> ReadSharedBatch(const dds::msg::HypothesisBatch& m, const std::string& prefix,
+                                       const Eigen::Isometry3d& X_WP, Reading* out) {
+  out->kind = Reading::Kind::kSharedBatch;
+  out->stamp = out->batch.stamp = Timestamp(dds::msg::NsFromTime(m.header.stamp));
+  out->source = prefix + dds::Text(m.source);
+  if (m.type > 2) return Refusal{RefusalKind::kInvalid, "batch type " + std::to_string(m.type) + " (expected 0, 1 or 2)"};
+  out->batch.type = static_cast<fusion::HypothesisType>(m.type);
+  out->batch.hypotheses.resize(m.hypotheses._length);
+  for (std::uint32_t i = 0; i < m.hypotheses._length; ++i) {
+    const auto& h = m.hypotheses._buffer[i];
+    out->batch.hypotheses[i] = {X_WP * Eigen::Vector3d(h.position.x, h.position.y, h.position.z), h.likelihood, std::nullopt};
+  }
+  return std::nullopt;
+}
+
 }  // namespace contactfusion::server

@@ -237,26 +237,18 @@ struct PredictionServer::Impl {
     for (auto& peer : peers)
       peer->reader.Take([&](const msg::HypothesisBatch& m, const dds_sample_info_t&) {
         Reading r;
-        r.kind = Reading::Kind::kSharedBatch;
-        r.stamp = r.batch.stamp = Timestamp(msg::NsFromTime(m.header.stamp));
-        r.source = peer->prefix + dds::Text(m.source);
-        std::optional<Refusal> why;
-        if (m.type > 2) why = Refusal{RefusalKind::kInvalid, "batch type " + std::to_string(m.type) + " (expected 0, 1 or 2)"};
-        r.batch.type = static_cast<fusion::HypothesisType>(m.type);
-        r.batch.hypotheses.resize(m.hypotheses._length);
-        for (std::uint32_t i = 0; i < m.hypotheses._length && !why; ++i) {
-          const auto& h = m.hypotheses._buffer[i];
-          r.batch.hypotheses[i] = {peer->X_WP * Eigen::Vector3d(h.position.x, h.position.y, h.position.z), h.likelihood, std::nullopt};
-        }
+        auto why = ReadSharedBatch(m, peer->prefix, peer->X_WP, &r);
         Queue(in_shared, why, std::move(r));
       });
-    for (auto& [object, reader] : object_pose)
-      reader.Take([&](const msg::PoseWithCovarianceStamped& m, const dds_sample_info_t&) {
+    for (auto& entry : object_pose) {  // not a structured binding: C++17 lambdas cannot capture one (clang refuses)
+      const std::string& object = entry.first;
+      entry.second.Take([&](const msg::PoseWithCovarianceStamped& m, const dds_sample_info_t&) {
         Reading r;
         std::string line;
         auto why = ReadObjectPose(object, m.header, m.pose, &r, &line);
         Queue(in_poses, why, std::move(r), std::move(line));
       });
+    }
   }
 
   // A depth image goes to the depth thread (recorded as deferred, committed when it is done).

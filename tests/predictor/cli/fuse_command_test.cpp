@@ -8,6 +8,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "contactfusion/fusion/rejection.hpp"
+
 namespace contactfusion::predictor {
 namespace {
 
@@ -64,7 +66,7 @@ TEST(FuseCommandTest, ExampleFindsBothContacts) {
   EXPECT_EQ(contacts[1]["sources"], nlohmann::json({"tactile"}));
   EXPECT_TRUE(contacts[1]["force"].is_null());
   EXPECT_EQ(doc["rejected_total"]["nan"], 0);
-  EXPECT_EQ(doc["rejected_total"].size(), 11u);  // the whole published list
+  EXPECT_EQ(doc["rejected_total"].size(), fusion::kRejectReasonCount);  // the whole published list
 }
 
 TEST(FuseCommandTest, SameInputTwiceGivesIdenticalBytes) {

@@ -27,6 +27,11 @@ TEST(ValidateCommandTest, SeedsAreWholeNumbersAndAtMostOneHundred) {
     EXPECT_THROWS_MESSAGE(Seeds(bad), LoadError, "--seeds: got '.*', expected A-B of whole numbers");
   EXPECT_THROWS_MESSAGE(Seeds("5-1"), LoadError, "expected A-B with A <= B");
   EXPECT_THROWS_MESSAGE(Seeds("1-101"), LoadError, "at most 100 seeds");
+  ValidateOptions five;
+  five.seeds = "1-6";
+  EXPECT_THROWS_MESSAGE(ParseSeeds(five, 5), LoadError, "at most 5 seeds: the scenario's max_seeds");
+  five.seeds = "1-5";
+  EXPECT_EQ(ParseSeeds(five, 5).size(), 5u);
   ValidateOptions single;
   single.seed = 3;
   EXPECT_EQ(ParseSeeds(single), (std::vector<int>{3}));

@@ -23,8 +23,24 @@
 namespace contactfusion::fusion {
 
 /// The integrator's configuration.
+/// What input may cost at most. Beyond a limit, input is refused and counted (a reason of
+/// its own), never fatal: a runaway generator or a hostile peer cannot exhaust memory or time.
+struct IntegratorLimits {
+  int max_sources{1024};                  ///< plugged at once (a plug beyond: too_many_sources)
+  int max_hypotheses_per_batch{1000000};  ///< a 640 x 480 range image is 307,200 (beyond: batch_too_large)
+  int max_voxels{4000000};                ///< voxels in the space, ~0.5 GB (new voxels beyond: space_full)
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("max_sources", &max_sources);
+    a->Visit("max_hypotheses_per_batch", &max_hypotheses_per_batch);
+    a->Visit("max_voxels", &max_voxels);
+  }
+};
+
 struct IntegratorSpec {
   HypothesisSpaceSpec space;
+  IntegratorLimits limits;
   /// Settings of a source plugged without settings of its own.
   SourceSettings default_source;
   /// Sources plugged from the start; their silence timers start at the first record.
@@ -33,6 +49,7 @@ struct IntegratorSpec {
   template <class Archive>
   void Serialize(Archive* a) {
     a->Visit("space", &space);
+    a->Visit("limits", &limits);
     a->Visit("default_source", &default_source);
     a->Visit("sources", &sources);
   }

@@ -24,6 +24,9 @@ enum class RejectReason : std::uint8_t {
   kSuperseded,       ///< rule: a buffered batch replaced by a newer one before fusion (batches)
   kNulled,           ///< rule: a stored entry deleted by a Null entry or region (entries)
   kInNull,           ///< rule: an arriving entry dropped inside a live Null (entries)
+  kTooManySources,   ///< invalid: plug beyond limits.max_sources (events)
+  kBatchTooLarge,    ///< invalid: a batch of more than limits.max_hypotheses_per_batch (batches)
+  kSpaceFull,        ///< limit: an entry for a new voxel while the space holds limits.max_voxels (entries)
   kCount
 };
 
@@ -34,7 +37,8 @@ inline constexpr std::array<RejectReason, kRejectReasonCount> kAllRejectReasons{
     RejectReason::kNan,         RejectReason::kLikelihoodRange, RejectReason::kOutOfBounds,
     RejectReason::kUnknownSource, RejectReason::kStaleStamp,    RejectReason::kTypeMismatch,
     RejectReason::kAlreadyPlugged, RejectReason::kInvalidSettings, RejectReason::kSuperseded,   RejectReason::kNulled,
-    RejectReason::kInNull};
+    RejectReason::kInNull,      RejectReason::kTooManySources,  RejectReason::kBatchTooLarge,
+    RejectReason::kSpaceFull};
 
 /// The published name ("nan", "likelihood_range", …).
 std::string_view ReasonName(RejectReason reason);

@@ -14,9 +14,13 @@ namespace contactfusion::scene {
 /// and point elements of real OBJ files are dropped); a missing material file is ignored.
 /// DAE: the file's `<unit meter>` and `<up_axis>` are read and applied here (assimp's own
 /// up-axis rotation is switched off).
-/// @throws LoadError naming the file when it cannot be read or has no triangles.
+/// At most `max_triangles` (a robot's collision meshes have thousands, a scanned object a
+/// few hundred thousand); a file more than 200 bytes per allowed triangle is refused unread.
+/// @throws LoadError naming the file when it cannot be read, has no triangles or too many.
+inline constexpr int kDefaultMaxMeshTriangles = 2000000;
 std::shared_ptr<const TriangleMesh> LoadMesh(const std::string& path,
-                                             const Eigen::Vector3d& scale = Eigen::Vector3d::Ones());
+                                             const Eigen::Vector3d& scale = Eigen::Vector3d::Ones(),
+                                             int max_triangles = kDefaultMaxMeshTriangles);
 
 /// Where to look for `package://NAME/rest`, `file://…` and relative mesh URIs.
 struct MeshSearch {

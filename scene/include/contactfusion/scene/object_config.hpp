@@ -47,11 +47,13 @@ struct SceneObjectsConfig {
   /// Folders besides the scene file's own that meshes may come from (relative to the file);
   /// a mesh anywhere else is refused (MeshSearch).
   std::vector<std::string> allowed_paths;
+  int max_mesh_triangles{kDefaultMaxMeshTriangles};  ///< per mesh file; more is refused
 
   template <class Archive>
   void Serialize(Archive* a) {
     a->Visit("objects", &objects);
     a->Visit("allowed_paths", &allowed_paths);
+    a->Visit("max_mesh_triangles", &max_mesh_triangles);
   }
 };
 

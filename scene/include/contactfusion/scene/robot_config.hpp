@@ -16,6 +16,7 @@
 
 #include "contactfusion/common/config_problem.hpp"
 #include "contactfusion/common/enum_names.hpp"
+#include "contactfusion/scene/mesh_loader.hpp"
 #include "contactfusion/scene/robot_model.hpp"
 
 namespace contactfusion::scene {
@@ -146,6 +147,7 @@ struct RobotConfig {
   /// Folders besides the URDFs' own and the package paths that meshes may come from
   /// (relative to the config); a mesh anywhere else is refused.
   std::vector<std::string> allowed_paths;
+  int max_mesh_triangles{kDefaultMaxMeshTriangles};  ///< per mesh file; more is refused
   std::optional<ForceTorqueConfig> force_torque;
   std::vector<TactilePadConfig> tactile_pads;
   std::optional<DepthCameraConfig> depth_camera;
@@ -162,6 +164,7 @@ struct RobotConfig {
     a->Visit("base_pose", &base_pose);
     a->Visit("package_paths", &package_paths);
     a->Visit("allowed_paths", &allowed_paths);
+    a->Visit("max_mesh_triangles", &max_mesh_triangles);
     a->Visit("force_torque", &force_torque);
     a->Visit("tactile_pads", &tactile_pads);
     a->Visit("depth_camera", &depth_camera);

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "contactfusion/scene/mesh_loader.hpp"
 #include "contactfusion/scene/robot_model.hpp"
 
 namespace contactfusion::scene {
@@ -14,6 +15,7 @@ struct UrdfOptions {
   bool use_environment{true};              ///< also CONTACTFUSION_PACKAGE_PATH, ROS_PACKAGE_PATH
   bool load_visual_meshes{true};
   std::vector<std::string> allowed_paths;  ///< meshes may also come from these (MeshSearch)
+  int max_mesh_triangles{kDefaultMaxMeshTriangles};  ///< per mesh file (LoadMesh)
 };
 
 /// Loads a URDF file: revolute, continuous, prismatic, fixed and mimic joints with limits;

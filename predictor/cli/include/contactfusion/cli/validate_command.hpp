@@ -23,8 +23,8 @@ struct ValidateOptions {
 };
 
 /// The seeds of `options` (--seeds A-B, else --seed). @throws LoadError for anything but two
-/// whole numbers A <= B, at most 100 seeds apart.
-std::vector<int> ParseSeeds(const ValidateOptions& options);
+/// whole numbers A <= B, at most `max_seeds` seeds (the scenario's max_seeds).
+std::vector<int> ParseSeeds(const ValidateOptions& options, int max_seeds = 100);
 
 /// @return 0; 2 for a bad scenario or option (the message names the file and key).
 int RunValidate(const ValidateOptions& options, std::ostream& out, std::ostream& err);

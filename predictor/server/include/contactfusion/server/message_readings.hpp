@@ -56,4 +56,9 @@ std::optional<Refusal> ReadObjectPose(const std::string& object, const dds::msg:
                                       const geometry_msgs_msg_dds__PoseWithCovariance_& pose, Reading* out,
                                       std::string* line);
 
+/// contactfusion_msgs/HypothesisBatch of another robot's server: its generator `source` as
+/// `prefix + source`, positions moved into this robot's world by X_WP.
+std::optional<Refusal> ReadSharedBatch(const dds::msg::HypothesisBatch& m, const std::string& prefix,
+                                       const Eigen::Isometry3d& X_WP, Reading* out);
+
 }  // namespace contactfusion::server

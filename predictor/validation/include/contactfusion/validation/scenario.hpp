@@ -117,10 +117,12 @@ struct ScenarioConfig {
   MirrorErrorConfig mirror_errors;
   ProtocolConfig protocol;
   std::vector<RowConfig> rows;  ///< empty: the contract's nine rows
+  int max_seeds{100};           ///< seeds one `validate --seeds A-B` run may have (each takes minutes)
 
   template <class Archive>
   void Serialize(Archive* a) {
     a->Visit("name", &name);
+    a->Visit("max_seeds", &max_seeds);
     a->Visit("robot", &robot);
     a->Visit("objects", &objects);
     a->Visit("service", &service);

@@ -1,0 +1,2 @@
+confidence:
+  weights: [1, 2]

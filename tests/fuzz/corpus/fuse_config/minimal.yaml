@@ -1,0 +1,2 @@
+integrator:
+  voxel_size: 0.005

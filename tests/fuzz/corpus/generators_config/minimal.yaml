@@ -1,0 +1,3 @@
+generators:
+  ft:
+    enabled: true
