@@ -25,6 +25,7 @@ cmake --build "$dir" -j "$jobs" >> "$dir.log" 2>&1 || { tail -50 "$dir.log"; ech
 built=$(date +%s)
 export ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:abort_on_error=0
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
+export LSAN_OPTIONS=suppressions=$PWD/tests/fuzz/lsan.supp  # urdfdom's own leak on malformed URDF, said there
 export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1
 echo "check: $kind: allocation_tests are not built (they replace malloc, as the sanitizer does); install.downstream is left out (a project built without the sanitizer cannot link its libraries)"
 (cd "$dir" && ctest --output-on-failure -j "$jobs" -E "install.downstream" --timeout 1200)

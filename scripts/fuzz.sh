@@ -26,6 +26,7 @@ targets=$(cd build-fuzz/tests/fuzz && ls fuzz_* | sed 's/^fuzz_//')
 mkdir -p fuzz-report
 export CYCLONEDDS_URI=file://$PWD/config/cyclonedds_loopback.xml
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
+export LSAN_OPTIONS=suppressions=$PWD/tests/fuzz/lsan.supp
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 status=0
 for t in $targets; do

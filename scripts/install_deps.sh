@@ -13,6 +13,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   chromium libjs-three libjs-chart.js
   cyclonedds-dev cyclonedds-tools libfastrtps-dev fastddsgen
+  openssl clang
 )
 
 missing=()

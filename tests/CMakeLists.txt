@@ -113,7 +113,8 @@ if(CONTACTFUSION_BUILD_TESTS)
   contactfusion_add_test_binary(server_tests
     predictor/server/message_readings_test.cpp
     predictor/server/input_monitor_test.cpp
-    predictor/server/prediction_server_test.cpp)
+    predictor/server/prediction_server_test.cpp
+    predictor/server/security_test.cpp)
   target_link_libraries(server_tests PRIVATE contactfusion_server contactfusion_client)
 
   # The fuzz harnesses (tests/fuzz): one library for libFuzzer's binaries and for CTest's

@@ -28,10 +28,22 @@ endforeach()
 
 contactfusion_library(contactfusion_dds dds
   src/entity.cpp
+  src/security.cpp
   src/ros_names.cpp
   ${generated})
 target_include_directories(contactfusion_dds PUBLIC $<BUILD_INTERFACE:${generated_dir}> $<INSTALL_INTERFACE:include/contactfusion/dds/generated>)
 target_link_libraries(contactfusion_dds PUBLIC CycloneDDS::ddsc)
+# DDS Security plugins: Debian installs them beside the library in a folder of their own.
+find_library(CONTACTFUSION_DDS_SECURITY_AUTH NAMES dds_security_auth
+  PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/libddsc0debian /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE} /usr/local/lib)
+if(CONTACTFUSION_DDS_SECURITY_AUTH)
+  get_filename_component(security_plugin_dir ${CONTACTFUSION_DDS_SECURITY_AUTH} DIRECTORY)
+else()
+  set(security_plugin_dir "")
+  message(STATUS "Cyclone DDS security plugins not found: serve --security will say so")
+endif()
+set_source_files_properties(src/security.cpp PROPERTIES COMPILE_DEFINITIONS
+  "CONTACTFUSION_DDS_SECURITY_PLUGIN_DIR=\"${security_plugin_dir}\"")
 install(DIRECTORY ${generated_dir}/ DESTINATION include/contactfusion/dds/generated FILES_MATCHING PATTERN "*.h")
 install(DIRECTORY idl msg srv DESTINATION share/contactfusion)
 # Generated code is not ours: its warnings are not counted.

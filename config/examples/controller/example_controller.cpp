@@ -13,16 +13,16 @@
 #include "contactfusion/client/contacts_client.hpp"
 
 int main(int argc, char** argv) {
-  std::string ns = "/";
   double seconds = 30, min_confidence = 0.8;
-  int domain = -1;  // CYCLONEDDS_URI's, else 0
+  contactfusion::client::ClientOptions options;  // namespace, domain (-1: CYCLONEDDS_URI's), security folder
   for (int i = 1; i + 1 < argc; i += 2) {
-    if (!std::strcmp(argv[i], "--namespace")) ns = argv[i + 1];
+    if (!std::strcmp(argv[i], "--namespace")) options.ns = argv[i + 1];
     if (!std::strcmp(argv[i], "--seconds")) seconds = std::atof(argv[i + 1]);
-    if (!std::strcmp(argv[i], "--domain")) domain = std::atoi(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--domain")) options.domain = std::atoi(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--security")) options.security_dir = argv[i + 1];
     if (!std::strcmp(argv[i], "--confidence")) min_confidence = std::atof(argv[i + 1]);
   }
-  contactfusion::client::ContactsClient client({ns, domain});
+  contactfusion::client::ContactsClient client(options);
   std::atomic<bool> moving{true};
   std::atomic<int> stops{0};
   client.OnContacts([&](const contactfusion::client::Contacts& cycle) {
@@ -41,7 +41,7 @@ int main(int argc, char** argv) {
       if (!made && !moving) moving = true;  // contact broken: the next move may start
   });
   if (!client.WaitForServer(std::chrono::milliseconds(static_cast<int>(seconds * 1000)))) {
-    std::printf("no contactfusion server on namespace %s (start `contactfusion serve`)\n", ns.c_str());
+    std::printf("no contactfusion server on namespace %s (start `contactfusion serve`)\n", options.ns.c_str());
     return 3;
   }
   const auto tare = client.Tare();

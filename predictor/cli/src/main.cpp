@@ -105,6 +105,9 @@ int Run(int argc, char** argv) {
   serve_cmd->add_option("--config", serve.config, "service YAML (default: config/service.yaml)");
   serve_cmd->add_option("--namespace", serve.ns, "ROS namespace of every topic and service (default /)");
   serve_cmd->add_option("--domain", serve.domain, "DDS domain id (default: CYCLONEDDS_URI's, else 0)");
+  serve_cmd->add_option("--security", serve.security_dir,
+                        "DDS Security: a folder with identity_ca.pem, cert.pem, key.pem, permissions_ca.pem, "
+                        "governance.p7s, permissions.p7s (scripts/make_security.sh)");
   serve_cmd->add_option("--record", serve.record, "also record every reading delivered (the replay input format)");
   serve_cmd->add_option("--markers-rate", serve.markers_rate, "Hz of the RViz markers (default 10; 0: none)");
   serve_cmd->add_option("--frame", serve.frame_id, "the world frame's name in the headers (default world)");
@@ -122,6 +125,7 @@ int Run(int argc, char** argv) {
   simrobot_cmd->add_option("--touches", simrobot.touches, "only the first N touches (default: all)");
   simrobot_cmd->add_option("--namespace", simrobot.ns, "the server's namespace (default /)");
   simrobot_cmd->add_option("--domain", simrobot.domain, "DDS domain id (default: CYCLONEDDS_URI's, else 0)");
+  simrobot_cmd->add_option("--security", simrobot.security_dir, "DDS Security folder of the robot's participant (as serve's)");
   simrobot_cmd->add_option("--remap", simrobot.remaps, "FROM:=TO, as the server's");
   simrobot_cmd->add_flag("--fast", simrobot.fast, "as fast as the server keeps up (each wrench waits for its cycle)");
   simrobot_cmd->add_option("--wait", simrobot.wait_s, "seconds to wait for the server (default 10)");

@@ -133,9 +133,9 @@ int RunSimRobot(const SimRobotOptions& options, std::ostream& out, std::ostream&
     dds::Remappings remaps;
     for (const std::string& r : options.remaps) remaps.Add(r);
     const scene::Robot robot = LoadRobot(scenario.robot);
-    participant = std::make_unique<dds::Participant>(options.domain);
+    participant = std::make_unique<dds::Participant>(options.domain, options.security_dir);
     publisher = std::make_unique<server::ReadingPublisher>(*participant, dds::NormalizeNamespace(options.ns), robot.tactile_pads, objects, remaps);
-    client = std::make_unique<client::ContactsClient>(client::ClientOptions{options.ns, options.domain});
+    client = std::make_unique<client::ContactsClient>(client::ClientOptions{options.ns, options.domain, options.security_dir});
   } catch (const std::exception& e) {
     err << "contactfusion simrobot: " << e.what() << '\n';
     return 2;

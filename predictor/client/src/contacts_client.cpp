@@ -97,7 +97,7 @@ struct ContactsClient::Impl {
   std::thread thread;
 
   explicit Impl(const ClientOptions& o)
-      : participant(o.domain),
+      : participant(o.domain, o.security_dir),
         ns(dds::NormalizeNamespace(o.ns)),
         contacts(participant, msg::Descriptor<msg::ContactArray>(), dds::TopicName(dds::ResolveName(ns, "contacts")), dds::kCyclesQos),
         tare(participant, dds::ResolveName(ns, "tare")),

@@ -1,5 +1,7 @@
 #include "contactfusion/dds/entity.hpp"
 
+#include "contactfusion/dds/security.hpp"
+
 namespace contactfusion::dds {
 
 dds_entity_t Check(dds_entity_t result, const std::string& what) {
@@ -7,10 +9,15 @@ dds_entity_t Check(dds_entity_t result, const std::string& what) {
   return result;
 }
 
-Participant::Participant(int domain)
-    : entity_(Check(dds_create_participant(domain < 0 ? DDS_DOMAIN_DEFAULT : static_cast<dds_domainid_t>(domain), nullptr, nullptr),
-                    "create participant on domain " + (domain < 0 ? std::string("default") : std::to_string(domain)) +
-                        " (is CYCLONEDDS_URI a valid configuration?)")) {}
+Participant::Participant(int domain, const std::string& security_dir) {
+  dds_qos_t* qos = security_dir.empty() ? nullptr : CreateSecurityQos(security_dir);
+  const dds_entity_t p = dds_create_participant(domain < 0 ? DDS_DOMAIN_DEFAULT : static_cast<dds_domainid_t>(domain), qos, nullptr);
+  if (qos) dds_delete_qos(qos);
+  const std::string where = "create participant on domain " + (domain < 0 ? std::string("default") : std::to_string(domain));
+  entity_ = Entity(Check(p, where + (security_dir.empty() ? " (is CYCLONEDDS_URI a valid configuration?)"
+                                                          : " with the security files of " + security_dir +
+                                                                " (do the certificates, governance and permissions match?)")));
+}
 
 namespace detail {
 

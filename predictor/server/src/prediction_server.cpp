@@ -116,7 +116,7 @@ struct PredictionServer::Impl {
   std::deque<DepthJob> depth_done;
 
   Impl(const ServerOptions& o, std::ostream* l)
-      : options(o), log(l), participant(o.domain), cycle_messages(o.frame_id), marker_messages(o.frame_id) {
+      : options(o), log(l), participant(o.domain, o.security_dir), cycle_messages(o.frame_id), marker_messages(o.frame_id) {
     for (const std::string& r : o.remaps) remaps.Add(r);
     options.ns = dds::NormalizeNamespace(o.ns);
     service = std::make_unique<predictor::PredictionService>(predictor::LoadServiceSetup(o.config));

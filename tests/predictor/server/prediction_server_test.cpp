@@ -112,7 +112,7 @@ bool Eventually(F&& f, std::chrono::milliseconds within = 5s) {
 
 TEST(PredictionServerTest, CyclesPerWrenchReachAClientAndServicesAnswer) {
   RunningServer s;
-  client::ContactsClient c({kNs, kDomain});
+  client::ContactsClient c({kNs, kDomain, ""});
   std::atomic<std::int64_t> newest{0};
   c.OnContacts([&](const client::Contacts& x) { newest = x.stamp_ns; });
   Robot robot;
@@ -136,7 +136,7 @@ TEST(PredictionServerTest, BadMessagesAreRefusedAndCountedWhileItKeepsCycling) {
   RunningServer s;
   Robot robot;
   Diagnostics diagnostics;
-  client::ContactsClient c({kNs, kDomain});
+  client::ContactsClient c({kNs, kDomain, ""});
   std::atomic<std::int64_t> newest{0};
   c.OnContacts([&](const client::Contacts& x) { newest = x.stamp_ns; });
   ASSERT_TRUE(robot.WaitMatched());
@@ -273,7 +273,7 @@ TEST(PredictionServerTest, SharePeerSpecGivesTheOtherWorldsPose) {
 
 TEST(ContactsClientTest, TareWithoutAServerSaysSo) {
   test::UseLoopbackDds();
-  client::ContactsClient c({"/nobody_here", kDomain});
+  client::ContactsClient c({"/nobody_here", kDomain, ""});
   const auto r = c.Tare(100ms);
   EXPECT_FALSE(r.success);
   EXPECT_NE(r.message.find("no server answers"), std::string::npos) << r.message;

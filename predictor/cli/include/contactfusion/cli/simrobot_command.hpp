@@ -21,6 +21,7 @@ struct SimRobotOptions {
   int jobs{2};            ///< threads simulating the touches before they are published
   std::string ns{"/"};
   int domain{-1};
+  std::string security_dir;  ///< DDS Security files (serve's --security)
   std::vector<std::string> remaps;
   /// Publish as fast as the server keeps up: each wrench waits for its cycle's contacts.
   bool fast{false};

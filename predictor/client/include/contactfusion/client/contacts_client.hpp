@@ -49,6 +49,7 @@ Contacts FromMessage(const dds::msg::ContactArray& m);
 struct ClientOptions {
   std::string ns{"/"};  ///< the server's namespace
   int domain{-1};       ///< DDS domain (< 0: CYCLONEDDS_URI's, else 0)
+  std::string security_dir;  ///< DDS Security files of this participant ("" for none)
 };
 
 class ContactsClient {

@@ -69,7 +69,8 @@ inline constexpr Qos kReliableQos{true, 10};
 /// One domain participant. `domain` < 0: Cyclone's default (CYCLONEDDS_URI, else domain 0).
 class Participant {
  public:
-  explicit Participant(int domain = -1);
+  /// `security_dir`: a folder of DDS Security files (security.hpp); empty: no security.
+  explicit Participant(int domain = -1, const std::string& security_dir = {});
   dds_entity_t get() const { return entity_.get(); }
 
  private:

@@ -18,6 +18,7 @@ struct ServerOptions {
   std::string config;              ///< service YAML
   std::string ns{"/"};             ///< ROS namespace of every topic and service
   int domain{-1};                  ///< DDS domain (< 0: CYCLONEDDS_URI's, else 0)
+  std::string security_dir;        ///< DDS Security files (dds/security.hpp); "" for none
   std::string record;              ///< also record every delivered reading here ("" for none)
   double markers_rate{10};         ///< Hz (0: no markers)
   double diagnostics_rate{1};      ///< Hz
