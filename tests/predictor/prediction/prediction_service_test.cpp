@@ -158,6 +158,24 @@ TEST(PredictionServiceTest, BadInputIsRefusedWithAReason) {
                           std::string(key) + ": expected a rate > 0 Hz, got 0");
 }
 
+// A refused wrench has no effect: it ran the simulator at its stamp before it was checked, so
+// NaN wrenches stamped in the future put simulator batches there (found by the server's flood
+// test: 3000 wrenches gave 9277 cycles).
+TEST(PredictionServiceTest, ARefusedWrenchLeavesNoBatchBehind) {
+  std::ostringstream record;
+  PredictionService service(LoadServiceSetup(ServiceYaml("")));
+  JsonlBatchRecorder recorder(&record);
+  ASSERT_FALSE(service.OnJointState(Timestamp(1'000'000), {"joint2", "joint4", "joint6", "joint7"}, {0.75, 1.45, 0.4, 0.6}));
+  service.Record(&recorder);
+  generators::WrenchReading r;
+  r.stamp = Timestamp(5'000'000'000'000);
+  r.force_S = Eigen::Vector3d(0, 0, -5);
+  r.torque_S = Eigen::Vector3d(std::numeric_limits<double>::quiet_NaN(), 0, 0);
+  ASSERT_TRUE(service.OnWrench(r).has_value());
+  EXPECT_EQ(record.str().find("\"stamp_ns\": 5000000000000"), std::string::npos) << record.str();
+  EXPECT_EQ(record.str().find("5000000000000"), std::string::npos) << record.str();
+}
+
 // Motion support predicts at motion_rate. Drive's joint states: one at 1 ms (before the
 // recording), then 30 recorded ones at 1.5, 2.5, …, 30.5 ms. At 1000 Hz all but the first
 // (0.5 ms after the one before) are due; at 100 Hz, 10.5, 20.5 and 30.5 ms (5 % early counts).

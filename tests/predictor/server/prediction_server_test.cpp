@@ -190,6 +190,81 @@ TEST(PredictionServerTest, BadMessagesAreRefusedAndCountedWhileItKeepsCycling) {
   EXPECT_EQ(s.rc, 0);
 }
 
+// A flood of malformed samples at 10 kHz beside the robot's 1 kHz: every cycle still comes,
+// and the flood is refused and counted (what a broken or hostile node on the network does).
+TEST(PredictionServerTest, AMalformedFloodAtTenKilohertzIsCountedWhileEveryCycleComes) {
+  RunningServer s;
+  Robot robot;
+  Diagnostics diagnostics;
+  client::ContactsClient c({kNs, kDomain, ""});
+  std::atomic<int> cycles{0};
+  std::atomic<std::int64_t> newest{0};
+  c.OnContacts([&](const client::Contacts& x) {
+    ++cycles;
+    newest = x.stamp_ns;
+  });
+  ASSERT_TRUE(robot.WaitMatched());
+  dds::Participant flood_participant(kDomain);
+  dds::Writer<msg::WrenchStamped> wrench(flood_participant, msg::Descriptor<msg::WrenchStamped>(), dds::TopicName(kNs + "/wrench"), dds::kSensorQos);
+  dds::Writer<msg::JointState> joints(flood_participant, msg::Descriptor<msg::JointState>(), dds::TopicName(kNs + "/joint_states"), dds::kSensorQos);
+  ASSERT_TRUE(Eventually([&] { return wrench.Matched() > 0 && joints.Matched() > 0 && c.WaitForServer(1s); }));
+  for (int i = 0; i < 50; ++i) {  // warm-up: the first cycles
+    robot.Step();
+    std::this_thread::sleep_for(1ms);
+  }
+  ASSERT_TRUE(Eventually([&] { return newest.load() == robot.t_ns; }));
+  const int before = cycles.load();
+
+  constexpr int kSteps = 3000;  // 3 s of the robot at 1 kHz, ten malformed samples per step
+  std::atomic<bool> flooding{true};
+  std::atomic<int> flooded{0};
+  std::thread flood([&] {
+    char empty[] = "", elbow[] = "elbow";
+    std::vector<char*> names{elbow};
+    std::vector<double> none;
+    auto next = std::chrono::steady_clock::now();
+    std::int64_t t = 5'000'000'000'000;
+    while (flooding) {
+      msg::WrenchStamped w{};
+      w.header = {msg::TimeFromNs(++t), empty};
+      w.wrench.torque.y = std::nan("");
+      wrench.Write(w);
+      msg::JointState j{};
+      j.header = {msg::TimeFromNs(++t), empty};
+      dds::View(&j.name, names);
+      dds::View(&j.position, none);
+      joints.Write(j);
+      flooded += 2;
+      next += std::chrono::microseconds(200);  // two samples per 200 us: 10 kHz
+      std::this_thread::sleep_until(next);
+    }
+  });
+  auto next = std::chrono::steady_clock::now();
+  for (int i = 0; i < kSteps; ++i) {
+    robot.Step();
+    next += 1ms;
+    std::this_thread::sleep_until(next);
+  }
+  flooding = false;
+  flood.join();
+  EXPECT_TRUE(Eventually([&] { return newest.load() == robot.t_ns; })) << "the cycle of the last wrench never came";
+  const int during = cycles.load() - before;
+  EXPECT_EQ(during, kSteps) << "cycles lost under the flood";
+  std::this_thread::sleep_for(400ms);  // the next diagnostics
+  const auto count = [&](const char* input, const char* key) {
+    const std::string v = diagnostics.Value(std::string("contactfusion: input ") + input, key);
+    return v.empty() ? 0L : std::stol(v);
+  };
+  const long refused = count("wrench", "refused_not_finite") + count("joint_states", "refused_wrong_size");
+  std::printf("flood: %d malformed samples sent in %d ms, %ld refused and counted, %d of %d cycles\n", flooded.load(), kSteps,
+              refused, during, kSteps);
+  // Best-effort samples may be dropped by DDS before the server sees them; what it sees it counts.
+  EXPECT_GE(refused, flooded.load() * 9 / 10);
+  EXPECT_LE(refused, flooded.load());
+  s.Stop();
+  EXPECT_EQ(s.rc, 0);
+}
+
 TEST(PredictionServerTest, PlugAndUnplugAtRunTime) {
   RunningServer s;
   dds::Participant p(kDomain);
