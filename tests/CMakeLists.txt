@@ -39,6 +39,7 @@ if(CONTACTFUSION_BUILD_TESTS)
   # Scene tests load robots through io's robot config reader (tests may use any layer).
   contactfusion_add_test_binary(scene_tests
     scene/mesh_loader_test.cpp
+    scene/png_writer_test.cpp
     scene/urdf_loader_test.cpp
     scene/kinematics_test.cpp
     scene/collision_world_test.cpp

@@ -95,6 +95,12 @@ std::vector<std::uint16_t> ReadPngGray16(const std::string& path, int* width, in
     const std::string type(bytes.begin() + static_cast<std::ptrdiff_t>(at + 4), bytes.begin() + static_cast<std::ptrdiff_t>(at + 8));
     const std::size_t data = at + 8;
     if (type == "IHDR") {
+      CF_THROW_UNLESS(length == 13, path, ": IHDR chunk of ", length, " bytes (a PNG's has 13)");
+      // The header's size is allocated before the data is inflated: a few bytes claiming a
+      // billion rows must not take gigabytes (a fuzzer's find). A depth image is far smaller.
+      constexpr std::uint32_t kMaxSide = 4096;
+      CF_THROW_UNLESS(u32(data) <= kMaxSide && u32(data + 4) <= kMaxSide, path, ": PNG of ", u32(data), " x ", u32(data + 4),
+                      " pixels; at most ", kMaxSide, " a side is read");
       w = static_cast<int>(u32(data));
       h = static_cast<int>(u32(data + 4));
       CF_THROW_UNLESS(bytes[data + 8] == 16 && bytes[data + 9] == 0 && bytes[data + 12] == 0, path,
