@@ -3,11 +3,16 @@
 #   scripts/check.sh asan    AddressSanitizer + UndefinedBehaviorSanitizer (GCC)
 #   scripts/check.sh ubsan   UndefinedBehaviorSanitizer alone
 #   scripts/check.sh tsan    ThreadSanitizer (the threaded parts: validation jobs, the server)
+#   scripts/check.sh KIND fast   the same without the multi-process scripts (serve + simrobot
+#                                pairs, Fast DDS interop): every GoogleTest case and the CLI
+#                                checks; what .ci/run runs under ASan + UBSan
 # Any report fails the run (halt_on_error). allocation_tests replace malloc to count
 # allocations, which fights the sanitizers' allocators: left out here, said so.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 kind=${1:-asan}
+scope=${2:-all}
+case "$scope" in all|fast) ;; *) echo "check: expected all or fast, got '$scope'" >&2; exit 2 ;; esac
 case "$kind" in
   asan) flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer" ;;
   ubsan) flags="-fsanitize=undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer" ;;
@@ -28,6 +33,11 @@ export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 export LSAN_OPTIONS=suppressions=$PWD/tests/fuzz/lsan.supp  # urdfdom's own leak on malformed URDF, said there
 export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1
 echo "check: $kind: allocation_tests are not built (they replace malloc, as the sanitizer does); install.downstream is left out (a project built without the sanitizer cannot link its libraries)"
-(cd "$dir" && ctest --output-on-failure -j "$jobs" -E "install.downstream" --timeout 1200)
+exclude="install.downstream"
+if [ "$scope" = fast ]; then
+  exclude="$exclude|^server\.|^interop\."
+  echo "check: $kind fast: the multi-process server and interop scripts are left out (each of their processes instrumented, they exceed their timeouts)"
+fi
+(cd "$dir" && ctest --output-on-failure -j "$jobs" -E "$exclude" --timeout 1200)
 end=$(date +%s)
-echo "check: $kind: ok (build $((built - start)) s, tests $((end - built)) s)"
+echo "check: $kind $scope: ok (build $((built - start)) s, tests $((end - built)) s)"

@@ -4,6 +4,8 @@
 
 #include <fstream>
 
+#include <yaml-cpp/depthguard.h>
+
 namespace contactfusion {
 
 YAML::Node LoadYamlFile(const std::string& path, const std::string& what) {
@@ -13,6 +15,9 @@ YAML::Node LoadYamlFile(const std::string& path, const std::string& what) {
   CF_THROW_UNLESS(in.good(), path, ": cannot open the ", what);
   try {
     return YAML::Load(in);
+  } catch (const YAML::DeepRecursion& e) {  // its own message says "bad file"
+    CF_THROW_UNLESS(false, path, ":", e.mark.line + 1, ": not valid YAML: nested deeper than ", e.depth(),
+                    " levels (no configuration needs more than a few)");
   } catch (const YAML::Exception& e) {
     CF_THROW_UNLESS(false, path, ":", e.mark.line + 1, ": not valid YAML: ", e.msg);
   } catch (const std::exception& e) {  // a read error (std::ios_failure), not the YAML's fault

@@ -51,22 +51,39 @@ Eigen::Vector3d Vec3(const json& j, const char* key, const std::string& where) {
 
 json V(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
 
+// An image file named by a reading: beside the readings file or below it, never elsewhere (a
+// recording names its images relative to itself; "/etc/shadow" or "../../x" would read any
+// file the user may read).
+std::filesystem::path ImageFile(const std::filesystem::path& dir, const std::string& name, const std::string& where,
+                                const char* key) {
+  std::error_code ec;
+  const std::filesystem::path folder = std::filesystem::weakly_canonical(dir.empty() ? "." : dir, ec);
+  const std::filesystem::path file = std::filesystem::weakly_canonical(folder / name, ec);
+  auto f = file.begin();
+  for (auto d = folder.begin(); d != folder.end(); ++d, ++f)
+    if (!d->empty() && (f == file.end() || *f != *d)) Fail(where, key, "'" + name + "' is outside the readings file's folder " + folder.string());
+  return file;
+}
+
 std::shared_ptr<const generators::DepthImage> ReadDepth(const json& j, Timestamp stamp, const std::string& where,
                                                         const std::filesystem::path& dir) {
   auto image = std::make_shared<generators::DepthImage>();
   image->stamp = stamp;
-  image->width = Field(j, "width", where, "pixels").get<int>();
-  image->height = Field(j, "height", where, "pixels").get<int>();
   // Positive, and no larger than a 4K sensor's each way: a typo must not allocate gigabytes.
-  constexpr int kMaxSide = 4096;
-  if (image->width <= 0 || image->width > kMaxSide)
-    Fail(where, "width", "got " + std::to_string(image->width) + ", expected 1.." + std::to_string(kMaxSide) + " pixels");
-  if (image->height <= 0 || image->height > kMaxSide)
-    Fail(where, "height", "got " + std::to_string(image->height) + ", expected 1.." + std::to_string(kMaxSide) + " pixels");
+  constexpr std::int64_t kMaxSide = 4096;
+  const auto side = [&](const char* key) {
+    const json& v = Field(j, key, where, "pixels");
+    const std::optional<std::int64_t> n = AsInt64(v);
+    if (!n) Fail(where, key, "got " + v.dump().substr(0, 40) + ", expected a whole number of pixels");
+    if (*n < 1 || *n > kMaxSide) Fail(where, key, "got " + std::to_string(*n) + ", expected 1.." + std::to_string(kMaxSide) + " pixels");
+    return static_cast<int>(*n);
+  };
+  image->width = side("width");
+  image->height = side("height");
   image->depth.resize(static_cast<std::size_t>(image->width) * image->height);
   if (j.contains("png")) {  // 16-bit PNG in millimetres, 0 = invalid
     if (!j["png"].is_string()) Fail(where, "png", "expected a file name");
-    const std::filesystem::path p = dir / j["png"].get<std::string>();
+    const std::filesystem::path p = ImageFile(dir, j["png"].get<std::string>(), where, "png");
     int w = 0, h = 0;
     std::vector<std::uint16_t> mm;
     try {
@@ -80,7 +97,7 @@ std::shared_ptr<const generators::DepthImage> ReadDepth(const json& j, Timestamp
   } else {
     const json& raw = Field(j, "raw", where, "a float32 file of width x height metres, or png");
     if (!raw.is_string()) Fail(where, "raw", "expected a file name");
-    const std::filesystem::path p = dir / raw.get<std::string>();
+    const std::filesystem::path p = ImageFile(dir, raw.get<std::string>(), where, "raw");
     std::ifstream f(p, std::ios::binary);
     if (!f.good()) Fail(where, "raw", "cannot open " + p.string());
     f.read(reinterpret_cast<char*>(image->depth.data()), static_cast<std::streamsize>(image->depth.size() * sizeof(float)));

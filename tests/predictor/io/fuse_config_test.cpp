@@ -83,6 +83,12 @@ TEST(FuseConfigTest, MissingFileAndBadYamlNameThePath) {
   EXPECT_THROWS_MESSAGE(LoadFuseConfig(test::WriteTempFile("bad.yaml", "a: [1, 2\n")), LoadError, "bad.yaml:[0-9]+: not valid YAML");
 }
 
+TEST(FuseConfigTest, DeepNestingNamesTheDepthNotABadFile) {
+  // yaml-cpp stops at 500 levels with the message "bad file".
+  const std::string path = test::WriteTempFile("deep.yaml", "a: " + std::string(600, '[') + std::string(600, ']') + "\n");
+  EXPECT_THROWS_MESSAGE(LoadFuseConfig(path), LoadError, "deep.yaml:1: not valid YAML: nested deeper than 500 levels");
+}
+
 TEST(FuseConfigTest, SourceSettingsFromJsonText) {
   std::vector<std::string> errors;
   const auto s = ParseSourceSettings(R"({"type": "support", "ttl": 0.25, "gating": true})", "in.jsonl:4: settings",

@@ -130,6 +130,20 @@ TEST(ReadingsTest, DepthFromARawFileRelativeToTheReadings) {
   EXPECT_THROW(Parse(R"({"type": "depth", "stamp_ns": 3, "width": 4, "height": 2, "raw": "ReadingsTest.depth.raw"})"), InputError);
 }
 
+TEST(ReadingsTest, DepthImageSizesAndFilesAreChecked) {
+  EXPECT_THROWS_MESSAGE(ParseReading(R"({"type": "depth", "stamp_ns": 5, "width": "abc", "height": 2, "raw": "d.raw"})", "r:1", "."),
+                        InputError, "r:1: width: got \"abc\", expected a whole number of pixels");
+  EXPECT_THROWS_MESSAGE(ParseReading(R"({"type": "depth", "stamp_ns": 5, "width": 99999999999, "height": 2, "raw": "d.raw"})", "r:2", "."),
+                        InputError, "r:2: width: got 99999999999, expected 1..4096 pixels");
+  // Image files stay beside the readings: no reading of /etc/hostname as depth.
+  EXPECT_THROWS_MESSAGE(ParseReading(R"({"type": "depth", "stamp_ns": 5, "width": 2, "height": 2, "raw": "../../../../../../etc/hostname"})",
+                                     "r:3", ::testing::TempDir()),
+                        InputError, "r:3: raw: '../../../../../../etc/hostname' is outside the readings file's folder");
+  EXPECT_THROWS_MESSAGE(ParseReading(R"({"type": "depth", "stamp_ns": 5, "width": 2, "height": 2, "png": "/etc/hostname"})", "r:4",
+                                     ::testing::TempDir()),
+                        InputError, "r:4: png: '/etc/hostname' is outside");
+}
+
 TEST(ReadingsTest, StampsBeyondInt64AndDeepNestingAreLineErrors) {
   // 2^63 was read as a negative stamp; deep nesting crashed.
   EXPECT_THROWS_MESSAGE(ParseReading(R"({"type": "tare", "stamp_ns": 9223372036854775808})", "r:1", "."), InputError,
