@@ -6,7 +6,11 @@ if(CONTACTFUSION_BUILD_TESTS)
   # One test binary per target, its files mirroring the target's folder; each file tests one
   # header. Tests find the built-in data through the binary's own ../share/contactfusion
   # (build/tests → build/share/contactfusion), exactly as the installed command does.
+  # LOCK NAME: the binary's cases never run at the same time as others holding NAME (the
+  # in-process server tests share one DDS domain and namespace).
   function(contactfusion_add_test_binary name)
+    cmake_parse_arguments(arg "" "LOCK" "" ${ARGN})
+    set(ARGN ${arg_UNPARSED_ARGUMENTS})
     add_executable(${name} ${ARGN})
     target_link_libraries(${name} PRIVATE GTest::gtest_main)
     target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -14,7 +18,11 @@ if(CONTACTFUSION_BUILD_TESTS)
     target_compile_definitions(${name} PRIVATE
       CONTACTFUSION_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
       CONTACTFUSION_ROBOTS_DIR="${CONTACTFUSION_ROBOTS_DIR}")
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+    if(arg_LOCK)
+      gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES RESOURCE_LOCK ${arg_LOCK})
+    else()
+      gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+    endif()
   endfunction()
 
   contactfusion_add_test_binary(common_tests
@@ -115,7 +123,8 @@ if(CONTACTFUSION_BUILD_TESTS)
     predictor/server/message_readings_test.cpp
     predictor/server/input_monitor_test.cpp
     predictor/server/prediction_server_test.cpp
-    predictor/server/security_test.cpp)
+    predictor/server/security_test.cpp
+    LOCK server_test_domain)
   target_link_libraries(server_tests PRIVATE contactfusion_server contactfusion_client)
 
   # The fuzz harnesses (tests/fuzz): one library for libFuzzer's binaries and for CTest's
