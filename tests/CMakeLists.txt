@@ -29,7 +29,8 @@ if(CONTACTFUSION_BUILD_TESTS)
     fusion/common/enum_names_test.cpp
     fusion/common/yaml_archive_test.cpp
     fusion/common/output_file_test.cpp
-    fusion/common/utf8_test.cpp)
+    fusion/common/utf8_test.cpp
+    fusion/common/file_reader_test.cpp)
   target_link_libraries(common_tests PRIVATE contactfusion_common)
 
   contactfusion_add_test_binary(fusion_tests

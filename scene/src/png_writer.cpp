@@ -9,6 +9,7 @@
 #include <string>
 
 #include "contactfusion/common/error.hpp"
+#include "contactfusion/common/file_reader.hpp"
 
 namespace contactfusion::scene {
 namespace {
@@ -78,9 +79,8 @@ void WritePngGray16(const std::string& path, int width, int height, const std::v
 }
 
 std::vector<std::uint16_t> ReadPngGray16(const std::string& path, int* width, int* height) {
-  std::ifstream in(path, std::ios::binary);
-  CF_THROW_UNLESS(in.good(), path, ": cannot open the PNG file");
-  const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string file = ReadWholeFile(path, "the PNG file");
+  const std::vector<std::uint8_t> bytes(file.begin(), file.end());
   const std::uint8_t signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
   CF_THROW_UNLESS(bytes.size() > 8 && std::equal(signature, signature + 8, bytes.begin()), path, ": not a PNG file");
   auto u32 = [&](std::size_t at) {

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "contactfusion/common/error.hpp"
+#include "contactfusion/common/file_reader.hpp"
 #include "contactfusion/common/utf8.hpp"
 #include "contactfusion/scene/mesh_loader.hpp"
 
@@ -272,12 +273,9 @@ RobotModel ParseUrdf(const std::string& xml, const std::string& model_dir, const
 }
 
 RobotModel LoadUrdf(const std::string& path, const UrdfOptions& options) {
-  std::ifstream in(path);
-  CF_THROW_UNLESS(in.good(), path, ": cannot open the URDF file");
-  std::stringstream ss;
-  ss << in.rdbuf();
+  const std::string xml = ReadWholeFile(path, "the URDF file");
   const std::string dir = std::filesystem::absolute(path).parent_path().string();
-  return ParseUrdf(ss.str(), dir, path, options);
+  return ParseUrdf(xml, dir, path, options);
 }
 
 }  // namespace contactfusion::scene

@@ -1,20 +1,15 @@
 #include "contactfusion/common/yaml_file.hpp"
 
-#include <filesystem>
-
-#include <fstream>
+#include "contactfusion/common/file_reader.hpp"
 
 #include <yaml-cpp/depthguard.h>
 
 namespace contactfusion {
 
 YAML::Node LoadYamlFile(const std::string& path, const std::string& what) {
-  std::error_code ec;
-  CF_THROW_UNLESS(!std::filesystem::is_directory(path, ec), path, ": is a folder, not the ", what);
-  std::ifstream in(path);
-  CF_THROW_UNLESS(in.good(), path, ": cannot open the ", what);
+  const std::string text = ReadWholeFile(path, "the " + what);
   try {
-    return YAML::Load(in);
+    return YAML::Load(text);
   } catch (const YAML::DeepRecursion& e) {  // its own message says "bad file"
     CF_THROW_UNLESS(false, path, ":", e.mark.line + 1, ": not valid YAML: nested deeper than ", e.depth(),
                     " levels (no configuration needs more than a few)");

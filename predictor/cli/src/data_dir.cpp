@@ -38,4 +38,17 @@ std::string OutputThatIsTheInput(const std::string& input, const std::vector<std
   return {};
 }
 
+std::string OutputNamedTwice(const std::vector<std::string>& outputs) {
+  std::vector<fs::path> seen;
+  for (const std::string& out : outputs) {
+    if (out.empty() || out == "-") continue;
+    std::error_code ec;
+    const fs::path p = fs::weakly_canonical(out, ec);
+    for (const fs::path& s : seen)
+      if (s == p) return out;
+    seen.push_back(p);
+  }
+  return {};
+}
+
 }  // namespace contactfusion::predictor

@@ -115,6 +115,10 @@ int RunFuse(const FuseOptions& options, std::istream& stdin_stream, std::ostream
     err << "contactfusion fuse: " << same << ": is the input; refusing to write over it\n";
     return 2;
   }
+  if (const std::string twice = OutputNamedTwice({options.output, options.octomap, options.ply}); !twice.empty()) {
+    err << "contactfusion fuse: " << twice << ": named by two of --output, --octomap, --ply\n";
+    return 2;
+  }
   CommandInput input(options.input, stdin_stream);
   if (!input.ok()) {
     err << "contactfusion fuse: " << options.input << ": cannot open the input file\n";

@@ -76,6 +76,10 @@ int RunReplay(const ReplayOptions& options, std::istream& stdin_stream, std::ost
     err << "contactfusion replay: " << same << ": is the input; refusing to write over it\n";
     return 2;
   }
+  if (const std::string twice = OutputNamedTwice({options.output, options.record}); !twice.empty()) {
+    err << "contactfusion replay: " << twice << ": named by both --output and --record\n";
+    return 2;
+  }
   CommandInput input(options.input, stdin_stream);
   if (!input.ok()) {
     err << "contactfusion replay: " << options.input << ": cannot open the readings\n";

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+
 #include <cstdlib>
 #include <filesystem>
 
@@ -32,6 +35,21 @@ TEST(DataDirTest, TheEnvironmentOverridesAndIsChecked) {
   setenv("CONTACTFUSION_DATA_DIR", "/nonexistent/contactfusion", 1);
   EXPECT_THROWS_MESSAGE(DataDir(), LoadError, "CONTACTFUSION_DATA_DIR=/nonexistent/contactfusion: expected a folder holding config/");
   unsetenv("CONTACTFUSION_DATA_DIR");
+}
+
+TEST(DataDirTest, AnOutputIsNeitherAnInputNorNamedTwice) {
+  const std::string dir = ::testing::TempDir() + "DataDirTest.outputs/";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir + "in.jsonl") << "{}\n";
+  std::filesystem::create_hard_link(dir + "in.jsonl", dir + "hard.jsonl");
+  EXPECT_EQ(OutputThatIsTheInput(dir + "in.jsonl", {dir + "out.json", dir + "hard.jsonl"}), dir + "hard.jsonl");
+  EXPECT_EQ(OutputThatIsTheInput(dir + "in.jsonl", {dir + "./in.jsonl"}), dir + "./in.jsonl");
+  EXPECT_EQ(OutputThatIsTheInput("-", {dir + "in.jsonl"}), "");
+  // replay --output X --record X wrote one, then failed to rename the other onto it.
+  EXPECT_EQ(OutputNamedTwice({dir + "a.json", dir + "b.json"}), "");
+  EXPECT_EQ(OutputNamedTwice({dir + "a.json", "", dir + "./a.json"}), dir + "./a.json");
+  EXPECT_EQ(OutputNamedTwice({"-", "-"}), "") << "standard output may be named by several";
 }
 
 }  // namespace

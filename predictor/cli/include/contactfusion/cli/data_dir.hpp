@@ -21,4 +21,8 @@ std::string DataFile(const std::string& relative);
 /// different spellings), or empty: a command refuses to write over what it reads.
 std::string OutputThatIsTheInput(const std::string& input, const std::vector<std::string>& outputs);
 
+/// An output named twice among `outputs` (the same path, spelled alike or not), or empty: the
+/// second writer would replace the first's file after a run that reported both written.
+std::string OutputNamedTwice(const std::vector<std::string>& outputs);
+
 }  // namespace contactfusion::predictor
