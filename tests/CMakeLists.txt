@@ -185,6 +185,12 @@ if(CONTACTFUSION_BUILD_TESTS)
     COMMAND sh -c "( head -n 30 \"$2\"; sleep 9 ) | timeout 7 \"$1\" replay - > \"$3\"; grep -q stamp_ns \"$3\" && echo streamed"
             sh ${cf} ${PROJECT_SOURCE_DIR}/config/examples/readings.jsonl ${CMAKE_CURRENT_BINARY_DIR}/replay_pipe.json)
   set_tests_properties(cli.replay_streams_in_a_pipe PROPERTIES PASS_REGULAR_EXPRESSION "streamed")
+  # A corpus of bad and extreme inputs across the commands: each a clear error naming what is
+  # wrong, in time, no signal, no file touched that was not to be written.
+  add_test(NAME cli.hostile_inputs
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/predictor/cli/hostile_inputs.py ${cf} ${PROJECT_SOURCE_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/hostile_inputs)
+  set_tests_properties(cli.hostile_inputs PROPERTIES PASS_REGULAR_EXPRESSION "hostile inputs: ok" TIMEOUT 900)
   add_test(NAME cli.inspect_builtin
     COMMAND contactfusion inspect ${PROJECT_SOURCE_DIR}/config/robots/builtin.yaml --joints joint2=0.5,joint4=1.2)
   set_tests_properties(cli.inspect_builtin PROPERTIES PASS_REGULAR_EXPRESSION "\"name\": \"finger3_distal\"")

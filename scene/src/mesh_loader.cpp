@@ -177,7 +177,7 @@ void CheckAllowed(const std::string& uri, const std::string& file, const MeshSea
   std::string listed;
   for (const auto& root : roots) {
     if (root.empty()) continue;
-    const fs::path folder = fs::weakly_canonical(root, ec);
+    const fs::path folder = fs::weakly_canonical(fs::absolute(root), ec);
     if (!ec && !real.empty() && IsUnder(real, folder)) return;
     listed += "\n    " + root;
   }

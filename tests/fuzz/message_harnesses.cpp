@@ -29,13 +29,20 @@ using predictor::Reading;
 struct Decoder {
   const dds_topic_descriptor_t* descriptor{nullptr};
   const ddsi_sertype* type{nullptr};
+  std::shared_ptr<void> endpoints;  ///< the writer and reader that keep the type alive
 };
 
 template <class T>
 Decoder MakeDecoder(dds::Participant& participant, const char* name) {
   const std::string topic = std::string("contactfusion_fuzz_") + name;
-  auto* writer = new dds::Writer<T>(participant, msg::Descriptor<T>(), topic, dds::kReliableQos);
-  auto* reader = new dds::Reader<T>(participant, msg::Descriptor<T>(), topic, dds::kReliableQos);
+  struct Endpoints {
+    dds::Writer<T> writer;
+    dds::Reader<T> reader;
+  };
+  auto endpoints = std::make_shared<Endpoints>(Endpoints{dds::Writer<T>(participant, msg::Descriptor<T>(), topic, dds::kReliableQos),
+                                                         dds::Reader<T>(participant, msg::Descriptor<T>(), topic, dds::kReliableQos)});
+  auto* writer = &endpoints->writer;
+  auto* reader = &endpoints->reader;
   T sample{};  // zero: empty strings and sequences
   writer->Write(sample);
   ddsi_serdata* data = nullptr;
@@ -45,8 +52,9 @@ Decoder MakeDecoder(dds::Participant& participant, const char* name) {
     std::fprintf(stderr, "fuzz: no sample of %s came back; is DDS working here?\n", name);
     std::abort();
   }
-  // The writer and reader stay alive (leaked on purpose): they own the type.
-  return {msg::Descriptor<T>(), data->type};
+  const ddsi_sertype* type = data->type;
+  ddsi_serdata_unref(data);  // the type lives on with the reader
+  return {msg::Descriptor<T>(), type, endpoints};
 }
 
 struct Setup {

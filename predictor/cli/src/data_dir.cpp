@@ -43,7 +43,7 @@ std::string OutputNamedTwice(const std::vector<std::string>& outputs) {
   for (const std::string& out : outputs) {
     if (out.empty() || out == "-") continue;
     std::error_code ec;
-    const fs::path p = fs::weakly_canonical(out, ec);
+    const fs::path p = fs::weakly_canonical(fs::absolute(out), ec);  // absolute: a relative name with no existing part stays relative
     for (const fs::path& s : seen)
       if (s == p) return out;
     seen.push_back(p);

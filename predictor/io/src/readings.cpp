@@ -57,7 +57,7 @@ json V(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
 std::filesystem::path ImageFile(const std::filesystem::path& dir, const std::string& name, const std::string& where,
                                 const char* key) {
   std::error_code ec;
-  const std::filesystem::path folder = std::filesystem::weakly_canonical(dir.empty() ? "." : dir, ec);
+  const std::filesystem::path folder = std::filesystem::weakly_canonical(std::filesystem::absolute(dir.empty() ? "." : dir), ec);
   const std::filesystem::path file = std::filesystem::weakly_canonical(folder / name, ec);
   auto f = file.begin();
   for (auto d = folder.begin(); d != folder.end(); ++d, ++f)
