@@ -6,13 +6,17 @@
 #   scripts/check.sh KIND fast   the same without the multi-process scripts (serve + simrobot
 #                                pairs, Fast DDS interop): every GoogleTest case and the CLI
 #                                checks; what .ci/run runs under ASan + UBSan
+#   scripts/check.sh tsan threads    only the binaries with threads of their own — the server
+#                                (fusion, depth and client threads), the validation's jobs, the
+#                                service's depth preparer — built and run directly
 # Any report fails the run (halt_on_error). allocation_tests replace malloc to count
 # allocations, which fights the sanitizers' allocators: left out here, said so.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 kind=${1:-asan}
 scope=${2:-all}
-case "$scope" in all|fast) ;; *) echo "check: expected all or fast, got '$scope'" >&2; exit 2 ;; esac
+case "$scope" in all|fast|threads) ;; *) echo "check: expected all, fast or threads, got '$scope'" >&2; exit 2 ;; esac
+threaded="server_tests validation_tests prediction_tests"
 case "$kind" in
   asan) flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer" ;;
   ubsan) flags="-fsanitize=undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer" ;;
@@ -26,13 +30,26 @@ start=$(date +%s)
 cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCONTACTFUSION_BUILD_BENCHMARKS=OFF \
   -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_C_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="$flags" \
   -DCMAKE_SHARED_LINKER_FLAGS="$flags" > "$dir.log" 2>&1 || { cat "$dir.log"; exit 1; }
-cmake --build "$dir" -j "$jobs" >> "$dir.log" 2>&1 || { tail -50 "$dir.log"; echo "check: build failed ($dir.log)" >&2; exit 1; }
+targets=""
+[ "$scope" = threads ] && targets="--target $threaded"
+# shellcheck disable=SC2086
+cmake --build "$dir" -j "$jobs" $targets >> "$dir.log" 2>&1 || { tail -50 "$dir.log"; echo "check: build failed ($dir.log)" >&2; exit 1; }
 built=$(date +%s)
 export ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:abort_on_error=0
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 export LSAN_OPTIONS=suppressions=$PWD/tests/fuzz/lsan.supp  # urdfdom's own leak on malformed URDF, said there
 export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1
 echo "check: $kind: allocation_tests are not built (they replace malloc, as the sanitizer does); install.downstream is left out (a project built without the sanitizer cannot link its libraries)"
+if [ "$scope" = threads ]; then
+  export CYCLONEDDS_URI=file://$PWD/config/cyclonedds_loopback.xml
+  for t in $threaded; do
+    echo "check: $kind: $t"
+    "$dir/tests/$t" --gtest_brief=1
+  done
+  end=$(date +%s)
+  echo "check: $kind $scope: ok (build $((built - start)) s, tests $((end - built)) s)"
+  exit 0
+fi
 exclude="install.downstream"
 if [ "$scope" = fast ]; then
   exclude="$exclude|^server\.|^interop\."
