@@ -17,9 +17,12 @@ kind=${1:-asan}
 scope=${2:-all}
 case "$scope" in all|fast|threads) ;; *) echo "check: expected all, fast or threads, got '$scope'" >&2; exit 2 ;; esac
 threaded="server_tests validation_tests prediction_tests"
+# -Wno-maybe-uninitialized: with the sanitizers' instrumentation GCC 12 reports libstdc++'s own
+# <regex> and <functional> internals as maybe-uninitialized (all in /usr/include, none in ours);
+# the normal build keeps the warning and has none.
 case "$kind" in
-  asan) flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer" ;;
-  ubsan) flags="-fsanitize=undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer" ;;
+  asan) flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -Wno-maybe-uninitialized" ;;
+  ubsan) flags="-fsanitize=undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -Wno-maybe-uninitialized" ;;
   tsan) flags="-fsanitize=thread -fno-omit-frame-pointer" ;;
   *) echo "check: expected asan, ubsan or tsan, got '$kind'" >&2; exit 2 ;;
 esac
