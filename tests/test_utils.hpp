@@ -25,6 +25,22 @@
 
 namespace contactfusion::test {
 
+/// True in a build under AddressSanitizer or ThreadSanitizer (GCC's __SANITIZE_*__ macros,
+/// clang's __has_feature). Their instrumentation makes code several times slower: what a test
+/// asserts about keeping up in real time (every cycle at 1 kHz under a flood) holds only
+/// without them; what it asserts about correctness holds in every build.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+inline constexpr bool kSanitized = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+inline constexpr bool kSanitized = true;
+#else
+inline constexpr bool kSanitized = false;
+#endif
+#else
+inline constexpr bool kSanitized = false;
+#endif
+
 /// Writes `text` to a file `name` in the temporary folder and returns its path. The name is
 /// prefixed with the running test's, because CTest runs tests in parallel processes that
 /// share the folder.

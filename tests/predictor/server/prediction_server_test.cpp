@@ -15,6 +15,7 @@
 #include "contactfusion/server/hypothesis_sharing.hpp"
 #include "contactfusion/server/reading_publisher.hpp"
 #include "predictor/dds/dds_test_env.hpp"
+#include "test_utils.hpp"
 
 namespace contactfusion::server {
 namespace {
@@ -249,7 +250,11 @@ TEST(PredictionServerTest, AMalformedFloodAtTenKilohertzIsCountedWhileEveryCycle
   flood.join();
   EXPECT_TRUE(Eventually([&] { return newest.load() == robot.t_ns; })) << "the cycle of the last wrench never came";
   const int during = cycles.load() - before;
-  EXPECT_EQ(during, kSteps) << "cycles lost under the flood";
+  // Real time: under a sanitizer the server falls behind and best-effort samples are dropped
+  // (measured under ASan beside a second build: 1377 of 3000 cycles, 11,452 of 29,980 refused).
+  if (!test::kSanitized) {
+    EXPECT_EQ(during, kSteps) << "cycles lost under the flood";
+  }
   std::this_thread::sleep_for(400ms);  // the next diagnostics
   const auto count = [&](const char* input, const char* key) {
     const std::string v = diagnostics.Value(std::string("contactfusion: input ") + input, key);
@@ -259,7 +264,10 @@ TEST(PredictionServerTest, AMalformedFloodAtTenKilohertzIsCountedWhileEveryCycle
   std::printf("flood: %d malformed samples sent in %d ms, %ld refused and counted, %d of %d cycles\n", flooded.load(), kSteps,
               refused, during, kSteps);
   // Best-effort samples may be dropped by DDS before the server sees them; what it sees it counts.
-  EXPECT_GE(refused, flooded.load() * 9 / 10);
+  if (!test::kSanitized) {
+    EXPECT_GE(refused, flooded.load() * 9 / 10);
+  }
+  EXPECT_GT(refused, 0);
   EXPECT_LE(refused, flooded.load());
   s.Stop();
   EXPECT_EQ(s.rc, 0);

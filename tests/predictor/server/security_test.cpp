@@ -150,8 +150,18 @@ TEST(SecurityTest, OnlyParticipantsOfTheCaReachTheFusionAndItsContacts) {
   stop = true;
   thread.join();
 
-  // The server's own count: exactly the robot's wrenches, none of the intruders'.
-  EXPECT_NE(log.str().find("wrench: " + std::to_string(kSteps) + " received, 0 refused"), std::string::npos) << log.str();
+  // The server's own count: the robot's wrenches (all of them in real time; under a sanitizer
+  // some best-effort samples are dropped), none of the intruders'.
+  const std::string summary = log.str();
+  const std::size_t at = summary.find("  wrench: ");
+  ASSERT_NE(at, std::string::npos) << summary;
+  const int received = std::stoi(summary.substr(at + 10));
+  if (!test::kSanitized) {
+    EXPECT_EQ(received, kSteps) << summary;
+  }
+  EXPECT_GT(received, 0) << summary;
+  EXPECT_LE(received, kSteps) << "an intruder's wrenches were counted\n" << summary;
+  EXPECT_NE(summary.find("wrench: " + std::to_string(received) + " received, 0 refused"), std::string::npos) << summary;
   EXPECT_EQ(ExitCode(plain), 0) << "a participant without certificates reached the server (1) or failed (2)";
   EXPECT_EQ(ExitCode(rogue), 0) << "a participant of another CA reached the server (1) or failed (2)";
 
