@@ -5,7 +5,7 @@
 #   scripts/check.sh tsan    ThreadSanitizer (the threaded parts: validation jobs, the server)
 #   scripts/check.sh KIND fast   the same without the multi-process scripts (serve + simrobot
 #                                pairs, Fast DDS interop): every GoogleTest case and the CLI
-#                                checks; what .ci/run runs under ASan + UBSan
+#                                checks (54 min with the normal suite: fits CI's 90)
 #   scripts/check.sh tsan threads    only the binaries with threads of their own — the server
 #                                (fusion, depth and client threads), the validation's jobs, the
 #                                service's depth preparer — built and run directly
