@@ -41,7 +41,7 @@ built=$(date +%s)
 export ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:abort_on_error=0
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 export LSAN_OPTIONS=suppressions=$PWD/tests/fuzz/lsan.supp  # urdfdom's own leak on malformed URDF, said there
-export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1
+export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=$PWD/tests/tsan.supp  # Cyclone DDS uninstrumented, said there
 echo "check: $kind: allocation_tests are not built (they replace malloc, as the sanitizer does); install.downstream is left out (a project built without the sanitizer cannot link its libraries)"
 if [ "$scope" = threads ]; then
   export CYCLONEDDS_URI=file://$PWD/config/cyclonedds_loopback.xml
