@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "contactfusion/common/error.hpp"
+#include "contactfusion/common/file_reader.hpp"
 
 namespace contactfusion::scene {
 namespace {
@@ -158,15 +159,6 @@ std::vector<std::string> MeshCandidates(const std::string& uri, const MeshSearch
 
 namespace {
 
-bool IsUnder(const fs::path& file, const fs::path& folder) {
-  auto f = file.begin();
-  for (auto d = folder.begin(); d != folder.end(); ++d, ++f) {
-    if (d->empty()) continue;  // a trailing separator
-    if (f == file.end() || *f != *d) return false;
-  }
-  return true;
-}
-
 // The file, symbolic links and ".." resolved, must lie under a folder the user gave.
 void CheckAllowed(const std::string& uri, const std::string& file, const MeshSearch& search) {
   std::error_code ec;
@@ -178,7 +170,7 @@ void CheckAllowed(const std::string& uri, const std::string& file, const MeshSea
   for (const auto& root : roots) {
     if (root.empty()) continue;
     const fs::path folder = fs::weakly_canonical(fs::absolute(root), ec);
-    if (!ec && !real.empty() && IsUnder(real, folder)) return;
+    if (!ec && !real.empty() && IsInsideFolder(real, folder)) return;
     listed += "\n    " + root;
   }
   throw LoadError("mesh '" + uri + "' is " + (real.empty() ? file : real.string()) +

@@ -28,4 +28,13 @@ std::string ReadWholeFile(const std::string& path, const std::string& what, std:
   return bytes;
 }
 
+bool IsInsideFolder(const std::filesystem::path& file, const std::filesystem::path& folder) {
+  auto f = file.begin();
+  for (auto d = folder.begin(); d != folder.end(); ++d, ++f) {
+    if (d->empty()) continue;  // a trailing separator
+    if (f == file.end() || *f != *d) return false;
+  }
+  return true;
+}
+
 }  // namespace contactfusion

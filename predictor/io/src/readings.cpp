@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "contactfusion/common/error.hpp"
+#include "contactfusion/common/file_reader.hpp"
 #include "contactfusion/io/fuse_config.hpp"
 #include "contactfusion/io/json_line.hpp"
 #include "contactfusion/scene/png_writer.hpp"
@@ -59,9 +60,7 @@ std::filesystem::path ImageFile(const std::filesystem::path& dir, const std::str
   std::error_code ec;
   const std::filesystem::path folder = std::filesystem::weakly_canonical(std::filesystem::absolute(dir.empty() ? "." : dir), ec);
   const std::filesystem::path file = std::filesystem::weakly_canonical(folder / name, ec);
-  auto f = file.begin();
-  for (auto d = folder.begin(); d != folder.end(); ++d, ++f)
-    if (!d->empty() && (f == file.end() || *f != *d)) Fail(where, key, "'" + name + "' is outside the readings file's folder " + folder.string());
+  if (!IsInsideFolder(file, folder)) Fail(where, key, "'" + name + "' is outside the readings file's folder " + folder.string());
   return file;
 }
 
