@@ -9,6 +9,7 @@ contactfusion_library(contactfusion_cli cli
   src/render_command.cpp
   src/replay_command.cpp
   src/validate_command.cpp
+  src/surprise_command.cpp
   src/calibrate_ft_command.cpp
   src/progress_bar.cpp
   src/serve_command.cpp

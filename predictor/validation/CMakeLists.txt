@@ -11,7 +11,10 @@ add_custom_command(OUTPUT ${report_assets_cpp}
 contactfusion_library(contactfusion_validation validation
   src/scenario.cpp
   src/sensor_models.cpp
+  src/touch_simulation.cpp
   src/runner.cpp
+  src/surprise_experiment.cpp
+  src/surprise_report.cpp
   src/touch_metrics.cpp
   src/confidence_fit.cpp
   src/report.cpp

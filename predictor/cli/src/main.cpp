@@ -12,6 +12,7 @@
 #include "contactfusion/cli/serve_command.hpp"
 #include "contactfusion/cli/simrobot_command.hpp"
 #include "contactfusion/cli/validate_command.hpp"
+#include "contactfusion/cli/surprise_command.hpp"
 #include "contactfusion/common/log.hpp"
 
 namespace {
@@ -92,6 +93,16 @@ int Run(int argc, char** argv) {
   bool no_progress = false;
   validate_cmd->add_flag("--no-progress", no_progress, "no progress bar (drawn only when standard error is a terminal)");
 
+  contactfusion::predictor::ValidateOptions surprise;
+  CLI::App* surprise_cmd = app.add_subcommand(
+      "surprise", "Run the surprise and refinement experiment: the mirror wrong on purpose (an unknown, a missing, a moved object)");
+  surprise_cmd->add_option("--scenario", surprise.scenario, "surprise scenario YAML (default: config/scenarios/surprise.yaml)");
+  auto* surprise_seed = surprise_cmd->add_option("--seed", surprise.seed, "the seed of the run (default 1)");
+  surprise_cmd->add_option("--seeds", surprise.seeds, "A-B: every seed from A to B; the figures pool them")->excludes(surprise_seed);
+  surprise_cmd->add_option("--jobs", surprise.jobs, "threads (default 2)");
+  surprise_cmd->add_option("--report", surprise.report, "output folder for results.json (default: surprise-report)");
+  surprise_cmd->add_flag("--no-progress", no_progress, "no progress bar (drawn only when standard error is a terminal)");
+
   contactfusion::predictor::CalibrateFtOptions calibrate;
   CLI::App* calibrate_cmd = app.add_subcommand(
       "calibrate-ft", "Estimate the hand's mass and centre of mass behind the F/T sensor from still poses");
@@ -154,6 +165,10 @@ int Run(int argc, char** argv) {
   }
   if (*simrobot_cmd) return contactfusion::predictor::RunSimRobot(simrobot, std::cout, std::cerr);
   if (*replay_cmd) return contactfusion::predictor::RunReplay(replay, std::cin, std::cout, std::cerr);
+  if (*surprise_cmd) {
+    surprise.progress = !no_progress && contactfusion::predictor::StderrIsTerminal();
+    return contactfusion::predictor::RunSurprise(surprise, std::cout, std::cerr);
+  }
   if (*validate_cmd) {
     validate.progress = !no_progress && contactfusion::predictor::StderrIsTerminal();
     return contactfusion::predictor::RunValidate(validate, std::cout, std::cerr);

@@ -182,7 +182,7 @@ void PredictionService::OnCycle(Timestamp stamp) {
   // Only the reported contacts share the measured force: a left-out one explains none of it.
   ApportionForces(integrator_->space(), &out.contacts, &force_scratch_);
   if (simulator_) {
-    simulator_->Penetrations(mirror_->kinematics(), surprise_.margin(), &penetrations_);
+    simulator_->Penetrations(mirror_->kinematics(), 0.0, &penetrations_);  // every one: the detector applies its margin
     surprise_.Detect(stamp, out.contacts, last_support_, penetrations_, &out.surprises);
   }
   times_.attribution_us = Since(start);
@@ -291,6 +291,11 @@ std::optional<Refusal> PredictionService::OnDepth(const generators::DepthImage& 
   if (!Fused("range")) return std::nullopt;  // read but not fused: skip the 3 ms of work
   depth_->Prepare(image, mirror_->kinematics(), &prepared_);
   return CommitDepth(image, &prepared_);
+}
+
+scene::PoseEstimate PredictionService::ObjectBelief(scene::ObjectIndex object) const {
+  if (simulator_ && simulator_->Sdf(object.value()) != nullptr) return simulator_->SamplingEstimate(object.value());
+  return mirror_->Snapshot().objects.at(object.value());
 }
 
 DepthPreparer* PredictionService::depth_preparer() { return depth_ && Fused("range") ? depth_.get() : nullptr; }

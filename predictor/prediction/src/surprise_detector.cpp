@@ -22,6 +22,7 @@ void SurpriseDetector::Detect(Timestamp stamp, const std::vector<AttributedConta
   // One `missing` event per object: its deepest unexplained penetration.
   std::vector<const generators::SimulatorSupportGenerator::Penetration*> deepest;
   for (const auto& p : penetrations) {
+    if (p.depth <= margin_) continue;
     bool sensed_here = false;
     for (const AttributedContact& a : sensed)
       if ((a.contact.centroid_W - p.p_W).norm() <= radius_) {

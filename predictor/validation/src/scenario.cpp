@@ -47,6 +47,35 @@ std::vector<Eigen::Vector3d> GenerateApproaches(int count, double azimuth_span_d
   return out;
 }
 
+void PrepareTargets(const std::string& path, const std::string& key, std::vector<TouchTargetConfig>* targets) {
+  CF_THROW_UNLESS(!targets->empty(), path, ": ", key, ": expected at least one object to touch");
+  for (std::size_t i = 0; i < targets->size(); ++i) {
+    TouchTargetConfig& t = (*targets)[i];
+    const std::string k = key + "[" + std::to_string(i) + "]";
+    CF_THROW_UNLESS(!t.object.empty(), path, ": ", k, ".object: expected an object name");
+    if (t.approaches.empty()) {
+      CF_THROW_UNLESS(t.directions > 0 && t.directions <= 100, path, ": ", k, ".directions: expected 1..100, got ", t.directions);
+      CF_THROW_UNLESS(t.azimuth_span_deg >= 0 && t.azimuth_span_deg <= 180, path, ": ", k,
+                      ".azimuth_span_deg: expected 0..180, got ", t.azimuth_span_deg);
+      t.approaches = GenerateApproaches(t.directions, t.azimuth_span_deg);
+    }
+    for (Eigen::Vector3d& d : t.approaches) {
+      CF_THROW_UNLESS(d.allFinite() && d.norm() > 1e-9, path, ": ", k, ".approaches: expected non-zero directions");
+      d.normalize();
+    }
+  }
+}
+
+void ValidateMirrorErrors(const std::string& path, const std::string& key, const MirrorErrorConfig& e) {
+  for (const auto& [name, value] : {std::pair<const char*, double>{"link_offset", e.link_offset},
+                                    {"object_position_sigma", e.object_position_sigma},
+                                    {"object_rotation_sigma_deg", e.object_rotation_sigma_deg},
+                                    {"moved_min", e.moved_min}, {"moved_max", e.moved_max}})
+    CF_THROW_UNLESS(std::isfinite(value) && value >= 0, path, ": ", key, ".", name, ": expected a finite value >= 0, got ", value);
+  CF_THROW_UNLESS(e.moved_min <= e.moved_max, path, ": ", key, ": expected moved_min <= moved_max, got ", e.moved_min, " > ",
+                  e.moved_max);
+}
+
 ScenarioConfig LoadScenario(const std::string& path) {
   ScenarioConfig c;
   ReadStrict(LoadYamlFile(path, "validation scenario"), path, &c);
@@ -59,22 +88,8 @@ ScenarioConfig LoadScenario(const std::string& path) {
   resolve(&c.robot, "robot");
   resolve(&c.objects, "objects");
   resolve(&c.service, "service");
-  CF_THROW_UNLESS(!c.targets.empty(), path, ": targets: expected at least one object to touch");
-  for (std::size_t i = 0; i < c.targets.size(); ++i) {
-    TouchTargetConfig& t = c.targets[i];
-    const std::string key = "targets[" + std::to_string(i) + "]";
-    CF_THROW_UNLESS(!t.object.empty(), path, ": ", key, ".object: expected an object name");
-    if (t.approaches.empty()) {
-      CF_THROW_UNLESS(t.directions > 0 && t.directions <= 100, path, ": ", key, ".directions: expected 1..100, got ", t.directions);
-      CF_THROW_UNLESS(t.azimuth_span_deg >= 0 && t.azimuth_span_deg <= 180, path, ": ", key,
-                      ".azimuth_span_deg: expected 0..180, got ", t.azimuth_span_deg);
-      t.approaches = GenerateApproaches(t.directions, t.azimuth_span_deg);
-    }
-    for (Eigen::Vector3d& d : t.approaches) {
-      CF_THROW_UNLESS(d.allFinite() && d.norm() > 1e-9, path, ": ", key, ".approaches: expected non-zero directions");
-      d.normalize();
-    }
-  }
+  PrepareTargets(path, "targets", &c.targets);
+  ValidateMirrorErrors(path, "mirror_errors", c.mirror_errors);
   const ProtocolConfig& p = c.protocol;
   CF_THROW_UNLESS(p.speed > 0 && p.standoff > 0 && p.overshoot > 0 && p.hold >= 0 && p.settle >= 0, path,
                   ": protocol: speed, standoff and overshoot must be > 0, hold and settle >= 0");

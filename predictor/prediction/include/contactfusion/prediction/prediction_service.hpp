@@ -187,6 +187,13 @@ class PredictionService {
   /// Every input refused since construction, by kind.
   const RefusalCounts& refusals() const { return refusals_; }
   const scene::SceneMirror& mirror() const { return *mirror_; }
+  /// What the simulator predicts object `object` from: the depth posterior once the camera
+  /// has seen it, else the mirror's estimate. @pre a mirror object.
+  scene::PoseEstimate ObjectBelief(scene::ObjectIndex object) const;
+  /// The latest cycle's robot surface points that the mirror puts inside an object (at its
+  /// estimate), however shallow; the surprise detector applies its margin. Empty without the
+  /// simulator.
+  const std::vector<generators::SimulatorSupportGenerator::Penetration>& penetrations() const { return penetrations_; }
   const StageTimes& stage_times() const { return times_; }
   const fusion::HypothesisSpace& space() const { return integrator_->space(); }
   const fusion::CondenserSpec& condenser() const { return condenser_; }

@@ -40,12 +40,27 @@ struct MirrorErrorConfig {
   double link_offset{0.002};              ///< m, U(±) per axis on every joint origin
   double object_position_sigma{0.02};     ///< m per axis
   double object_rotation_sigma_deg{2.0};  ///< per axis
+  /// Objects of the world the mirror does not have (an obstacle put in the hand's path); a
+  /// touch of one aims where it really is.
+  std::vector<std::string> unknown_to_mirror;
+  /// Objects the mirror has that are not in the world (taken away).
+  std::vector<std::string> absent_from_world;
+  /// Objects whose estimate is off by U(moved_min, moved_max) m in a horizontal direction
+  /// drawn uniformly, instead of the position noise (the rotation noise stays); the estimate's
+  /// stated covariance stays the noise's: the perception does not know it is wrong.
+  std::vector<std::string> moved;
+  double moved_min{0.03}, moved_max{0.06};
 
   template <class Archive>
   void Serialize(Archive* a) {
     a->Visit("link_offset", &link_offset);
     a->Visit("object_position_sigma", &object_position_sigma);
     a->Visit("object_rotation_sigma_deg", &object_rotation_sigma_deg);
+    a->Visit("unknown_to_mirror", &unknown_to_mirror);
+    a->Visit("absent_from_world", &absent_from_world);
+    a->Visit("moved", &moved);
+    a->Visit("moved_min", &moved_min);
+    a->Visit("moved_max", &moved_max);
   }
 };
 
@@ -137,6 +152,12 @@ struct ScenarioConfig {
 /// Reads `path` strictly; relative paths become absolute against its folder; empty rows
 /// become the contract's nine with the paper's figures. @throws LoadError (file:line: key).
 ScenarioConfig LoadScenario(const std::string& path);
+
+/// Generates each target's approaches (when it lists none) and checks them; `key` names the
+/// list in messages. @throws LoadError (file: key[i].field).
+void PrepareTargets(const std::string& path, const std::string& key, std::vector<TouchTargetConfig>* targets);
+/// @throws LoadError (file: key.field) for a negative or non-finite error, moved_min > moved_max.
+void ValidateMirrorErrors(const std::string& path, const std::string& key, const MirrorErrorConfig& e);
 
 /// The contract's rows (predictor/validation/README.md "Rows") with Table I's figures.
 std::vector<RowConfig> ContractRows();
