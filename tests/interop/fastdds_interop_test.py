@@ -66,7 +66,13 @@ def main():
     # The peer was subscribed before the robot started: it saw every cycle the robot saw.
     first = cyclone[0]["stamp_ns"] if cyclone else None
     fast = [c for c in fast if first is not None and c["stamp_ns"] >= first]
-    differ = sum(1 for a, b in zip(fast, cyclone) if a != b)
+    # Cycles of an earlier phase can share the first stamp (several cycles at one stamp, e.g.
+    # plug events): align the two sequences where they agree best, then compare one to one.
+    def differences(offset):
+        return sum(1 for a, b in zip(fast[offset:], cyclone) if a != b)
+    offset = min(range(0, max(0, len(fast) - len(cyclone)) + 1), key=differences)
+    fast = fast[offset:offset + len(cyclone)]
+    differ = differences(0)
     contacts = sum(len(c["contacts"]) for c in fast)
     print(f"{len(fast)} cycles decoded by Fast DDS, {len(cyclone)} by Cyclone, {differ} differ; {contacts} contacts")
     if not cyclone or len(fast) != len(cyclone) or differ or contacts == 0:
