@@ -22,11 +22,12 @@ Eigen::Isometry3d Apply(const Eigen::Isometry3d& X0, const Eigen::Matrix<double,
 }  // namespace
 
 RefinedPose RefinePose(const scene::ObjectSdf& sdf, const scene::PoseEstimate& prior,
-                       const std::vector<Eigen::Vector3d>& contacts_W, const RefinerConfig& config) {
+                       const std::vector<Eigen::Vector3d>& contacts_W, const RefinerConfig& config,
+                       const std::vector<double>& sigmas) {
   using Vector6d = Eigen::Matrix<double, 6, 1>;
   const scene::Matrix6d information =
       (prior.covariance + 1e-9 * scene::Matrix6d::Identity()).ldlt().solve(scene::Matrix6d::Identity());
-  const double w = 1.0 / (config.contact_sigma * config.contact_sigma);
+  const double w_default = 1.0 / (config.contact_sigma * config.contact_sigma);
 
   // Gauss–Newton from `delta`; returns the final cost and leaves H at the solution.
   auto solve = [&](Vector6d delta, scene::Matrix6d* H_out, int* iterations) {
@@ -38,7 +39,9 @@ RefinedPose RefinePose(const scene::ObjectSdf& sdf, const scene::PoseEstimate& p
       H = information;
       Vector6d g = information * delta;
       cost = delta.dot(information * delta);
-      for (const Eigen::Vector3d& c : contacts_W) {
+      for (std::size_t i = 0; i < contacts_W.size(); ++i) {
+        const Eigen::Vector3d& c = contacts_W[i];
+        const double w = sigmas.empty() ? w_default : 1.0 / (sigmas[i] * sigmas[i]);
         const Eigen::Vector3d v = c - X.translation();
         Eigen::Vector3d grad_O;
         const double d = sdf.Distance(Rt * v, &grad_O);

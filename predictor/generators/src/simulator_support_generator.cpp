@@ -95,24 +95,68 @@ void SimulatorSupportGenerator::Observe(const std::vector<Eigen::Vector3d>& poin
       environment = mirror_->objects()[o].environment && mirror_->collision().DistanceToObject(p, o, 0.01) <= 0.01;
     if (!environment) assigned_[static_cast<std::size_t>(best)].push_back(p);
   }
-  scene::RefinerConfig refiner;
-  refiner.contact_sigma = config_.depth_sigma;
-  refiner.robust_scale = config_.depth_robust_scale;
-  refiner.multi_start = false;
-  refiner.max_iterations = 15;
   for (std::size_t e = 0; e < objects_.size(); ++e) {
-    Posterior& post = posterior_[e];
     std::vector<Eigen::Vector3d>& pts = assigned_[e];
-    post.valid = static_cast<int>(pts.size()) >= config_.depth_min_points;
-    if (!post.valid) continue;
     if (static_cast<int>(pts.size()) > config_.depth_max_points) {  // evenly subsampled, in order
       const double step = static_cast<double>(pts.size()) / config_.depth_max_points;
       for (int i = 0; i < config_.depth_max_points; ++i) pts[static_cast<std::size_t>(i)] = pts[static_cast<std::size_t>(i * step)];
       pts.resize(static_cast<std::size_t>(config_.depth_max_points));
     }
-    post.prior = snapshot_.objects[objects_[e]];
-    post.posterior = scene::RefinePose(*sdf_[e], post.prior, pts, refiner).estimate;
   }
+  for (std::size_t e = 0; e < objects_.size(); ++e) UpdatePosterior(e);
+}
+
+void SimulatorSupportGenerator::SetTouches(int object, const std::vector<Eigen::Vector3d>& places, double sigma) {
+  mirror_->Snapshot(&snapshot_);
+  for (std::size_t e = 0; e < objects_.size(); ++e)
+    if (objects_[e] == object) {
+      touches_.resize(objects_.size());
+      touches_[e] = places;
+      touch_sigma_ = sigma;
+      UpdatePosterior(e);
+    }
+}
+
+// The posterior of entry e from the mirror's estimate (snapshot_), its depth points of the
+// latest Observe (when enough) and its touches, each point with its own σ.
+void SimulatorSupportGenerator::UpdatePosterior(std::size_t e) {
+  Posterior& post = posterior_[e];
+  const std::vector<Eigen::Vector3d>& touches = e < touches_.size() ? touches_[e] : no_points_;
+  const bool depth = static_cast<int>(assigned_[e].size()) >= config_.depth_min_points;
+  post.valid = depth || !touches.empty();
+  if (!post.valid) return;
+  points_.clear();
+  sigmas_.clear();
+  if (depth) {
+    points_ = assigned_[e];
+    sigmas_.assign(points_.size(), config_.depth_sigma);
+  }
+  points_.insert(points_.end(), touches.begin(), touches.end());
+  sigmas_.resize(points_.size(), touch_sigma_);
+  scene::RefinerConfig refiner;
+  refiner.robust_scale = config_.depth_robust_scale;
+  refiner.multi_start = false;
+  refiner.max_iterations = 15;
+  post.prior = snapshot_.objects[objects_[e]];
+  post.posterior = scene::RefinePose(*sdf_[e], post.prior, points_, refiner, sigmas_).estimate;
+}
+
+void SimulatorSupportGenerator::ObserveFreeSpace(const fusion::NullRegion& seen_through) {
+  absent_.resize(objects_.size(), false);
+  mirror_->Snapshot(&snapshot_);
+  for (std::size_t e = 0; e < objects_.size(); ++e) {
+    if (posterior_[e].valid) {
+      absent_[e] = false;  // the camera found it
+    } else if (seen_through.Contains(snapshot_.objects[objects_[e]].X_WO * object_bounds_O_[e].center())) {
+      absent_[e] = true;  // it sees through where the object's centre should be, and nothing of it
+    }  // else: not in view (occluded, outside the image): as before
+  }
+}
+
+bool SimulatorSupportGenerator::Absent(int object) const {
+  for (std::size_t e = 0; e < objects_.size() && e < absent_.size(); ++e)
+    if (objects_[e] == object) return absent_[e];
+  return false;
 }
 
 const scene::PoseEstimate& SimulatorSupportGenerator::SamplingEstimate(int object) const {
@@ -142,7 +186,7 @@ void SimulatorSupportGenerator::Penetrations(const scene::KinematicsData& data, 
   out->clear();
   mirror_->Snapshot(&snapshot_);
   for (std::size_t e = 0; e < objects_.size(); ++e) {
-    const Eigen::Isometry3d& X_WO = snapshot_.objects[objects_[e]].X_WO;
+    const Eigen::Isometry3d& X_WO = FromSnapshot(e).X_WO;  // the belief: the depth posterior once seen
     const Eigen::Isometry3d X_OW = X_WO.inverse();
     Eigen::AlignedBox3d object_W;
     for (int c = 0; c < 8; ++c) object_W.extend(X_WO * object_bounds_O_[e].corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));

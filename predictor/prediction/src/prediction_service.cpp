@@ -183,37 +183,42 @@ void PredictionService::OnCycle(Timestamp stamp) {
   ApportionForces(integrator_->space(), &out.contacts, &force_scratch_);
   if (simulator_) {
     simulator_->Penetrations(mirror_->kinematics(), 0.0, &penetrations_);  // every one: the detector applies its margin
-    surprise_.Detect(stamp, out.contacts, last_support_, penetrations_, &out.surprises);
+    const std::size_t objects = mirror_->objects().size();
+    beliefs_.sigma.assign(objects, 0.0);
+    beliefs_.absent.assign(objects, false);
+    for (std::size_t o = 0; o < objects; ++o) {
+      if (simulator_->Sdf(static_cast<int>(o)) == nullptr) continue;  // environment: never a surprise
+      beliefs_.sigma[o] = scene::PositionSigma(simulator_->SamplingEstimate(static_cast<int>(o)));
+      beliefs_.absent[o] = simulator_->Absent(static_cast<int>(o));
+    }
+    surprise_.Detect(stamp, out.contacts, last_support_, penetrations_, beliefs_, &out.surprises);
   }
   times_.attribution_us = Since(start);
   if (simulator_ && config_.refine) RefineFromTouches(&out);
 }
 
-// Scene refinement from earlier touches (TouchEpisodes): an object touched at three or more
-// distinct places (1 cm apart) gets its pose re-estimated from them and its prior, and the
-// mirror takes the result.
+// Scene refinement from earlier touches (TouchEpisodes): each place where an object was
+// touched joins the camera's points in the simulator's posterior of that object (one MAP
+// estimate from the mirror's estimate, the depth points and the touches, each point with its
+// σ), so a touch is weighed against what the camera sees rather than replacing it.
+// The rule where they disagree: a place is kept when its distance to the surface of the
+// current belief is within 3σ of what both allow, √(σ_touch² + σ_belief²); beyond, it is not
+// where this object was touched (a felt contact on a neighbouring finger, another object) and
+// is left out rather than bending the pose towards it.
 void PredictionService::RefineFromTouches(CycleOutput* cycle) {
+  constexpr double kTouchSigma = 0.01;  // m: a condensed contact's place is good to about a centimetre
   CycleOutput& out = *cycle;
-  // A place the object's current estimate (the depth posterior when there is one) puts more
-  // than 2σ + 1 cm from its surface is not where this object was touched (a felt contact on a
-  // neighbouring finger, most often): left out rather than bending the pose towards it.
   touches_->Observe(out.contacts, 0.01, [&](int object, const Eigen::Vector3d& place) {
     const scene::ObjectSdf* sdf = simulator_->Sdf(object);
     if (sdf == nullptr) return true;
     const scene::PoseEstimate& now = simulator_->SamplingEstimate(object);
-    return std::abs(sdf->Distance(now.X_WO.inverse() * place)) <= 2 * scene::PositionSigma(now) + 0.01;
+    const double sigma = std::hypot(kTouchSigma, scene::PositionSigma(now));
+    return std::abs(sdf->Distance(now.X_WO.inverse() * place)) <= 3 * sigma;
   });
-  scene::RefinerConfig refiner;
-  refiner.contact_sigma = 0.01;  // a condensed contact is good to about a centimetre, not to a probe's 3 mm
-  refiner.robust_scale = 0.01;
   for (const auto& [object, points] : touches_->places()) {
-    const scene::ObjectSdf* sdf = simulator_->Sdf(object);
-    if (sdf == nullptr || points.size() < 3 || refined_with_[object] == points.size()) continue;
-    // From the estimate before the touches (refining the refined pose again would count
-    // the same touches twice).
-    if (!touch_prior_.count(object)) touch_prior_[object] = mirror_->Snapshot().objects[object];
-    const scene::RefinedPose r = scene::RefinePose(*sdf, touch_prior_[object], points, refiner);
-    if (!mirror_->SetObjectEstimate(object, r.estimate)) out.refined.emplace_back(object, r.estimate);
+    if (simulator_->Sdf(object) == nullptr || refined_with_[object] == points.size()) continue;
+    simulator_->SetTouches(object, points, kTouchSigma);
+    out.refined.emplace_back(object, simulator_->SamplingEstimate(object));
     refined_with_[object] = points.size();
   }
 }
@@ -313,6 +318,7 @@ std::optional<Refusal> PredictionService::CommitDepth(const generators::DepthIma
       for (const fusion::Hypothesis& h : prepared->batch.hypotheses) observed_.push_back(h.p_W);
       simulator_->Observe(observed_);
     }
+    if (seen_through_) simulator_->ObserveFreeSpace(*seen_through_);
   }
   Add("range", &prepared->batch);
   return std::nullopt;
@@ -338,8 +344,7 @@ std::optional<Refusal> PredictionService::OnObjectPose(const std::string& object
   const auto index = mirror_->FindObject(object);
   if (!index) return Counted(Refusal{RefusalKind::kUnknownName, "unknown object '" + object + "'"});
   if (auto e = mirror_->SetObjectEstimate(*index, estimate)) return Counted(std::move(e));
-  touch_prior_.erase(*index);  // a new prior: the touches refine this one
-  refined_with_.erase(*index);
+  refined_with_.erase(*index);  // a new estimate: the next cycle refines it with the touches so far
   return std::nullopt;
 }
 

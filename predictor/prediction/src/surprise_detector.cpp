@@ -7,12 +7,20 @@ namespace contactfusion::predictor {
 void SurpriseDetector::Detect(Timestamp stamp, const std::vector<AttributedContact>& sensed,
                               const fusion::HypothesisBatch& predicted_support,
                               const std::vector<generators::SimulatorSupportGenerator::Penetration>& penetrations,
-                              std::vector<SurpriseEvent>* events) const {
+                              const Beliefs& beliefs, std::vector<SurpriseEvent>* events) const {
   events->clear();
+  auto sigma = [&](int object) {
+    return object >= 0 && static_cast<std::size_t>(object) < beliefs.sigma.size() ? beliefs.sigma[object] : 0.0;
+  };
+  auto absent = [&](int object) {
+    return object >= 0 && static_cast<std::size_t>(object) < beliefs.absent.size() && beliefs.absent[object];
+  };
+  const double largest = beliefs.sigma.empty() ? 0.0 : *std::max_element(beliefs.sigma.begin(), beliefs.sigma.end());
+  const double unexpected_radius = radius_ + 3 * largest;
   for (const AttributedContact& a : sensed) {
     bool predicted = false;
     for (const auto& h : predicted_support.hypotheses)
-      if ((h.p_W - a.contact.centroid_W).norm() <= radius_) {
+      if ((h.p_W - a.contact.centroid_W).norm() <= unexpected_radius) {
         predicted = true;
         break;
       }
@@ -22,10 +30,12 @@ void SurpriseDetector::Detect(Timestamp stamp, const std::vector<AttributedConta
   // One `missing` event per object: its deepest unexplained penetration.
   std::vector<const generators::SimulatorSupportGenerator::Penetration*> deepest;
   for (const auto& p : penetrations) {
-    if (p.depth <= margin_) continue;
+    const int o = p.object.value();
+    const double s = absent(o) ? 0.0 : sigma(o);
+    if (p.depth <= margin_ + 3 * s) continue;
     bool sensed_here = false;
     for (const AttributedContact& a : sensed)
-      if ((a.contact.centroid_W - p.p_W).norm() <= radius_) {
+      if ((a.contact.centroid_W - p.p_W).norm() <= radius_ + 3 * s) {
         sensed_here = true;
         break;
       }

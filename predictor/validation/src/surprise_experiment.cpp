@@ -30,10 +30,11 @@ struct TouchTrace {
   std::optional<double> first_missing;     // s: the first missing surprise on the target after that
   std::optional<double> first_any;         // s: the first surprise of any kind during the move
   int onsets{0}, onsets_free{0};           // surprise onsets during the touch / its free motion
+  int onsets_unexpected{0}, onsets_missing{0};  // onsets of each kind (a kind after a cycle without it)
   int onsets_before_expected{0};           // unexpected: before the true contact; missing: before the prediction
   bool contacts{false};                    // a contact was reported during the move
   TouchRowResult measured;                 // the measuring cycle's contacts, scored
-  std::optional<scene::PoseEstimate> refined, depth;  // the target's estimate after the touch
+  std::optional<scene::PoseEstimate> belief;  // the target's belief after the touch (ObjectBelief)
 };
 
 // One row replays every touch of the case in order; `target` names each touch's object.
@@ -54,7 +55,7 @@ std::vector<TouchTrace> Replay(const Setup& s, const RowConfig& row, const std::
     std::optional<scene::ObjectIndex> target;
     if (const auto index = svc.mirror().FindObject(jobs[ti].object)) target = scene::ObjectIndex(*index);
     const double free_end = rec.touched ? rec.onset : rec.end;
-    bool had_surprise = false, measured = false;
+    bool had_surprise = false, had_unexpected = false, had_missing = false, measured = false;
     for (const Reading& r : rec.readings) {
       Deliver(r, &svc);
       if (&r == &rec.readings.front()) svc.Reset();  // finger references: this touch's posture
@@ -62,7 +63,7 @@ std::vector<TouchTrace> Replay(const Setup& s, const RowConfig& row, const std::
       for (const CycleOutput& c : cycles) {
         const double t = ToSeconds(c.stamp);
         if (t < rec.move_start - 1e-9) {
-          had_surprise = false;
+          had_surprise = had_unexpected = had_missing = false;
           continue;
         }
         if (!c.contacts.empty()) trace.contacts = true;
@@ -77,6 +78,12 @@ std::vector<TouchTrace> Replay(const Setup& s, const RowConfig& row, const std::
           if (t < expected_from - 1e-9) ++trace.onsets_before_expected;
         }
         had_surprise = surprise;
+        bool unexpected = false, missing = false;
+        for (const SurpriseEvent& e : c.surprises) (e.kind == SurpriseEvent::Kind::kUnexpected ? unexpected : missing) = true;
+        if (unexpected && !had_unexpected) ++trace.onsets_unexpected;
+        if (missing && !had_missing) ++trace.onsets_missing;
+        had_unexpected = unexpected;
+        had_missing = missing;
         for (const SurpriseEvent& e : c.surprises) {
           if (!trace.first_any) trace.first_any = t;
           if (e.kind == SurpriseEvent::Kind::kUnexpected && rec.touched && t >= rec.onset - 1e-9 && !trace.first_unexpected)
@@ -91,8 +98,7 @@ std::vector<TouchTrace> Replay(const Setup& s, const RowConfig& row, const std::
       }
     }
     if (target) {
-      trace.refined = svc.mirror().Snapshot().objects[target->value()];
-      trace.depth = svc.ObjectBelief(*target);
+      trace.belief = svc.ObjectBelief(*target);
     }
   }
   return traces;
@@ -173,12 +179,14 @@ void Score(const SurpriseScenarioConfig& experiment, int seed, const Setup& s,
         }
         break;
       case SurpriseCaseKind::kNormal:
+        out->false_unexpected += t.onsets_unexpected;
+        out->false_missing += t.onsets_missing;
         out->false_onsets += t.onsets;
         out->false_onsets_free += t.onsets_free;
         break;
     }
     // Pose tracks of the objects the mirror knows, when the case is about its estimate.
-    if ((kind == SurpriseCaseKind::kMoved || kind == SurpriseCaseKind::kNormal) && t.refined && fused[i].depth) {
+    if ((kind == SurpriseCaseKind::kMoved || kind == SurpriseCaseKind::kNormal) && t.belief && fused[i].belief) {
       const int o = FindObject(s.objects, object);
       ObjectPoseTrack& track = tracks[object];
       if (track.object.empty()) {
@@ -189,8 +197,8 @@ void Score(const SurpriseScenarioConfig& experiment, int seed, const Setup& s,
       ++track.touches;
       if (rec.touched) ++track.touches_felt;
       if (std::find(experiment.pose_after.begin(), experiment.pose_after.end(), k) != experiment.pose_after.end()) {
-        track.refined.push_back(ErrorOf(t.refined->X_WO, s.objects[o].X_WO));
-        track.depth.push_back(ErrorOf(fused[i].depth->X_WO, s.objects[o].X_WO));
+        track.refined.push_back(ErrorOf(t.belief->X_WO, s.objects[o].X_WO));
+        track.depth.push_back(ErrorOf(fused[i].belief->X_WO, s.objects[o].X_WO));
       }
     }
     if (!rec.touch.dropped) {

@@ -75,6 +75,10 @@ std::string SurpriseTableText(const SurpriseResults& r) {
     else os << "—";
     os << "\n";
   }
+  for (const SurpriseCaseResult& c : r.cases)
+    if (c.kind == SurpriseCaseKind::kNormal)
+      os << c.name << ": false surprise onsets by kind: " << c.false_unexpected << " unexpected, " << c.false_missing
+         << " missing, over " << c.all_touches << " touches\n";
   for (const SurpriseCaseResult& c : r.cases) {
     if (c.objects.empty()) continue;
     os << "\n" << c.name << ": the mirror's pose error, median over " << c.objects.size()
@@ -138,6 +142,8 @@ void WriteSurpriseResultsJson(const SurpriseResults& r, const std::string& path)
     k["delay_median_s"] = c.delays_s.empty() ? Json() : Json(Round(Median(c.delays_s), 1e6));
     k["false_onsets"] = c.false_onsets;
     k["false_onsets_free"] = c.false_onsets_free;
+    k["false_unexpected"] = c.false_unexpected;
+    k["false_missing"] = c.false_missing;
     k["false_per_touch"] = c.all_touches ? Round(static_cast<double>(c.false_onsets) / c.all_touches, 1e4) : 0.0;
     k["free_time_s"] = Round(c.free_time_s, 1e6);
     k["false_per_s_free"] = c.free_time_s > 0 ? Round(c.false_onsets_free / c.free_time_s, 1e4) : 0.0;

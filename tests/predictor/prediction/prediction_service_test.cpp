@@ -334,8 +334,12 @@ TEST(PredictionServiceTest, TouchesRefineTheObjectPose) {
     }
   }
   EXPECT_TRUE(refined);
-  const scene::PoseEstimate now = service.mirror().Snapshot().objects[box];  // a copy: the snapshot is a temporary
-  EXPECT_LT(now.covariance(0, 0) + now.covariance(1, 1) + now.covariance(2, 2), 12e-4);  // less uncertain
+  // The belief the simulator predicts from is less uncertain; the mirror's estimate stays
+  // what perception sent (the touches are counted once, in the belief).
+  const scene::PoseEstimate now = service.ObjectBelief(scene::ObjectIndex(box));
+  EXPECT_LT(now.covariance(0, 0) + now.covariance(1, 1) + now.covariance(2, 2), 12e-4);
+  const scene::PoseEstimate sent = service.mirror().Snapshot().objects[box];  // a copy: the snapshot is a temporary
+  EXPECT_GE(sent.covariance(0, 0) + sent.covariance(1, 1) + sent.covariance(2, 2), 12e-4);
 }
 
 }  // namespace

@@ -33,7 +33,10 @@ struct RefinedPose {
 
 /// @pre prior.covariance is symmetric positive definite on the constrained axes (a singular
 ///      prior is regularised with 1e-9 m² / rad²).
+/// `sigmas`, when not empty, gives each point its own σ (m) instead of config.contact_sigma
+/// (depth points and touches in one estimate). @pre sigmas empty or one per point, each > 0.
 RefinedPose RefinePose(const scene::ObjectSdf& sdf, const scene::PoseEstimate& prior,
-                       const std::vector<Eigen::Vector3d>& contacts_W, const RefinerConfig& config = {});
+                       const std::vector<Eigen::Vector3d>& contacts_W, const RefinerConfig& config = {},
+                       const std::vector<double>& sigmas = {});
 
 }  // namespace contactfusion::scene

@@ -17,6 +17,7 @@
 
 #include "contactfusion/common/timestamp.hpp"
 #include "contactfusion/fusion/internal/flat_key_map.hpp"
+#include "contactfusion/fusion/null_region.hpp"
 #include "contactfusion/fusion/types.hpp"
 #include "contactfusion/fusion/voxel_key.hpp"
 #include "contactfusion/scene/indices.hpp"
@@ -64,6 +65,17 @@ class SimulatorSupportGenerator {
   /// RefinePose with a Cauchy loss, covariance H⁻¹. Kept until the next call; an object whose
   /// estimate changes meanwhile falls back to its prior. Sampled mode with condition_on_depth.
   void Observe(const std::vector<Eigen::Vector3d>& points_W);
+  /// After Observe, what the latest depth image says of objects it found nothing of: an
+  /// object whose estimated centre (its bounds' centre) `seen_through` contains — the camera
+  /// sees past where it should be — is absent where believed; an object the camera found is
+  /// not; one out of view keeps its state. (A moved object is found: the association radius
+  /// covers 3σ + 1 cm.)
+  void ObserveFreeSpace(const fusion::NullRegion& seen_through);
+  /// Places where the robot touched object `object` (its surface passes through each, to
+  /// about `sigma`): from now on its posterior is given its depth points and these together
+  /// (scene refinement), recomputed at once; an empty list drops them.
+  void SetTouches(int object, const std::vector<Eigen::Vector3d>& places, double sigma);
+  bool Absent(int object) const;
   /// The distribution the sampled mode draws object `object` from (prior or posterior).
   const scene::PoseEstimate& SamplingEstimate(int object) const;
 
@@ -74,7 +86,8 @@ class SimulatorSupportGenerator {
     scene::ObjectIndex object;
     double depth;  ///< m, > 0
   };
-  /// Robot surface samples deeper than `margin` inside an object at `data` (mean poses), into
+  /// Robot surface samples deeper than `margin` inside an object at `data` (the mean of each
+  /// object's SamplingEstimate: the depth posterior once the camera has seen it), into
   /// `out` (cleared first; its storage is reused so the 1 kHz cycle does not allocate).
   void Penetrations(const scene::KinematicsData& data, double margin, std::vector<Penetration>* out) const;
   /// The SDF of a mirror object, or nullptr (environment objects have none).
@@ -112,6 +125,12 @@ class SimulatorSupportGenerator {
   std::vector<std::vector<Eigen::Vector3d>> assigned_;    // per entry: its observed points
   std::vector<double> association_radius_;                // per entry, of the latest Observe (m)
   std::vector<Eigen::Isometry3d> X_OW_;                   // per entry, of the latest Observe
+  std::vector<bool> absent_;                              // per entry (ObserveFreeSpace)
+  std::vector<std::vector<Eigen::Vector3d>> touches_;     // per entry (SetTouches)
+  double touch_sigma_{0.01};
+  std::vector<Eigen::Vector3d> points_, no_points_;      // UpdatePosterior's, reused
+  std::vector<double> sigmas_;
+  void UpdatePosterior(std::size_t entry);
 };
 
 }  // namespace contactfusion::generators

@@ -59,7 +59,7 @@ struct ServiceConfig {
   /// The generators whose hypotheses are fused (of ft, tactile, range, finger, motion); the
   /// rest still read their sensors, and the F/T still paces the cycles with empty batches.
   std::vector<std::string> sources{"ft", "tactile", "range", "finger", "motion"};
-  bool refine{true};  ///< refine an object's pose from its touches (needs the simulator)
+  bool refine{true};  ///< refine an object's pose from its touches (needs the sampled simulator)
   /// Hz: how often the simulator predicts (at most the F/T rate). Its Support looks 50 ms
   /// ahead, so 100 Hz loses little and costs a tenth of predicting every F/T reading.
   double simulator_rate{100};
@@ -105,7 +105,9 @@ struct CycleOutput {
   std::vector<ContactEvent> events;
   std::vector<SurpriseEvent> surprises;
   fusion::RejectionCounts rejected;  ///< since the previous cycle
-  /// Objects whose pose estimate this cycle refined from their touches (applied to the mirror).
+  /// Objects whose belief this cycle refined from their touches: the simulator's posterior
+  /// given the mirror's estimate, the camera's points and the touches (the mirror's estimate
+  /// itself stays what perception sent: counting the touches and the camera once each).
   std::vector<std::pair<scene::ObjectIndex, scene::PoseEstimate>> refined;
 };
 
@@ -237,6 +239,7 @@ class PredictionService {
   std::vector<Eigen::Vector3d> observed_;  // the latest range hypotheses' points, for the simulator
   std::unique_ptr<ContactAttributor> attributor_;
   SurpriseDetector surprise_;
+  SurpriseDetector::Beliefs beliefs_;  // reused each cycle
   fusion::CondenseScratch scratch_;
   ForceScratch force_scratch_;
   std::vector<fusion::Contact> contacts_;
@@ -253,7 +256,6 @@ class PredictionService {
   // Places touched per object (refinement input), and how many were used last.
   std::unique_ptr<TouchEpisodes> touches_;
   std::map<int, std::size_t> refined_with_;
-  std::map<int, scene::PoseEstimate> touch_prior_;  // the estimate before any touch refined it
 
   std::map<std::string, fusion::SourceSettings> built_settings_;
   StageTimes times_;

@@ -25,17 +25,37 @@ struct SurpriseEvent {
   double magnitude;  ///< unexpected: total likelihood of the contact; missing: penetration depth (m)
 };
 
-/// `unexpected`: a sensed contact with no predicted Support within `radius`; `missing`: the
-/// mirror has the robot surface moved past an object by more than `margin` with no sensed
-/// contact within `radius`.
+/// The rules, each a disagreement beyond the mirror's own uncertainty (3σ of the belief the
+/// simulator predicts from: the depth posterior once the camera has seen the object, else the
+/// mirror's estimate), so a mirror right within what it claims raises nothing:
+/// - `unexpected`: a sensed contact with no predicted Support within `radius` + 3σ_b, σ_b the
+///   largest position σ of the objects' beliefs;
+/// - `missing`: the mirror has a robot surface point inside object o (at its belief's mean)
+///   deeper than `margin` + 3σ_o, and no sensed contact within `radius` + 3σ_o of it; for an
+///   object the camera found absent where believed (SimulatorSupportGenerator::Absent), deeper
+///   than `margin` alone. `margin` is how deep the hand goes before its sensors feel a contact.
 class SurpriseDetector {
  public:
-  SurpriseDetector(double radius = 0.03, double margin = 0.01) : radius_(radius), margin_(margin) {}
+  SurpriseDetector(double radius = 0.03, double margin = 0.005) : radius_(radius), margin_(margin) {}
+
+  /// What the mirror believes, per object index (objects without an entry: σ = 0, present).
+  struct Beliefs {
+    std::vector<double> sigma;   ///< m, the belief's position σ (PositionSigma)
+    std::vector<bool> absent;    ///< the camera found it absent where believed
+  };
 
   void Detect(Timestamp stamp, const std::vector<AttributedContact>& sensed, const fusion::HypothesisBatch& predicted_support,
-              const std::vector<generators::SimulatorSupportGenerator::Penetration>& penetrations, std::vector<SurpriseEvent>* events) const;
+              const std::vector<generators::SimulatorSupportGenerator::Penetration>& penetrations, const Beliefs& beliefs,
+              std::vector<SurpriseEvent>* events) const;
+  /// With no beliefs: every object σ = 0, present (the rules at their bare radius and margin).
+  void Detect(Timestamp stamp, const std::vector<AttributedContact>& sensed, const fusion::HypothesisBatch& predicted_support,
+              const std::vector<generators::SimulatorSupportGenerator::Penetration>& penetrations,
+              std::vector<SurpriseEvent>* events) const {
+    Detect(stamp, sensed, predicted_support, penetrations, Beliefs{}, events);
+  }
 
   double margin() const { return margin_; }
+  double radius() const { return radius_; }
 
  private:
   double radius_, margin_;

@@ -87,6 +87,7 @@ struct SurpriseCaseResult {
   std::vector<double> delays_s;  ///< per detected touch (unexpected: from the first true contact; missing: from passing the predicted contact)
   int false_onsets{0};           ///< surprise onsets where none is expected (free motion; normal: any)
   int false_onsets_free{0};      ///< of them, during free motion
+  int false_unexpected{0}, false_missing{0};  ///< normal: onsets of each kind (one cycle may start both)
   int all_touches{0};            ///< every simulated touch of the case
   double free_time_s{0};         ///< free motion summed over the touches
   int touches_with_contacts{0};  ///< missing: touches where a contact was reported (none expected)
