@@ -101,7 +101,8 @@ if(CONTACTFUSION_BUILD_TESTS)
     predictor/validation/runner_test.cpp
     predictor/validation/sensor_models_test.cpp
     predictor/validation/touch_metrics_test.cpp
-    predictor/validation/confidence_fit_test.cpp)
+    predictor/validation/confidence_fit_test.cpp
+    predictor/validation/surprise_experiment_test.cpp)
   target_link_libraries(validation_tests PRIVATE contactfusion_validation ZLIB::ZLIB)
 
   contactfusion_add_test_binary(cli_tests

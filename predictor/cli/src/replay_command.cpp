@@ -54,10 +54,27 @@ Json CycleJson(const PredictionService& service, const CycleOutput& c) {
   for (const auto& e : c.events) events.push_back({{"kind", e.kind == ContactEvent::Kind::kMade ? "made" : "broken"}, {"id", e.id}});
   cycle["events"] = std::move(events);
   Json surprises = Json::array();
+  const auto object_name = [&](std::optional<scene::ObjectIndex> o) {
+    return o ? Json(service.mirror().objects()[static_cast<std::size_t>(o->value())].name) : Json(nullptr);
+  };
   for (const auto& s : c.surprises)
     surprises.push_back({{"kind", s.kind == SurpriseEvent::Kind::kUnexpected ? "unexpected" : "missing"},
-                         {"position", V(s.p_W)}, {"magnitude", s.magnitude}});
+                         {"position", V(s.p_W)},
+                         {"magnitude", s.magnitude},
+                         {"object", object_name(s.object)},
+                         {"link", s.link ? Json(model.links()[static_cast<std::size_t>(s.link->value())].name) : Json(nullptr)}});
   cycle["surprises"] = std::move(surprises);
+  // Objects whose belief this cycle refined from their touches: position, orientation (x, y,
+  // z, w) and the position σ along the least certain direction.
+  Json refined = Json::array();
+  for (const auto& [object, estimate] : c.refined) {
+    const Eigen::Quaterniond q(estimate.X_WO.linear());
+    refined.push_back({{"object", object_name(object)},
+                       {"position", V(estimate.X_WO.translation())},
+                       {"orientation", Json::array({q.x(), q.y(), q.z(), q.w()})},
+                       {"position_sigma_m", scene::PositionSigma(estimate)}});
+  }
+  cycle["refined"] = std::move(refined);
   return cycle;
 }
 

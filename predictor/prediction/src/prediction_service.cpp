@@ -186,9 +186,14 @@ void PredictionService::OnCycle(Timestamp stamp) {
     const std::size_t objects = mirror_->objects().size();
     beliefs_.sigma.assign(objects, 0.0);
     beliefs_.absent.assign(objects, false);
+    mirror_->Snapshot(&snapshot_);
     for (std::size_t o = 0; o < objects; ++o) {
       if (simulator_->Sdf(static_cast<int>(o)) == nullptr) continue;  // environment: never a surprise
-      beliefs_.sigma[o] = scene::PositionSigma(simulator_->SamplingEstimate(static_cast<int>(o)));
+      // How sure: what perception claims of the object, not the camera's posterior — that is
+      // overconfident where the hand occludes the object (seen 2.7 cm off at σ 6 mm, which
+      // made every touch from above a missing contact).
+      beliefs_.sigma[o] = std::max(scene::PositionSigma(simulator_->SamplingEstimate(static_cast<int>(o))),
+                                   scene::PositionSigma(snapshot_.objects[o]));
       beliefs_.absent[o] = simulator_->Absent(static_cast<int>(o));
     }
     surprise_.Detect(stamp, out.contacts, last_support_, penetrations_, beliefs_, &out.surprises);

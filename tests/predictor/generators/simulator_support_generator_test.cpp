@@ -159,5 +159,61 @@ TEST_F(SimulatorSupportGeneratorTest, SampledDrawsFromThePosteriorGivenDepthPoin
   EXPECT_EQ(predictor.SamplingEstimate(cylinder_).X_WO.matrix(), mirror_.Snapshot().objects[cylinder_].X_WO.matrix());
 }
 
+// Scene refinement: places touched on the true cylinder's side pull the belief of an estimate
+// 5 cm off (σ 2 cm, no depth points) toward the truth, and it becomes more certain.
+TEST_F(SimulatorSupportGeneratorTest, TouchesMoveTheBeliefOfAnEstimate5cmOffTowardTheTruth) {
+  SimulatorSupportGenerator predictor(&mirror_, {}, grid_);
+  const Eigen::Vector3d true_top = tip_ + Eigen::Vector3d(0.1, 0, 0);
+  PlaceCylinder(true_top + Eigen::Vector3d(0.05, 0, 0), 0.02);
+  const scene::PoseEstimate prior = mirror_.Snapshot().objects[cylinder_];
+  std::vector<Eigen::Vector3d> places;
+  for (double a : {100.0, 140.0, 180.0, 220.0, 260.0}) {
+    const double r = a * M_PI / 180;
+    places.push_back(true_top + Eigen::Vector3d(0.04 * std::cos(r), 0.04 * std::sin(r), -0.09));
+  }
+  auto error = [&](const scene::PoseEstimate& e) {
+    return (e.X_WO.translation().head<2>() - (true_top - Eigen::Vector3d(0, 0, 0.18)).head<2>()).norm();
+  };
+  EXPECT_NEAR(error(predictor.SamplingEstimate(cylinder_)), 0.05, 1e-9);
+  predictor.SetTouches(cylinder_, places, 0.01);
+  const scene::PoseEstimate& refined = predictor.SamplingEstimate(cylinder_);
+  EXPECT_LT(error(refined), 0.02);  // from 5 cm
+  EXPECT_LT(refined.covariance(0, 0), prior.covariance(0, 0));
+  EXPECT_EQ(mirror_.Snapshot().objects[cylinder_].X_WO.matrix(), prior.X_WO.matrix());  // the mirror keeps perception's
+  predictor.SetTouches(cylinder_, {}, 0.01);  // dropped: the prior again
+  EXPECT_EQ(predictor.SamplingEstimate(cylinder_).X_WO.matrix(), prior.X_WO.matrix());
+}
+
+// The camera seeing through where an object's centre should be, with none of its points
+// found, makes it absent where believed; found, it is present; out of view, it stays.
+TEST_F(SimulatorSupportGeneratorTest, AnObjectSeenThroughWhereBelievedIsAbsent) {
+  struct Everywhere final : fusion::NullRegion {
+    bool Contains(const Eigen::Vector3d&) const override { return true; }
+    std::uint64_t version() const override { return 0; }
+  } seen_through;
+  struct Nowhere final : fusion::NullRegion {
+    bool Contains(const Eigen::Vector3d&) const override { return false; }
+    std::uint64_t version() const override { return 0; }
+  } occluded;
+  SimulatorSupportGenerator predictor(&mirror_, {}, grid_);
+  const Eigen::Vector3d top = tip_ - Eigen::Vector3d(0, 0, 0.005);
+  PlaceCylinder(top, 0.02);
+  EXPECT_FALSE(predictor.Absent(cylinder_));
+  predictor.Observe({});
+  predictor.ObserveFreeSpace(occluded);
+  EXPECT_FALSE(predictor.Absent(cylinder_));  // not in view: unknown, as before
+  predictor.ObserveFreeSpace(seen_through);
+  EXPECT_TRUE(predictor.Absent(cylinder_));
+  predictor.ObserveFreeSpace(occluded);
+  EXPECT_TRUE(predictor.Absent(cylinder_));  // the hand in front of it now: still absent
+  std::vector<Eigen::Vector3d> seen;
+  for (double x = -0.03; x <= 0.03; x += 0.005)
+    for (double y = -0.03; y <= 0.03; y += 0.005)
+      if (std::hypot(x, y) < 0.035) seen.push_back(top + Eigen::Vector3d(x, y, 0));
+  predictor.Observe(seen);
+  predictor.ObserveFreeSpace(seen_through);
+  EXPECT_FALSE(predictor.Absent(cylinder_));  // its points were found
+}
+
 }  // namespace
 }  // namespace contactfusion::generators

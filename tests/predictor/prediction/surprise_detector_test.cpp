@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "predictor/prediction/builtin_mirror_fixture.hpp"
 
 namespace contactfusion::predictor {
@@ -45,6 +47,47 @@ TEST_F(SurpriseDetectorTest, UnexpectedMissingAndNormal) {
   EXPECT_EQ(events[0].kind, SurpriseEvent::Kind::kMissing);
   EXPECT_EQ(events[0].object, scene::ObjectIndex(cylinder_));
   EXPECT_GT(events[0].magnitude, detector.margin());
+}
+
+// Each rule scales with the belief's own σ: a disagreement within 3σ of what the mirror claims
+// is no surprise; an object the camera found absent is missing at the bare margin.
+TEST(SurpriseRulesTest, TheRulesWidenWithTheBeliefsSigmaAndAnAbsentObjectIsMissingAtTheMargin) {
+  const SurpriseDetector detector;  // radius 3 cm, margin 5 mm
+  std::vector<SurpriseEvent> events;
+  fusion::HypothesisBatch support;
+  fusion::Hypothesis h;
+  h.p_W = Eigen::Vector3d(0, 0, 0);
+  support.hypotheses.push_back(h);
+  AttributedContact sensed;
+  sensed.contact.centroid_W = Eigen::Vector3d(0.045, 0, 0);  // 4.5 cm from the predicted Support
+  // Unexpected at σ = 0 (beyond 3 cm), not when the beliefs are uncertain by 1 cm (3 + 3 cm).
+  detector.Detect(Timestamp(1), {sensed}, support, {}, {{0.0, 0.0}, {false, false}}, &events);
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].kind, SurpriseEvent::Kind::kUnexpected);
+  detector.Detect(Timestamp(1), {sensed}, support, {}, {{0.0, 0.01}, {false, false}}, &events);
+  EXPECT_TRUE(events.empty());
+
+  // The hand 2 cm inside object 1, nothing sensed.
+  std::vector<generators::SimulatorSupportGenerator::Penetration> inside{
+      {Eigen::Vector3d(1, 0, 0), scene::LinkIndex(3), scene::ObjectIndex(1), 0.02}};
+  detector.Detect(Timestamp(1), {}, {}, inside, {{0.0, 0.0}, {false, false}}, &events);  // 2 cm > 5 mm
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].kind, SurpriseEvent::Kind::kMissing);
+  EXPECT_EQ(events[0].object, scene::ObjectIndex(1));
+  detector.Detect(Timestamp(1), {}, {}, inside, {{0.0, 0.01}, {false, false}}, &events);  // 2 cm < 5 mm + 3 cm
+  EXPECT_TRUE(events.empty());
+  detector.Detect(Timestamp(1), {}, {}, inside, {{0.0, 0.01}, {false, true}}, &events);  // absent: the margin alone
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].kind, SurpriseEvent::Kind::kMissing);
+  // A contact sensed within 3 cm + 3σ of the point explains it.
+  AttributedContact near;
+  near.contact.centroid_W = Eigen::Vector3d(1.05, 0, 0);
+  detector.Detect(Timestamp(1), {near}, {}, inside, {{0.0, 0.01}, {false, true}}, &events);  // 5 cm > 3 cm + 0 (absent)
+  EXPECT_EQ(std::count_if(events.begin(), events.end(), [](const SurpriseEvent& e) { return e.kind == SurpriseEvent::Kind::kMissing; }), 1);
+  // Shallower than the margin: nothing, whatever else.
+  inside[0].depth = 0.004;
+  detector.Detect(Timestamp(1), {}, {}, inside, {{0.0, 0.0}, {false, true}}, &events);
+  EXPECT_TRUE(events.empty());
 }
 
 }  // namespace

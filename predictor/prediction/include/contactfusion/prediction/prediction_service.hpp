@@ -240,6 +240,7 @@ class PredictionService {
   std::unique_ptr<ContactAttributor> attributor_;
   SurpriseDetector surprise_;
   SurpriseDetector::Beliefs beliefs_;  // reused each cycle
+  scene::MirrorSnapshot snapshot_;     // reused each cycle
   fusion::CondenseScratch scratch_;
   ForceScratch force_scratch_;
   std::vector<fusion::Contact> contacts_;

@@ -25,9 +25,9 @@ struct SurpriseEvent {
   double magnitude;  ///< unexpected: total likelihood of the contact; missing: penetration depth (m)
 };
 
-/// The rules, each a disagreement beyond the mirror's own uncertainty (3σ of the belief the
-/// simulator predicts from: the depth posterior once the camera has seen the object, else the
-/// mirror's estimate), so a mirror right within what it claims raises nothing:
+/// The rules, each a disagreement beyond what the mirror claims (3σ, σ per object as the
+/// caller gives it: the service takes the estimate perception sent, or the belief's when
+/// larger), so a mirror right within what it claims raises nothing:
 /// - `unexpected`: a sensed contact with no predicted Support within `radius` + 3σ_b, σ_b the
 ///   largest position σ of the objects' beliefs;
 /// - `missing`: the mirror has a robot surface point inside object o (at its belief's mean)

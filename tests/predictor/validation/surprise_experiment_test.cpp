@@ -1,0 +1,91 @@
+#include "contactfusion/validation/surprise_experiment.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <memory>
+
+#include "contactfusion/common/error.hpp"
+#include "test_utils.hpp"
+
+namespace contactfusion::predictor {
+namespace {
+
+const std::string kReduced = std::string(CONTACTFUSION_SOURCE_DIR) + "/tests/predictor/validation/data/surprise_reduced.yaml";
+
+// One run of the reduced block of every case (seed 1), shared by the tests below.
+class SurpriseExperimentTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    SurpriseOptions options;
+    options.seeds = {1};
+    options.jobs = 2;
+    results_ = std::make_unique<SurpriseResults>(RunSurpriseExperiment(LoadSurpriseScenario(kReduced), options));
+  }
+  static void TearDownTestSuite() { results_.reset(); }
+  static const SurpriseCaseResult& Case(const std::string& name) {
+    for (const SurpriseCaseResult& c : results_->cases)
+      if (c.name == name) return c;
+    throw std::runtime_error("no case " + name);
+  }
+  static std::unique_ptr<SurpriseResults> results_;
+};
+std::unique_ptr<SurpriseResults> SurpriseExperimentTest::results_;
+
+TEST_F(SurpriseExperimentTest, AnObjectTheMirrorDoesNotHaveIsAnUnexpectedContactWhileTouchedNotBefore) {
+  const SurpriseCaseResult& c = Case("unexpected");
+  ASSERT_EQ(c.touches, 2);  // both touched the cylinder
+  EXPECT_EQ(c.detected, 2);
+  EXPECT_EQ(c.false_onsets, 0);  // nothing before the first true contact
+  for (double d : c.delays_s) EXPECT_GE(d, 0.0);
+}
+
+TEST_F(SurpriseExperimentTest, AnObjectTakenAwayIsMissingWherePredictedAndNoContactIsReported) {
+  const SurpriseCaseResult& c = Case("missing");
+  ASSERT_EQ(c.touches, 2);
+  EXPECT_EQ(c.detected, 2);
+  EXPECT_EQ(c.touches_with_contacts, 0);
+  EXPECT_EQ(c.false_onsets, 0);
+  for (double d : c.delays_s) EXPECT_GT(d, 0.0);  // after passing the predicted contact
+}
+
+TEST_F(SurpriseExperimentTest, NormalTouchesRaiseNoSurprise) {
+  const SurpriseCaseResult& c = Case("normal");
+  EXPECT_EQ(c.all_touches, 3);
+  EXPECT_EQ(c.false_onsets, 0);
+  EXPECT_EQ(c.detected_fused, c.measured);  // the touches themselves were detected
+}
+
+TEST_F(SurpriseExperimentTest, RefinementMovesAnEstimate5cmOffTowardTheTruthNoWorseThanTheCamera) {
+  const SurpriseCaseResult& c = Case("moved");
+  ASSERT_EQ(c.objects.size(), 1u);
+  const ObjectPoseTrack& box = c.objects[0];
+  EXPECT_NEAR(box.before.position_m, 0.05, 1e-9);
+  ASSERT_EQ(box.refined.size(), 2u);  // after 1 and 3 touches
+  EXPECT_LT(box.refined.back().position_m, 0.01);
+  EXPECT_LE(box.refined.back().position_m, box.depth.back().position_m + 0.002);
+  EXPECT_LE(c.error_refined_m, c.error_fused_m + 0.002);  // the contacts no worse for it
+}
+
+TEST(SurpriseScenarioTest, ErrorsNameTheFileAndKey) {
+  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / "surprise_scenario";
+  std::filesystem::create_directories(dir);
+  auto write = [&](const std::string& name, const std::string& text) {
+    std::ofstream(dir / name) << text;
+    return (dir / name).string();
+  };
+  const std::string base = "base: " + std::string(CONTACTFUSION_SOURCE_DIR) + "/tests/predictor/validation/data/validation_reduced.yaml\n";
+  const std::string touch = "targets: [{object: box}]";
+  EXPECT_THROWS_MESSAGE(LoadSurpriseScenario(write("a.yaml", base + "cases: [{name: a, kind: odd, " + touch + "}]\n")), LoadError,
+                        "cases\\[0\\]\\.kind: got .odd.");
+  EXPECT_THROWS_MESSAGE(LoadSurpriseScenario(write("b.yaml", "cases: [{name: a, kind: normal, " + touch + "}]\n")), LoadError, "base");
+  EXPECT_THROWS_MESSAGE(LoadSurpriseScenario(write("c.yaml", base + "cases: [{name: a, kind: moved, " + touch +
+                                                                 ", mirror_errors: {moved_min: 0.06, moved_max: 0.03}}]\n")),
+                        LoadError, "cases\\[0\\]\\.mirror_errors");
+  EXPECT_THROWS_MESSAGE(LoadSurpriseScenario(write("d.yaml", base + "cases: [{name: a, kind: normal}]\n")), LoadError, "cases\\[0\\]\\.targets");
+  EXPECT_THROWS_MESSAGE(LoadSurpriseScenario(write("e.yaml", base + "cases: []\n")), LoadError, "cases");
+}
+
+}  // namespace
+}  // namespace contactfusion::predictor
