@@ -27,8 +27,9 @@ int RunSurprise(const ValidateOptions& options, std::ostream& out, std::ostream&
     const SurpriseResults results = RunSurpriseExperiment(scenario, run);
     bar.Finish();
     WriteSurpriseResultsJson(results, dir + "/results.json");
-    out << SurpriseTableText(results) << "\n" << results.total_s << " s with " << results.jobs << " jobs\nwritten: " << dir
-        << "/results.json\n";
+    WriteSurpriseReportHtml(results, dir + "/report.html");
+    out << SurpriseTableText(results) << results.total_s << " s with " << results.jobs << " jobs\nwritten: " << dir
+        << "/results.json, " << dir << "/report.html\n";
     return 0;
   } catch (const LoadError& e) {
     err << "\ncontactfusion surprise: " << e.what() << "\n";

@@ -1,6 +1,7 @@
 // The surprise experiment's table and results.json (surprise_experiment.hpp).
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -12,6 +13,10 @@
 #include "contactfusion/validation/touch_metrics.hpp"
 
 namespace contactfusion::predictor {
+
+// The validation report's stylesheet (report/report.css, embedded at build time).
+extern const char* const kReportCss;
+
 namespace {
 
 using Json = nlohmann::ordered_json;
@@ -52,74 +57,175 @@ Json ErrorJson(const PoseError& e) {
 
 }  // namespace
 
-std::string SurpriseTableText(const SurpriseResults& r) {
+namespace {
+
+// A table as cells: the text table and the page draw the same ones.
+struct Table {
+  std::string title;
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+  std::string note;  // below it
+};
+
+std::string Fixed(double v, int digits) {
+  if (!std::isfinite(v)) return "—";
   std::ostringstream os;
-  os << std::fixed << std::setprecision(2);
-  os << "Case          Kind         Scored  Detected        Delay median [ms]  False/touch  False/s free  Touches with contacts\n";
+  os << std::fixed << std::setprecision(digits) << v;
+  return os.str();
+}
+
+Table CasesTable(const SurpriseResults& r) {
+  Table t;
+  t.title = "Surprises per case (seeds pooled)";
+  t.header = {"Case", "Kind", "Scored", "Detected", "Delay median [ms]", "False/touch", "False/s free", "Touches with contacts"};
   for (const SurpriseCaseResult& c : r.cases) {
-    os << std::left << std::setw(14) << c.name << std::setw(13) << KindName(c.kind) << std::right << std::setw(6)
-       << (c.kind == SurpriseCaseKind::kNormal ? c.all_touches : c.touches) << "  ";
-    std::ostringstream det;
-    if (c.kind == SurpriseCaseKind::kNormal) {
-      det << "—";
-    } else {
-      det << c.detected << "/" << c.touches << " (" << (c.touches ? 100 * c.detected / c.touches : 0) << "%)";
-    }
-    os << std::left << std::setw(16) << det.str() << std::right << std::setw(17);
-    if (c.delays_s.empty()) os << "—";
-    else os << std::setprecision(0) << 1000 * Median(c.delays_s) << std::setprecision(2);
-    os << std::setw(13) << (c.all_touches ? static_cast<double>(c.false_onsets) / c.all_touches : 0.0) << std::setw(14)
-       << std::setprecision(3) << (c.free_time_s > 0 ? c.false_onsets_free / c.free_time_s : 0.0) << std::setprecision(2)
-       << std::setw(23);
-    if (c.kind == SurpriseCaseKind::kMissing) os << (std::to_string(c.touches_with_contacts) + "/" + std::to_string(c.all_touches));
-    else os << "—";
-    os << "\n";
+    const bool normal = c.kind == SurpriseCaseKind::kNormal;
+    t.rows.push_back(
+        {c.name, KindName(c.kind), std::to_string(normal ? c.all_touches : c.touches),
+         normal ? "—" : std::to_string(c.detected) + "/" + std::to_string(c.touches) + " (" +
+                            std::to_string(c.touches ? 100 * c.detected / c.touches : 0) + "%)",
+         c.delays_s.empty() ? "—" : Fixed(1000 * Median(c.delays_s), 0),
+         Fixed(c.all_touches ? static_cast<double>(c.false_onsets) / c.all_touches : 0.0, 2),
+         Fixed(c.free_time_s > 0 ? c.false_onsets_free / c.free_time_s : 0.0, 3),
+         c.kind == SurpriseCaseKind::kMissing ? std::to_string(c.touches_with_contacts) + "/" + std::to_string(c.all_touches) : "—"});
   }
   for (const SurpriseCaseResult& c : r.cases)
     if (c.kind == SurpriseCaseKind::kNormal)
-      os << c.name << ": false surprise onsets by kind: " << c.false_unexpected << " unexpected, " << c.false_missing
-         << " missing, over " << c.all_touches << " touches\n";
-  for (const SurpriseCaseResult& c : r.cases) {
-    if (c.objects.empty()) continue;
-    os << "\n" << c.name << ": the mirror's pose error, median over " << c.objects.size()
-       << " objects (position cm / rotation °), refined | depth posterior alone:\n";
-    std::vector<double> bp, br;
-    for (const ObjectPoseTrack& o : c.objects) bp.push_back(o.before.position_m), br.push_back(o.before.rotation_rad);
-    os << "  before any touch      " << std::setw(5) << 100 * Median(bp) << " / " << std::setw(4) << kDeg * Median(br) << "\n";
-    for (std::size_t a = 0; a < r.pose_after.size(); ++a) {
-      int n = 0, m = 0;
-      const double rp = MedianAt(c.objects, a, false, [](const PoseError& e) { return e.position_m; }, &n);
-      const double rr = MedianAt(c.objects, a, false, [](const PoseError& e) { return e.rotation_rad; }, &n);
-      const double dp = MedianAt(c.objects, a, true, [](const PoseError& e) { return e.position_m; }, &m);
-      const double dr = MedianAt(c.objects, a, true, [](const PoseError& e) { return e.rotation_rad; }, &m);
-      if (n == 0) continue;
-      os << "  after " << std::setw(2) << r.pose_after[a] << " touch" << (r.pose_after[a] == 1 ? " " : "es") << "      " << std::setw(5)
-         << 100 * rp << " / " << std::setw(4) << kDeg * rr << "  |  " << std::setw(5) << 100 * dp << " / " << std::setw(4)
-         << kDeg * dr << "   (" << n << " objects)\n";
-    }
-    int lowered = 0, below_depth = 0, never_worse = 0, compared = 0;
-    const std::size_t three = std::find(r.pose_after.begin(), r.pose_after.end(), 3) - r.pose_after.begin();
-    for (const ObjectPoseTrack& o : c.objects) {
-      if (o.refined.empty()) continue;
-      ++compared;
-      if (o.refined.back().position_m < o.before.position_m) ++lowered;
-      if (o.refined.back().position_m <= o.depth.back().position_m + 1e-9) ++never_worse;
-      if (three < o.refined.size() && o.refined[three].position_m < o.depth[three].position_m) ++below_depth;
-    }
-    os << "  position error lowered by the touches (last | before): " << lowered << "/" << compared
-       << "; refined at most the depth posterior's (last): " << never_worse << "/" << compared
-       << "; below it after 3 touches: " << below_depth << "/" << compared << "\n";
+      t.note += c.name + ": false surprise onsets by kind: " + std::to_string(c.false_unexpected) + " unexpected, " +
+                std::to_string(c.false_missing) + " missing, over " + std::to_string(c.all_touches) + " touches. ";
+  return t;
+}
+
+Table PoseTable(const SurpriseResults& r, const SurpriseCaseResult& c) {
+  Table t;
+  t.title = c.name + ": the belief's pose error, median over " + std::to_string(c.objects.size()) + " objects";
+  t.header = {"After", "Refined: position [cm]", "rotation [°]", "Depth posterior alone: position [cm]", "rotation [°]", "Objects"};
+  std::vector<double> bp, br;
+  for (const ObjectPoseTrack& o : c.objects) bp.push_back(o.before.position_m), br.push_back(o.before.rotation_rad);
+  t.rows.push_back({"no touch (the estimate)", Fixed(100 * Median(bp), 2), Fixed(kDeg * Median(br), 2), "", "",
+                    std::to_string(c.objects.size())});
+  for (std::size_t a = 0; a < r.pose_after.size(); ++a) {
+    int n = 0, m = 0;
+    const double rp = MedianAt(c.objects, a, false, [](const PoseError& e) { return e.position_m; }, &n);
+    const double rr = MedianAt(c.objects, a, false, [](const PoseError& e) { return e.rotation_rad; }, &n);
+    const double dp = MedianAt(c.objects, a, true, [](const PoseError& e) { return e.position_m; }, &m);
+    const double dr = MedianAt(c.objects, a, true, [](const PoseError& e) { return e.rotation_rad; }, &m);
+    if (n == 0) continue;
+    t.rows.push_back({std::to_string(r.pose_after[a]) + (r.pose_after[a] == 1 ? " touch" : " touches"), Fixed(100 * rp, 2),
+                      Fixed(kDeg * rr, 2), Fixed(100 * dp, 2), Fixed(kDeg * dr, 2), std::to_string(n)});
   }
-  os << "\nContacts' ε [cm] (measuring cycles, matched one to one), without | with refinement:\n";
+  int lowered = 0, below_depth = 0, never_worse = 0, compared = 0;
+  const std::size_t three = std::find(r.pose_after.begin(), r.pose_after.end(), 3) - r.pose_after.begin();
+  for (const ObjectPoseTrack& o : c.objects) {
+    if (o.refined.empty()) continue;
+    ++compared;
+    if (o.refined.back().position_m < o.before.position_m) ++lowered;
+    if (o.refined.back().position_m <= o.depth.back().position_m + 1e-9) ++never_worse;
+    if (three < o.refined.size() && o.refined[three].position_m < o.depth[three].position_m) ++below_depth;
+  }
+  const std::string of = "/" + std::to_string(compared);
+  t.note = "Position error lowered by the touches (after the last vs the estimate): " + std::to_string(lowered) + of +
+           " objects; refined at most the depth posterior's (after the last): " + std::to_string(never_worse) + of +
+           "; below it after 3 touches: " + std::to_string(below_depth) + of + ".";
+  return t;
+}
+
+Table ErrorTable(const SurpriseResults& r) {
+  Table t;
+  t.title = "Contacts' ε (measuring cycles, matched one to one)";
+  t.header = {"Case", "Without refinement [cm]", "Detected", "With refinement [cm]", "Detected", "Per seed, without | with [cm]"};
   for (const SurpriseCaseResult& c : r.cases) {
     if (c.measured == 0) continue;
-    os << "  " << std::left << std::setw(14) << c.name << std::right << std::setw(5) << 100 * c.error_fused_m << " ("
-       << c.detected_fused << "/" << c.measured << ")  |  " << std::setw(5) << 100 * c.error_refined_m << " (" << c.detected_refined
-       << "/" << c.measured << ");  per seed:";
-    for (const auto& [a, b] : c.error_per_seed_m) os << " " << 100 * a << "|" << 100 * b;
+    std::string per_seed;
+    for (const auto& [a, b] : c.error_per_seed_m) per_seed += (per_seed.empty() ? "" : "  ") + Fixed(100 * a, 2) + " | " + Fixed(100 * b, 2);
+    t.rows.push_back({c.name, Fixed(100 * c.error_fused_m, 2), std::to_string(c.detected_fused) + "/" + std::to_string(c.measured),
+                      Fixed(100 * c.error_refined_m, 2), std::to_string(c.detected_refined) + "/" + std::to_string(c.measured), per_seed});
+  }
+  return t;
+}
+
+std::vector<Table> Tables(const SurpriseResults& r) {
+  std::vector<Table> tables{CasesTable(r)};
+  for (const SurpriseCaseResult& c : r.cases)
+    if (!c.objects.empty()) tables.push_back(PoseTable(r, c));
+  tables.push_back(ErrorTable(r));
+  return tables;
+}
+
+// Display width of UTF-8 text (the dashes and degree signs are one column each).
+std::size_t Width(const std::string& s) {
+  std::size_t n = 0;
+  for (unsigned char ch : s) n += (ch & 0xC0) != 0x80;
+  return n;
+}
+
+std::string EscapeHtml(const std::string& s) {
+  std::string out;
+  for (char ch : s) {
+    switch (ch) {
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '&': out += "&amp;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += ch;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string SurpriseTableText(const SurpriseResults& r) {
+  std::ostringstream os;
+  for (const Table& t : Tables(r)) {
+    std::vector<std::size_t> width(t.header.size(), 0);
+    for (std::size_t c = 0; c < t.header.size(); ++c) width[c] = Width(t.header[c]);
+    for (const auto& row : t.rows)
+      for (std::size_t c = 0; c < row.size() && c < width.size(); ++c) width[c] = std::max(width[c], Width(row[c]));
+    auto line = [&](const std::vector<std::string>& cells) {
+      for (std::size_t c = 0; c < cells.size(); ++c) {
+        const std::string pad(width[c] - Width(cells[c]), ' ');
+        os << (c == 0 ? cells[c] + pad : "  " + pad + cells[c]);  // the first column left, the rest right
+      }
+      os << "\n";
+    };
+    os << t.title << ":\n";
+    line(t.header);
+    for (const auto& row : t.rows) line(row);
+    if (!t.note.empty()) os << t.note << "\n";
     os << "\n";
   }
   return os.str();
+}
+
+void WriteSurpriseReportHtml(const SurpriseResults& r, const std::string& path) {
+  std::ostringstream html;
+  html << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>contactfusion surprise: "
+       << EscapeHtml(r.scenario) << "</title>\n<style>\n" << kReportCss << "</style>\n</head>\n<body>\n<h1>Surprise and refinement: "
+       << EscapeHtml(r.scenario) << "</h1>\n<p class=\"summary\">Seeds";
+  for (int s : r.seeds) html << " " << s;
+  html << "; the mirror wrong on purpose, case by case, on the validation's world, sensors and protocol. Every figure is in "
+          "results.json.</p>\n";
+  for (const Table& t : Tables(r)) {
+    html << "<h2>" << EscapeHtml(t.title) << "</h2>\n<table>\n<thead><tr>";
+    for (const std::string& h : t.header) html << "<th>" << EscapeHtml(h) << "</th>";
+    html << "</tr></thead>\n<tbody>\n";
+    for (const auto& row : t.rows) {
+      html << "<tr>";
+      for (std::size_t c = 0; c < row.size(); ++c) html << "<td" << (c == 0 ? " class=\"name\"" : "") << ">" << EscapeHtml(row[c]) << "</td>";
+      html << "</tr>\n";
+    }
+    html << "</tbody>\n</table>\n";
+    if (!t.note.empty()) html << "<p class=\"summary\">" << EscapeHtml(t.note) << "</p>\n";
+  }
+  html << "</body>\n</html>\n";
+  const std::string text = html.str();
+  WriteAtomically(path, ".html", [&](const std::string& tmp) {
+    std::ofstream out(tmp, std::ios::binary);
+    out << text;
+    out.close();
+    CF_THROW_UNLESS(out.good(), path, ": write failed");
+  });
 }
 
 void WriteSurpriseResultsJson(const SurpriseResults& r, const std::string& path) {

@@ -68,6 +68,23 @@ TEST_F(SurpriseExperimentTest, RefinementMovesAnEstimate5cmOffTowardTheTruthNoWo
   EXPECT_LE(c.error_refined_m, c.error_fused_m + 0.002);  // the contacts no worse for it
 }
 
+TEST_F(SurpriseExperimentTest, TheTablePageAndJsonCarryEveryCase) {
+  const std::string text = SurpriseTableText(*results_);
+  const std::string dir = ::testing::TempDir();
+  WriteSurpriseResultsJson(*results_, dir + "/surprise_results.json");
+  WriteSurpriseReportHtml(*results_, dir + "/surprise_report.html");
+  std::ifstream json_file(dir + "/surprise_results.json"), html_file(dir + "/surprise_report.html");
+  const std::string json((std::istreambuf_iterator<char>(json_file)), std::istreambuf_iterator<char>());
+  const std::string html((std::istreambuf_iterator<char>(html_file)), std::istreambuf_iterator<char>());
+  for (const char* name : {"unexpected", "missing", "moved", "normal"}) {
+    EXPECT_NE(text.find(name), std::string::npos) << name;
+    EXPECT_NE(json.find(std::string("\"name\": \"") + name + "\""), std::string::npos) << name;
+    EXPECT_NE(html.find(std::string("<td class=\"name\">") + name + "</td>"), std::string::npos) << name;
+  }
+  EXPECT_NE(text.find("Depth posterior alone"), std::string::npos);
+  EXPECT_EQ(html.find("<script"), std::string::npos);  // plain tables: it opens offline
+}
+
 TEST(SurpriseScenarioTest, ErrorsNameTheFileAndKey) {
   const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / "surprise_scenario";
   std::filesystem::create_directories(dir);

@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// `contactfusion surprise`: the surprise and refinement experiment on a scenario of cases
-/// (config/scenarios/surprise.yaml); prints its table and writes results.json.
+/// (config/scenarios/surprise.yaml); prints its tables and writes results.json and report.html.
 
 #include <iosfwd>
 

@@ -120,6 +120,8 @@ SurpriseResults RunSurpriseExperiment(const SurpriseScenarioConfig& scenario, co
 
 /// The table of the README: per case, detection, delay, false surprises, pose errors and ε.
 std::string SurpriseTableText(const SurpriseResults& results);
+/// report.html: the same tables, offline (the validation report's stylesheet inlined).
+void WriteSurpriseReportHtml(const SurpriseResults& results, const std::string& path);
 /// results.json (every figure, every object track). @throws LoadError when it cannot be written.
 void WriteSurpriseResultsJson(const SurpriseResults& results, const std::string& path);
 
