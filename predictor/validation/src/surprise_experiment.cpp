@@ -33,6 +33,7 @@ struct TouchTrace {
   int onsets_unexpected{0}, onsets_missing{0};  // onsets of each kind (a kind after a cycle without it)
   int onsets_before_expected{0};           // unexpected: before the true contact; missing: before the prediction
   bool contacts{false};                    // a contact was reported during the move
+  std::optional<double> first_contact;     // s: the first cycle with a reported contact at or after the true contact
   TouchRowResult measured;                 // the measuring cycle's contacts, scored
   std::optional<scene::PoseEstimate> belief;  // the target's belief after the touch (ObjectBelief)
 };
@@ -67,6 +68,7 @@ std::vector<TouchTrace> Replay(const Setup& s, const RowConfig& row, const std::
           continue;
         }
         if (!c.contacts.empty()) trace.contacts = true;
+        if (!c.contacts.empty() && rec.touched && t >= rec.onset - 1e-9 && !trace.first_contact) trace.first_contact = t;
         if (target && !trace.predicted)
           for (const auto& pen : svc.penetrations())
             if (pen.object == *target) trace.predicted = t;
@@ -147,6 +149,7 @@ void Score(const SurpriseScenarioConfig& experiment, int seed, const Setup& s,
           break;
         }
         ++out->touches;
+        if (t.first_contact) out->contact_delays_s.push_back(*t.first_contact - rec.onset);
         if (t.first_unexpected) {
           ++out->detected;
           out->delays_s.push_back(*t.first_unexpected - rec.onset);

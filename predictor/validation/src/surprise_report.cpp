@@ -90,6 +90,10 @@ Table CasesTable(const SurpriseResults& r) {
          c.kind == SurpriseCaseKind::kMissing ? std::to_string(c.touches_with_contacts) + "/" + std::to_string(c.all_touches) : "—"});
   }
   for (const SurpriseCaseResult& c : r.cases)
+    if (!c.contact_delays_s.empty())
+      t.note += c.name + ": the first reported contact came " + Fixed(1000 * Median(c.contact_delays_s), 0) +
+                " ms (median) after the true contact — no surprise about it can come sooner. ";
+  for (const SurpriseCaseResult& c : r.cases)
     if (c.kind == SurpriseCaseKind::kNormal)
       t.note += c.name + ": false surprise onsets by kind: " + std::to_string(c.false_unexpected) + " unexpected, " +
                 std::to_string(c.false_missing) + " missing, over " + std::to_string(c.all_touches) + " touches. ";
@@ -246,6 +250,9 @@ void WriteSurpriseResultsJson(const SurpriseResults& r, const std::string& path)
     for (double d : c.delays_s) delays.push_back(Round(d, 1e6));
     k["delays_s"] = delays;
     k["delay_median_s"] = c.delays_s.empty() ? Json() : Json(Round(Median(c.delays_s), 1e6));
+    Json contact_delays = Json::array();
+    for (double d : c.contact_delays_s) contact_delays.push_back(Round(d, 1e6));
+    k["contact_delays_s"] = contact_delays;
     k["false_onsets"] = c.false_onsets;
     k["false_onsets_free"] = c.false_onsets_free;
     k["false_unexpected"] = c.false_unexpected;

@@ -85,6 +85,9 @@ struct SurpriseCaseResult {
   int touches{0};   ///< scored: the touches (first touches per object for moved) where a surprise is expected
   int detected{0};  ///< of them, with the expected surprise
   std::vector<double> delays_s;  ///< per detected touch (unexpected: from the first true contact; missing: from passing the predicted contact)
+  /// unexpected: the first reported contact's delay from the true contact, per scored touch
+  /// (a surprise about a contact cannot come before it: the bound of its delay).
+  std::vector<double> contact_delays_s;
   int false_onsets{0};           ///< surprise onsets where none is expected (free motion; normal: any)
   int false_onsets_free{0};      ///< of them, during free motion
   int false_unexpected{0}, false_missing{0};  ///< normal: onsets of each kind (one cycle may start both)
