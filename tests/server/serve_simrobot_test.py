@@ -9,6 +9,7 @@ serve_simrobot_test.py CONTACTFUSION SCENARIO WORKDIR DOMAIN [--touches N]
 import json
 import os
 import pathlib
+import shutil
 import signal
 import subprocess
 import sys
@@ -24,6 +25,8 @@ def run(binary, scenario, workdir, domain, touches="2", serve_prefix=(), robot_p
     for p in (record, received, replayed):
         if p.exists():
             p.unlink()
+    # An earlier run's depth images: serve --record refuses to overwrite them.
+    shutil.rmtree(work / "record.jsonl.depth", ignore_errors=True)
     env = dict(os.environ)
     config = pathlib.Path(binary).resolve().parent.parent / "share/contactfusion/config/cyclonedds_loopback.xml"
     env.setdefault("CYCLONEDDS_URI", "file://" + str(config))

@@ -11,6 +11,7 @@ share_test.py CONTACTFUSION SCENARIO WORKDIR DOMAIN
 import json
 import os
 import pathlib
+import shutil
 import signal
 import subprocess
 import sys
@@ -21,6 +22,7 @@ HERE = pathlib.Path(__file__).resolve().parent
 
 def one_run(binary, scenario, work, domain, share, env):
     record, received = work / f"b_record_{share}.jsonl", work / f"b_received_{share}.jsonl"
+    shutil.rmtree(str(record) + ".depth", ignore_errors=True)  # serve --record refuses to overwrite an earlier run's images
     a = subprocess.Popen([binary, "serve", "--namespace", "/a", "--domain", domain, "--config", str(HERE / "data/share_camera.yaml"),
                           "--share", "--markers-rate", "0", "--remap", "joint_states:=/b/joint_states",
                           "--remap", "depth/image:=/b/depth/image"],

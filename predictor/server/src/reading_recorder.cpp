@@ -1,15 +1,29 @@
 #include "contactfusion/server/reading_recorder.hpp"
 
+#include "contactfusion/common/output_file.hpp"
+
 #include <stdexcept>
 
 namespace contactfusion::server {
 
 ReadingRecorder::ReadingRecorder(const std::string& path) : path_(path) {
-  const std::filesystem::path p(path);
+  // Streamed into `<file>.partial` and renamed onto the file at Close: a recording that
+  // fails, or a server killed mid-run, never replaces an earlier file (the partial one stays,
+  // named so). A device or pipe is written directly.
+  const OutputTarget target = ResolveOutput(path);
+  target_ = target.path;
+  writing_ = target.direct ? target.path : target.path + ".partial";
+  const std::filesystem::path p(target.path);
   image_dir_name_ = p.filename().string() + ".depth";
   image_dir_ = p.parent_path() / image_dir_name_;
-  out_.open(p, std::ios::binary | std::ios::trunc);
+  // An earlier recording's images would be overwritten by this one's, image by image.
+  std::error_code ec;
+  if (!target.direct && std::filesystem::exists(image_dir_, ec))
+    throw std::runtime_error(path + ": its depth image folder " + image_dir_.string() +
+                             " already exists (an earlier recording's images): move it or record under another name");
+  out_.open(writing_, std::ios::binary | std::ios::trunc);
   if (!out_.good()) throw std::runtime_error(path + ": cannot write the recording");
+  direct_ = target.direct;
 }
 
 bool ReadingRecorder::Write(const predictor::Reading& r, const std::string& line) {
@@ -31,9 +45,15 @@ bool ReadingRecorder::Write(const predictor::Reading& r, const std::string& line
 }
 
 bool ReadingRecorder::Close() {
+  if (!out_.is_open()) return ok_;
   out_.flush();
   ok_ = ok_ && out_.good();
   out_.close();
+  if (ok_ && !direct_) {  // complete: onto its name (a failed one stays <file>.partial)
+    std::error_code ec;
+    RenameSynced(writing_, target_, ec);
+    ok_ = !ec;
+  }
   return ok_;
 }
 

@@ -4,6 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+
+#include "contactfusion/server/reading_recorder.hpp"
+
 #include <atomic>
 #include <chrono>
 #include <sstream>
@@ -340,6 +345,37 @@ TEST(PredictionServerTest, BadOptionsAreRefusedBeforeServing) {
   o.remaps = {};
   o.record = "/nonexistent/folder/record.jsonl";
   EXPECT_THROW(PredictionServer(o, &log), std::runtime_error);
+}
+
+// --record never replaces an earlier file with less than a complete recording, and never
+// overwrites an earlier recording's depth images.
+TEST(ReadingRecorderTest, AnEarlierFileIsReplacedOnlyByACompleteRecording) {
+  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / "reading_recorder";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string file = (dir / "rec.jsonl").string();
+  auto read = [](const std::string& path) {
+    std::ifstream in(path);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  std::ofstream(file) << "earlier\n";
+  predictor::Reading tare;
+  tare.kind = predictor::Reading::Kind::kTare;
+  tare.stamp = Timestamp(5);
+  {
+    ReadingRecorder cut_short(file);
+    ASSERT_TRUE(cut_short.Write(tare));
+  }  // never closed (a server killed mid-run): the earlier file stays, the partial one beside it
+  EXPECT_EQ(read(file), "earlier\n");
+  EXPECT_TRUE(std::filesystem::exists(file + ".partial"));
+  ReadingRecorder complete(file);
+  ASSERT_TRUE(complete.Write(tare));
+  EXPECT_EQ(read(file), "earlier\n");  // not before Close
+  ASSERT_TRUE(complete.Close());
+  EXPECT_NE(read(file).find("tare"), std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(file + ".partial"));
+  std::filesystem::create_directories(dir / "rec.jsonl.depth");
+  EXPECT_THROW(ReadingRecorder{file}, std::runtime_error);
 }
 
 TEST(PredictionServerTest, SharePeerSpecGivesTheOtherWorldsPose) {
