@@ -154,28 +154,6 @@ std::string Summary(const ValidationResults& results) {
          std::to_string(results.two_region_touches) + " with two or more contact regions";
 }
 
-// Terminal columns: UTF-8 code points (all characters used here are one column wide).
-std::size_t DisplayWidth(const std::string& text) {
-  return static_cast<std::size_t>(
-      std::count_if(text.begin(), text.end(), [](char c) { return (static_cast<unsigned char>(c) & 0xC0) != 0x80; }));
-}
-
-// ---- HTML ----
-
-std::string EscapeHtml(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
-
 // A script's text must not end the <script> element early: "</script" (any case) becomes
 // "<\/script", which means the same inside JavaScript strings and regular expressions.
 std::string EscapeScript(const std::string& code) {
@@ -324,6 +302,27 @@ std::string TableHtml(const ValidationResults& results) {
 }
 
 }  // namespace
+
+// Terminal columns: UTF-8 code points (all characters used here are one column wide).
+std::size_t DisplayWidth(const std::string& text) {
+  return static_cast<std::size_t>(
+      std::count_if(text.begin(), text.end(), [](char c) { return (static_cast<unsigned char>(c) & 0xC0) != 0x80; }));
+}
+
+std::string EscapeHtml(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
 
 Json ResultsJson(const ValidationResults& results) {
   Json json;

@@ -9,6 +9,7 @@
 
 #include "contactfusion/common/error.hpp"
 #include "contactfusion/common/output_file.hpp"
+#include "contactfusion/validation/report.hpp"
 #include "contactfusion/validation/surprise_experiment.hpp"
 #include "contactfusion/validation/touch_metrics.hpp"
 
@@ -156,39 +157,18 @@ std::vector<Table> Tables(const SurpriseResults& r) {
   return tables;
 }
 
-// Display width of UTF-8 text (the dashes and degree signs are one column each).
-std::size_t Width(const std::string& s) {
-  std::size_t n = 0;
-  for (unsigned char ch : s) n += (ch & 0xC0) != 0x80;
-  return n;
-}
-
-std::string EscapeHtml(const std::string& s) {
-  std::string out;
-  for (char ch : s) {
-    switch (ch) {
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '&': out += "&amp;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += ch;
-    }
-  }
-  return out;
-}
-
 }  // namespace
 
 std::string SurpriseTableText(const SurpriseResults& r) {
   std::ostringstream os;
   for (const Table& t : Tables(r)) {
     std::vector<std::size_t> width(t.header.size(), 0);
-    for (std::size_t c = 0; c < t.header.size(); ++c) width[c] = Width(t.header[c]);
+    for (std::size_t c = 0; c < t.header.size(); ++c) width[c] = DisplayWidth(t.header[c]);
     for (const auto& row : t.rows)
-      for (std::size_t c = 0; c < row.size() && c < width.size(); ++c) width[c] = std::max(width[c], Width(row[c]));
+      for (std::size_t c = 0; c < row.size() && c < width.size(); ++c) width[c] = std::max(width[c], DisplayWidth(row[c]));
     auto line = [&](const std::vector<std::string>& cells) {
       for (std::size_t c = 0; c < cells.size(); ++c) {
-        const std::string pad(width[c] - Width(cells[c]), ' ');
+        const std::string pad(width[c] - DisplayWidth(cells[c]), ' ');
         os << (c == 0 ? cells[c] + pad : "  " + pad + cells[c]);  // the first column left, the rest right
       }
       os << "\n";

@@ -208,7 +208,8 @@ std::string Lower(std::string text) {
   return text;
 }
 
-std::size_t DisplayWidth(const std::string& line) {
+// Counted here, not with the report's DisplayWidth: the test checks the alignment independently.
+std::size_t CodePoints(const std::string& line) {
   return static_cast<std::size_t>(
       std::count_if(line.begin(), line.end(), [](char c) { return (static_cast<unsigned char>(c) & 0xC0) != 0x80; }));
 }
@@ -511,7 +512,7 @@ TEST(ValidationReportTest, TableTextShowsRowsAndPaperFiguresInAlignedColumns) {
   ASSERT_EQ(lines.size(), 6u) << text;  // summary, header, rule, three rows
   EXPECT_NE(lines[0].find("synthetic"), std::string::npos);
   // The paper columns are right-aligned, so every line of the table ends in the same column.
-  for (std::size_t i = 2; i < lines.size(); ++i) EXPECT_EQ(DisplayWidth(lines[i]), DisplayWidth(lines[1])) << text;
+  for (std::size_t i = 2; i < lines.size(); ++i) EXPECT_EQ(CodePoints(lines[i]), CodePoints(lines[1])) << text;
   // Tactile has no paper figures: a dash in each of the three paper columns (and none else).
   EXPECT_EQ(Count(lines[5], "\u2014"), 3u) << lines[5];
   EXPECT_EQ(lines[5].substr(lines[5].size() - 3), "\u2014");

@@ -41,6 +41,11 @@ void WriteTimingJson(const ValidationTiming& timing, const std::string& path);
 /// rows that have them ("—" otherwise). UTF-8; ends with a newline.
 std::string TableText(const ValidationResults& results);
 
+/// Terminal columns of UTF-8 text (every character the tables use is one column wide).
+std::size_t DisplayWidth(const std::string& text);
+/// `text` with &, <, > and " escaped for HTML.
+std::string EscapeHtml(const std::string& text);
+
 /// Where WriteReportHtml finds the JavaScript it inlines (Debian's packages by default).
 struct ReportScripts {
   std::string three_js{"/usr/share/javascript/three/three.min.js"};      ///< libjs-three, r111
