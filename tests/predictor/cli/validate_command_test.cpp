@@ -1,4 +1,5 @@
 #include "contactfusion/cli/validate_command.hpp"
+#include "contactfusion/cli/surprise_command.hpp"
 
 #include <gtest/gtest.h>
 
@@ -46,6 +47,25 @@ TEST(ValidateCommandTest, AReportFolderThatCannotBeMadeIsAnErrorNamingTheOption)
   std::ostringstream out, err;
   EXPECT_EQ(RunValidate(o, out, err), 2);  // it used to abort with a filesystem_error
   EXPECT_NE(err.str().find("--report " + file + "/report: cannot create this folder"), std::string::npos) << err.str();
+}
+
+// `surprise` takes the same options and refuses bad ones the same way, before any work.
+TEST(SurpriseCommandTest, BadOptionsAreErrorsNamingTheOptionOrFile) {
+  ValidateOptions o;
+  o.progress = false;
+  std::ostringstream out, err;
+  o.scenario = "/nonexistent/surprise.yaml";
+  EXPECT_EQ(RunSurprise(o, out, err), 2);
+  EXPECT_NE(err.str().find("/nonexistent/surprise.yaml"), std::string::npos) << err.str();
+  o.scenario = std::string(CONTACTFUSION_SOURCE_DIR) + "/config/scenarios/surprise.yaml";  // loads: the shipped file is valid
+  o.jobs = 0;
+  EXPECT_EQ(RunSurprise(o, out, err), 2);
+  EXPECT_NE(err.str().find("--jobs: expected 1..64"), std::string::npos) << err.str();
+  o.jobs = 2;
+  o.seeds = "1-2x";
+  EXPECT_EQ(RunSurprise(o, out, err), 2);
+  EXPECT_NE(err.str().find("--seeds: got '1-2x'"), std::string::npos) << err.str();
+  EXPECT_TRUE(out.str().empty());
 }
 
 }  // namespace
