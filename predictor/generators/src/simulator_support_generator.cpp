@@ -141,15 +141,34 @@ void SimulatorSupportGenerator::UpdatePosterior(std::size_t e) {
   post.posterior = scene::RefinePose(*sdf_[e], post.prior, points_, refiner, sigmas_).estimate;
 }
 
-void SimulatorSupportGenerator::ObserveFreeSpace(const fusion::NullRegion& seen_through) {
+void SimulatorSupportGenerator::ObserveFreeSpace(const fusion::NullRegion& seen_through, const scene::SphereModel& robot) {
   absent_.resize(objects_.size(), false);
+  core_seen_.resize(objects_.size(), 0);
+  core_pose_.resize(objects_.size(), Eigen::Matrix4d::Zero());
   mirror_->Snapshot(&snapshot_);
   for (std::size_t e = 0; e < objects_.size(); ++e) {
-    if (posterior_[e].valid) {
-      absent_[e] = false;  // the camera found it
-    } else if (seen_through.Contains(snapshot_.objects[objects_[e]].X_WO * object_bounds_O_[e].center())) {
-      absent_[e] = true;  // it sees through where the object's centre should be, and nothing of it
-    }  // else: not in view (occluded, outside the image): as before
+    const Eigen::Isometry3d& X_WO = snapshot_.objects[objects_[e]].X_WO;
+    // Found: enough of its points away from the robot (the hand in the believed volume gives
+    // points near the object's estimate that are not the object).
+    int found = 0;
+    for (const Eigen::Vector3d& p : assigned_[e]) found += robot.SignedDistance(p, kRobotClearance + 0.01) > kRobotClearance;
+    const bool seen = found >= config_.depth_min_points;
+    if (seen || core_pose_[e] != X_WO.matrix()) {  // found, or a new estimate: start again
+      core_seen_[e] = 0;
+      core_pose_[e] = X_WO.matrix();
+      absent_[e] = false;
+      if (seen) continue;
+    }
+    // The object's core — its bounds' centre and the corners of the bounds shrunk by half —
+    // seen through point by point, by this image or an earlier one (the hand hides different
+    // parts as it moves): once all of it, the object is absent where believed. A present
+    // object hides its own core, even moved by less than half its size.
+    const Eigen::Vector3d c = object_bounds_O_[e].center(), h = 0.25 * object_bounds_O_[e].sizes();
+    for (int k = 0; k < 9; ++k) {
+      const Eigen::Vector3d q = k == 8 ? c : Eigen::Vector3d(c + Eigen::Vector3d(k & 1 ? h.x() : -h.x(), k & 2 ? h.y() : -h.y(), k & 4 ? h.z() : -h.z()));
+      if (seen_through.Contains(X_WO * q)) core_seen_[e] |= 1u << k;
+    }
+    absent_[e] = core_seen_[e] == 0x1FFu;
   }
 }
 

@@ -323,7 +323,7 @@ std::optional<Refusal> PredictionService::CommitDepth(const generators::DepthIma
       for (const fusion::Hypothesis& h : prepared->batch.hypotheses) observed_.push_back(h.p_W);
       simulator_->Observe(observed_);
     }
-    if (seen_through_) simulator_->ObserveFreeSpace(*seen_through_);
+    if (seen_through_) simulator_->ObserveFreeSpace(*seen_through_, *robot_spheres_);
   }
   Add("range", &prepared->batch);
   return std::nullopt;

@@ -18,6 +18,7 @@ void SurpriseDetector::Detect(Timestamp stamp, const std::vector<AttributedConta
   const double largest = beliefs.sigma.empty() ? 0.0 : *std::max_element(beliefs.sigma.begin(), beliefs.sigma.end());
   const double unexpected_radius = radius_ + 3 * largest;
   for (const AttributedContact& a : sensed) {
+    if (a.object) continue;  // attributed to a mirror object within 3σ of its estimate: explained
     bool predicted = false;
     for (const auto& h : predicted_support.hypotheses)
       if ((h.p_W - a.contact.centroid_W).norm() <= unexpected_radius) {

@@ -140,6 +140,8 @@ void Score(const SurpriseScenarioConfig& experiment, int seed, const Setup& s,
     ++out->all_touches;
     out->free_time_s += std::max(0.0, (rec.touched ? rec.onset : rec.end) - rec.move_start);
     const int k = ++touches_of[object];
+    out->onsets_unexpected += t.onsets_unexpected;
+    out->onsets_missing += t.onsets_missing;
     switch (kind) {
       case SurpriseCaseKind::kUnexpected:
         out->false_onsets += t.onsets_before_expected;
@@ -182,8 +184,6 @@ void Score(const SurpriseScenarioConfig& experiment, int seed, const Setup& s,
         }
         break;
       case SurpriseCaseKind::kNormal:
-        out->false_unexpected += t.onsets_unexpected;
-        out->false_missing += t.onsets_missing;
         out->false_onsets += t.onsets;
         out->false_onsets_free += t.onsets_free;
         break;

@@ -95,9 +95,8 @@ Table CasesTable(const SurpriseResults& r) {
       t.note += c.name + ": the first reported contact came " + Fixed(1000 * Median(c.contact_delays_s), 0) +
                 " ms (median) after the true contact — no surprise about it can come sooner. ";
   for (const SurpriseCaseResult& c : r.cases)
-    if (c.kind == SurpriseCaseKind::kNormal)
-      t.note += c.name + ": false surprise onsets by kind: " + std::to_string(c.false_unexpected) + " unexpected, " +
-                std::to_string(c.false_missing) + " missing, over " + std::to_string(c.all_touches) + " touches. ";
+    t.note += c.name + ": onsets " + std::to_string(c.onsets_unexpected) + " unexpected, " + std::to_string(c.onsets_missing) +
+              " missing over " + std::to_string(c.all_touches) + " touches. ";
   return t;
 }
 
@@ -235,8 +234,8 @@ void WriteSurpriseResultsJson(const SurpriseResults& r, const std::string& path)
     k["contact_delays_s"] = contact_delays;
     k["false_onsets"] = c.false_onsets;
     k["false_onsets_free"] = c.false_onsets_free;
-    k["false_unexpected"] = c.false_unexpected;
-    k["false_missing"] = c.false_missing;
+    k["onsets_unexpected"] = c.onsets_unexpected;
+    k["onsets_missing"] = c.onsets_missing;
     k["false_per_touch"] = c.all_touches ? Round(static_cast<double>(c.false_onsets) / c.all_touches, 1e4) : 0.0;
     k["free_time_s"] = Round(c.free_time_s, 1e6);
     k["false_per_s_free"] = c.free_time_s > 0 ? Round(c.false_onsets_free / c.free_time_s, 1e4) : 0.0;

@@ -196,23 +196,35 @@ TEST_F(SimulatorSupportGeneratorTest, AnObjectSeenThroughWhereBelievedIsAbsent) 
     std::uint64_t version() const override { return 0; }
   } occluded;
   SimulatorSupportGenerator predictor(&mirror_, {}, grid_);
-  const Eigen::Vector3d top = tip_ - Eigen::Vector3d(0, 0, 0.005);
+  scene::SphereModel robot(mirror_.model());
+  robot.Update(mirror_.kinematics());
+  const Eigen::Vector3d top = tip_ + Eigen::Vector3d(0.3, 0, 0);  // well away from the hand
   PlaceCylinder(top, 0.02);
   EXPECT_FALSE(predictor.Absent(cylinder_));
   predictor.Observe({});
-  predictor.ObserveFreeSpace(occluded);
+  predictor.ObserveFreeSpace(occluded, robot);
   EXPECT_FALSE(predictor.Absent(cylinder_));  // not in view: unknown, as before
-  predictor.ObserveFreeSpace(seen_through);
+  predictor.ObserveFreeSpace(seen_through, robot);
   EXPECT_TRUE(predictor.Absent(cylinder_));
-  predictor.ObserveFreeSpace(occluded);
+  predictor.ObserveFreeSpace(occluded, robot);
   EXPECT_TRUE(predictor.Absent(cylinder_));  // the hand in front of it now: still absent
   std::vector<Eigen::Vector3d> seen;
   for (double x = -0.03; x <= 0.03; x += 0.005)
     for (double y = -0.03; y <= 0.03; y += 0.005)
       if (std::hypot(x, y) < 0.035) seen.push_back(top + Eigen::Vector3d(x, y, 0));
   predictor.Observe(seen);
-  predictor.ObserveFreeSpace(seen_through);
+  predictor.ObserveFreeSpace(seen_through, robot);
   EXPECT_FALSE(predictor.Absent(cylinder_));  // its points were found
+  // Points by the hand do not find an object: the hand inside the believed volume is seen there.
+  PlaceCylinder(tip_ - Eigen::Vector3d(0, 0, 0.005), 0.02);
+  predictor.Observe({});
+  predictor.ObserveFreeSpace(seen_through, robot);
+  ASSERT_TRUE(predictor.Absent(cylinder_));
+  std::vector<Eigen::Vector3d> by_the_hand;
+  for (const Eigen::Vector3d& p : seen) by_the_hand.push_back(p - top + tip_ - Eigen::Vector3d(0, 0, 0.005));
+  predictor.Observe(by_the_hand);
+  predictor.ObserveFreeSpace(seen_through, robot);
+  EXPECT_TRUE(predictor.Absent(cylinder_));
 }
 
 }  // namespace

@@ -23,6 +23,7 @@
 #include "contactfusion/scene/indices.hpp"
 #include "contactfusion/scene/object_sdf.hpp"
 #include "contactfusion/scene/scene_mirror.hpp"
+#include "contactfusion/scene/sphere_model.hpp"
 #include "contactfusion/scene/surface_samples.hpp"
 
 namespace contactfusion::generators {
@@ -65,12 +66,14 @@ class SimulatorSupportGenerator {
   /// RefinePose with a Cauchy loss, covariance H⁻¹. Kept until the next call; an object whose
   /// estimate changes meanwhile falls back to its prior. Sampled mode with condition_on_depth.
   void Observe(const std::vector<Eigen::Vector3d>& points_W);
-  /// After Observe, what the latest depth image says of objects it found nothing of: an
-  /// object whose estimated centre (its bounds' centre) `seen_through` contains — the camera
-  /// sees past where it should be — is absent where believed; an object the camera found is
-  /// not; one out of view keeps its state. (A moved object is found: the association radius
-  /// covers 3σ + 1 cm.)
-  void ObserveFreeSpace(const fusion::NullRegion& seen_through);
+  /// After Observe, what the depth images say of objects they found nothing of: an object
+  /// whose core at its estimate — its bounds' centre and the corners of its bounds shrunk by
+  /// half — has been seen through point by point (by this image or earlier ones since the
+  /// object was last found or its estimate changed) is absent where believed; an object the
+  /// camera finds — depth_min_points of its points farther than kRobotClearance from `robot`
+  /// (the hand inside the believed volume is seen there too) — is not.
+  void ObserveFreeSpace(const fusion::NullRegion& seen_through, const scene::SphereModel& robot);
+  static constexpr double kRobotClearance = 0.03;  ///< m: the hand's calibration and the depth noise, with margin
   /// Places where the robot touched object `object` (its surface passes through each, to
   /// about `sigma`): from now on its posterior is given its depth points and these together
   /// (scene refinement), recomputed at once; an empty list drops them.
@@ -126,6 +129,8 @@ class SimulatorSupportGenerator {
   std::vector<double> association_radius_;                // per entry, of the latest Observe (m)
   std::vector<Eigen::Isometry3d> X_OW_;                   // per entry, of the latest Observe
   std::vector<bool> absent_;                              // per entry (ObserveFreeSpace)
+  std::vector<unsigned> core_seen_;                       // per entry: core points seen through so far (bits)
+  std::vector<Eigen::Matrix4d> core_pose_;                // per entry: the estimate they were seen at
   std::vector<std::vector<Eigen::Vector3d>> touches_;     // per entry (SetTouches)
   double touch_sigma_{0.01};
   std::vector<Eigen::Vector3d> points_, no_points_;      // UpdatePosterior's, reused

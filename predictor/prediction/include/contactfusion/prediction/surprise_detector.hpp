@@ -28,8 +28,9 @@ struct SurpriseEvent {
 /// The rules, each a disagreement beyond what the mirror claims (3σ, σ per object as the
 /// caller gives it: the service takes the estimate perception sent, or the belief's when
 /// larger), so a mirror right within what it claims raises nothing:
-/// - `unexpected`: a sensed contact with no predicted Support within `radius` + 3σ_b, σ_b the
-///   largest position σ of the objects' beliefs;
+/// - `unexpected`: a sensed contact that no mirror object explains: not attributed to one
+///   (ContactAttributor: within 3σ of its estimate) and no predicted Support within `radius`
+///   + 3σ_b, σ_b the largest position σ of the objects' beliefs;
 /// - `missing`: the mirror has a robot surface point inside object o (at its belief's mean)
 ///   deeper than `margin` + 3σ_o, and no sensed contact within `radius` + 3σ_o of it; for an
 ///   object the camera found absent where believed (SimulatorSupportGenerator::Absent), deeper

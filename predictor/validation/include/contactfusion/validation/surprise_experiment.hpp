@@ -90,7 +90,7 @@ struct SurpriseCaseResult {
   std::vector<double> contact_delays_s;
   int false_onsets{0};           ///< surprise onsets where none is expected (free motion; normal: any)
   int false_onsets_free{0};      ///< of them, during free motion
-  int false_unexpected{0}, false_missing{0};  ///< normal: onsets of each kind (one cycle may start both)
+  int onsets_unexpected{0}, onsets_missing{0};  ///< onsets of each kind over the whole case (expected or not)
   int all_touches{0};            ///< every simulated touch of the case
   double free_time_s{0};         ///< free motion summed over the touches
   int touches_with_contacts{0};  ///< missing: touches where a contact was reported (none expected)
