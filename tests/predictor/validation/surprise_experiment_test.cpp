@@ -4,7 +4,6 @@
 
 #include <filesystem>
 #include <fstream>
-#include <memory>
 
 #include "contactfusion/common/error.hpp"
 #include "test_utils.hpp"
@@ -14,75 +13,71 @@ namespace {
 
 const std::string kReduced = std::string(CONTACTFUSION_SOURCE_DIR) + "/tests/predictor/validation/data/surprise_reduced.yaml";
 
-// One run of the reduced block of every case (seed 1), shared by the tests below.
-class SurpriseExperimentTest : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    SurpriseOptions options;
-    options.seeds = {1};
-    options.jobs = 2;
-    results_ = std::make_unique<SurpriseResults>(RunSurpriseExperiment(LoadSurpriseScenario(kReduced), options));
+// One run of the reduced block of every case (seed 1), checked case by case in one test: the
+// run takes about a minute, and CTest would repeat it for every test of a fixture.
+const SurpriseCaseResult& Case(const SurpriseResults& results, const std::string& name) {
+  for (const SurpriseCaseResult& c : results.cases)
+    if (c.name == name) return c;
+  throw std::runtime_error("no case " + name);
+}
+
+TEST(SurpriseExperimentTest, EachCaseRaisesTheSurpriseItMustAndRefinementMovesTheEstimate) {
+  SurpriseOptions options;
+  options.seeds = {1};
+  options.jobs = 2;
+  const SurpriseResults results = RunSurpriseExperiment(LoadSurpriseScenario(kReduced), options);
+  {
+    SCOPED_TRACE("an object the mirror does not have: unexpected while touched, never before");
+    const SurpriseCaseResult& c = Case(results, "unexpected");
+    ASSERT_EQ(c.touches, 2);  // both touched the cylinder
+    EXPECT_EQ(c.detected, 2);
+    EXPECT_EQ(c.false_onsets, 0);  // nothing before the first true contact
+    for (double d : c.delays_s) EXPECT_GE(d, 0.0);
   }
-  static void TearDownTestSuite() { results_.reset(); }
-  static const SurpriseCaseResult& Case(const std::string& name) {
-    for (const SurpriseCaseResult& c : results_->cases)
-      if (c.name == name) return c;
-    throw std::runtime_error("no case " + name);
+  {
+    SCOPED_TRACE("an object taken away: missing where predicted, no contact reported");
+    const SurpriseCaseResult& c = Case(results, "missing");
+    ASSERT_EQ(c.touches, 2);
+    EXPECT_EQ(c.detected, 2);
+    EXPECT_EQ(c.touches_with_contacts, 0);
+    EXPECT_EQ(c.false_onsets, 0);
+    for (double d : c.delays_s) EXPECT_GT(d, 0.0);  // after passing the predicted contact
   }
-  static std::unique_ptr<SurpriseResults> results_;
-};
-std::unique_ptr<SurpriseResults> SurpriseExperimentTest::results_;
-
-TEST_F(SurpriseExperimentTest, AnObjectTheMirrorDoesNotHaveIsAnUnexpectedContactWhileTouchedNotBefore) {
-  const SurpriseCaseResult& c = Case("unexpected");
-  ASSERT_EQ(c.touches, 2);  // both touched the cylinder
-  EXPECT_EQ(c.detected, 2);
-  EXPECT_EQ(c.false_onsets, 0);  // nothing before the first true contact
-  for (double d : c.delays_s) EXPECT_GE(d, 0.0);
-}
-
-TEST_F(SurpriseExperimentTest, AnObjectTakenAwayIsMissingWherePredictedAndNoContactIsReported) {
-  const SurpriseCaseResult& c = Case("missing");
-  ASSERT_EQ(c.touches, 2);
-  EXPECT_EQ(c.detected, 2);
-  EXPECT_EQ(c.touches_with_contacts, 0);
-  EXPECT_EQ(c.false_onsets, 0);
-  for (double d : c.delays_s) EXPECT_GT(d, 0.0);  // after passing the predicted contact
-}
-
-TEST_F(SurpriseExperimentTest, NormalTouchesRaiseNoSurprise) {
-  const SurpriseCaseResult& c = Case("normal");
-  EXPECT_EQ(c.all_touches, 3);
-  EXPECT_EQ(c.false_onsets, 0);
-  EXPECT_EQ(c.detected_fused, c.measured);  // the touches themselves were detected
-}
-
-TEST_F(SurpriseExperimentTest, RefinementMovesAnEstimate5cmOffTowardTheTruthNoWorseThanTheCamera) {
-  const SurpriseCaseResult& c = Case("moved");
-  ASSERT_EQ(c.objects.size(), 1u);
-  const ObjectPoseTrack& box = c.objects[0];
-  EXPECT_NEAR(box.before.position_m, 0.05, 1e-9);
-  ASSERT_EQ(box.refined.size(), 2u);  // after 1 and 3 touches
-  EXPECT_LT(box.refined.back().position_m, 0.01);
-  EXPECT_LE(box.refined.back().position_m, box.depth.back().position_m + 0.002);
-  EXPECT_LE(c.error_refined_m, c.error_fused_m + 0.002);  // the contacts no worse for it
-}
-
-TEST_F(SurpriseExperimentTest, TheTablePageAndJsonCarryEveryCase) {
-  const std::string text = SurpriseTableText(*results_);
-  const std::string dir = ::testing::TempDir();
-  WriteSurpriseResultsJson(*results_, dir + "/surprise_results.json");
-  WriteSurpriseReportHtml(*results_, dir + "/surprise_report.html");
-  std::ifstream json_file(dir + "/surprise_results.json"), html_file(dir + "/surprise_report.html");
-  const std::string json((std::istreambuf_iterator<char>(json_file)), std::istreambuf_iterator<char>());
-  const std::string html((std::istreambuf_iterator<char>(html_file)), std::istreambuf_iterator<char>());
-  for (const char* name : {"unexpected", "missing", "moved", "normal"}) {
-    EXPECT_NE(text.find(name), std::string::npos) << name;
-    EXPECT_NE(json.find(std::string("\"name\": \"") + name + "\""), std::string::npos) << name;
-    EXPECT_NE(html.find(std::string("<td class=\"name\">") + name + "</td>"), std::string::npos) << name;
+  {
+    SCOPED_TRACE("normal touches: no surprise");
+    const SurpriseCaseResult& c = Case(results, "normal");
+    EXPECT_EQ(c.all_touches, 3);
+    EXPECT_EQ(c.false_onsets, 0);
+    EXPECT_EQ(c.detected_fused, c.measured);  // the touches themselves were detected
   }
-  EXPECT_NE(text.find("Depth posterior alone"), std::string::npos);
-  EXPECT_EQ(html.find("<script"), std::string::npos);  // plain tables: it opens offline
+  {
+    SCOPED_TRACE("refinement moves an estimate 5 cm off toward the truth, no worse than the camera");
+    const SurpriseCaseResult& c = Case(results, "moved");
+    ASSERT_EQ(c.objects.size(), 1u);
+    const ObjectPoseTrack& box = c.objects[0];
+    EXPECT_NEAR(box.before.position_m, 0.05, 1e-9);
+    ASSERT_EQ(box.refined.size(), 2u);  // after 1 and 3 touches
+    EXPECT_LT(box.refined.back().position_m, 0.01);
+    EXPECT_LE(box.refined.back().position_m, box.depth.back().position_m + 0.002);
+    EXPECT_LE(c.error_refined_m, c.error_fused_m + 0.002);  // the contacts no worse for it
+  }
+  {
+    SCOPED_TRACE("the table, the page and the JSON carry every case");
+    const std::string text = SurpriseTableText(results);
+    const std::string dir = ::testing::TempDir();
+    WriteSurpriseResultsJson(results, dir + "/surprise_results.json");
+    WriteSurpriseReportHtml(results, dir + "/surprise_report.html");
+    std::ifstream json_file(dir + "/surprise_results.json"), html_file(dir + "/surprise_report.html");
+    const std::string json((std::istreambuf_iterator<char>(json_file)), std::istreambuf_iterator<char>());
+    const std::string html((std::istreambuf_iterator<char>(html_file)), std::istreambuf_iterator<char>());
+    for (const char* name : {"unexpected", "missing", "moved", "normal"}) {
+      EXPECT_NE(text.find(name), std::string::npos) << name;
+      EXPECT_NE(json.find(std::string("\"name\": \"") + name + "\""), std::string::npos) << name;
+      EXPECT_NE(html.find(std::string("<td class=\"name\">") + name + "</td>"), std::string::npos) << name;
+    }
+    EXPECT_NE(text.find("Depth posterior alone"), std::string::npos);
+    EXPECT_EQ(html.find("<script"), std::string::npos);  // plain tables: it opens offline
+  }
 }
 
 TEST(SurpriseScenarioTest, ErrorsNameTheFileAndKey) {
