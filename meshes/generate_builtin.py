@@ -322,7 +322,7 @@ def write_hand():
             s += joint(f"{name}_spread", "revolute", "palm", f"{name}_knuckle", xyz=xyz, rpy=(0, 0, yaw),
                        axis=(0, 0, sign), limit=(0.0, math.pi / 2, 2, 2), mimic=mimic)
         s += joint(f"{name}_proximal_joint", "revolute", f"{name}_knuckle", f"{name}_proximal", xyz=(0, 0, KNUCKLE_H),
-                   axis=(0, -1, 0), limit=(-0.2, 2.4, 5, 2))
+                   axis=(0, -1, 0), limit=(-1.0, 2.4, 5, 2))
         s += joint(f"{name}_distal_joint", "revolute", f"{name}_proximal", f"{name}_distal", xyz=(0, 0, pl),
                    axis=(0, -1, 0), limit=(-0.5, 1.6, 2, 2))
     s += "</robot>\n"

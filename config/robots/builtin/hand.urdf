@@ -73,7 +73,7 @@
     <child link="finger1_proximal"/>
     <origin xyz="0 0 0.022" rpy="0 0 0"/>
     <axis xyz="0 -1 0"/>
-    <limit lower="-0.2" upper="2.4" effort="5" velocity="2"/>
+    <limit lower="-1.0" upper="2.4" effort="5" velocity="2"/>
   </joint>
   <joint name="finger1_distal_joint" type="revolute">
     <parent link="finger1_proximal"/>
@@ -140,7 +140,7 @@
     <child link="finger2_proximal"/>
     <origin xyz="0 0 0.022" rpy="0 0 0"/>
     <axis xyz="0 -1 0"/>
-    <limit lower="-0.2" upper="2.4" effort="5" velocity="2"/>
+    <limit lower="-1.0" upper="2.4" effort="5" velocity="2"/>
   </joint>
   <joint name="finger2_distal_joint" type="revolute">
     <parent link="finger2_proximal"/>
@@ -204,7 +204,7 @@
     <child link="finger3_proximal"/>
     <origin xyz="0 0 0.022" rpy="0 0 0"/>
     <axis xyz="0 -1 0"/>
-    <limit lower="-0.2" upper="2.4" effort="5" velocity="2"/>
+    <limit lower="-1.0" upper="2.4" effort="5" velocity="2"/>
   </joint>
   <joint name="finger3_distal_joint" type="revolute">
     <parent link="finger3_proximal"/>

@@ -18,7 +18,7 @@ SensorModels::SensorModels(const scene::SimulatedWorld& world, const SensorNoise
     : world_(world), config_(config), rng_(seed) {
   caster_ = std::make_unique<scene::RayCaster>();
   caster_->AddRobot(world.robot().model);
-  for (const scene::SceneObject& o : world.objects()) caster_->AddObject(o.name, o.shapes, o.X_WO);
+  for (const scene::SceneObject& o : world.objects()) caster_objects_.push_back(caster_->AddObject(o.name, o.shapes, o.X_WO));
 }
 
 SensorModels::~SensorModels() = default;
@@ -78,6 +78,8 @@ generators::DepthImage SensorModels::Depth(Timestamp stamp) {
   const scene::DepthCamera& cam = *robot.depth_camera;
   const scene::KinematicsData& data = world_.kinematics();
   caster_->SetRobotPoses(data);
+  for (std::size_t o = 0; o < caster_objects_.size(); ++o)  // a moving object where it is now
+    if (world_.IsDynamic(static_cast<int>(o))) caster_->SetObjectPose(caster_objects_[o], world_.ObjectPose(static_cast<int>(o)));
   const Eigen::Isometry3d X_WC = cam.link < 0 ? cam.X_LC : Eigen::Isometry3d(data.X_WL[cam.link] * cam.X_LC);
   const int n = cam.width * cam.height;
   rays_.resize(static_cast<std::size_t>(n));

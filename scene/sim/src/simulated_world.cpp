@@ -8,6 +8,7 @@
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "contactfusion/common/error.hpp"
 #include "contactfusion/scene/surface_samples.hpp"
@@ -18,7 +19,8 @@ namespace contactfusion::scene {
 namespace {
 
 constexpr btScalar kMargin = 1e-4;  // convex margins float this far above a surface (scene/README.md "Pitfalls")
-constexpr int kRobotGroup = 2, kObjectGroup = 1;  // robot links collide with objects only
+// Robot links collide with objects only; moving objects also with the fixed ones and each other.
+constexpr int kRobotGroup = 2, kObjectGroup = 1, kDynamicGroup = 4;
 
 btVector3 Bt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
 Eigen::Vector3d Eig(const btVector3& v) { return Eigen::Vector3d(v.x(), v.y(), v.z()); }
@@ -59,7 +61,8 @@ struct SimulatedWorld::Impl {
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btTriangleMesh>> meshes;
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
-  std::vector<std::unique_ptr<btCollisionObject>> objects;
+  std::vector<std::unique_ptr<btCollisionObject>> objects;  // fixed ones as such, moving ones btRigidBody
+  std::vector<Eigen::Vector3d> com_O;     // per object: the rigid body's origin in the object frame
   std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits;
   std::vector<int> hand_links;            // beyond the F/T sensor
   std::vector<Eigen::Vector3d> com, com1, com2;  // their centres of mass now, one and two steps ago
@@ -165,20 +168,58 @@ SimulatedWorld::SimulatedWorld(const Robot& robot, const std::vector<SceneObject
     collider->setCollisionShape(w.Compound(links[l].collisions, Translation(-links[l].com_L), true));
     collider->setFriction(config.friction);
     collider->setUserIndex(l);
-    w.world.addCollisionObject(collider.get(), kRobotGroup, kObjectGroup);
+    w.world.addCollisionObject(collider.get(), kRobotGroup, kObjectGroup | kDynamicGroup);
     if (index < 0)
       w.body->setBaseCollider(collider.get());
     else
       w.body->getLink(index).m_collider = collider.get();
     w.colliders.push_back(std::move(collider));
   }
+  for (const DynamicObjectConfig& d : config.dynamic_objects) {
+    const auto it = std::find_if(objects.begin(), objects.end(), [&](const SceneObject& o) { return o.name == d.name; });
+    CF_THROW_UNLESS(it != objects.end(), "SimulatedWorld: dynamic object '", d.name, "' is not one of the objects");
+    CF_THROW_UNLESS(!it->environment, "SimulatedWorld: dynamic object '", d.name, "' is an environment object");
+    CF_THROW_UNLESS(std::isfinite(d.mass) && d.mass > 0, "SimulatedWorld: dynamic object '", d.name,
+                    "': mass must be > 0 kg, got ", d.mass);
+    CF_THROW_UNLESS(std::isfinite(d.friction) && d.friction > 0, "SimulatedWorld: dynamic object '", d.name,
+                    "': friction must be > 0, got ", d.friction);
+  }
   for (int o = 0; o < static_cast<int>(objects.size()); ++o) {
-    auto object = std::make_unique<btCollisionObject>();
-    object->setCollisionShape(w.Compound(objects[o].shapes, Eigen::Isometry3d::Identity(), false));
-    object->setWorldTransform(Bt(objects[o].X_WO));
-    object->setFriction(config.friction);
+    const auto dynamic = std::find_if(config.dynamic_objects.begin(), config.dynamic_objects.end(),
+                                      [&](const DynamicObjectConfig& d) { return d.name == objects[o].name; });
+    std::unique_ptr<btCollisionObject> object;
+    if (dynamic == config.dynamic_objects.end()) {
+      object = std::make_unique<btCollisionObject>();
+      object->setCollisionShape(w.Compound(objects[o].shapes, Eigen::Isometry3d::Identity(), false));
+      object->setWorldTransform(Bt(objects[o].X_WO));
+      object->setFriction(config.friction);
+      w.com_O.push_back(Eigen::Vector3d::Zero());
+    } else {
+      // The body's frame at the centre of its bounds (Bullet's bodies turn about their origin).
+      const Eigen::AlignedBox3d bounds = Bounds(objects[o].shapes);
+      const Eigen::Vector3d c = bounds.center();
+      btCollisionShape* shape = w.Compound(objects[o].shapes, Translation(-c), true);
+      btVector3 inertia(0, 0, 0);
+      const auto* compound = static_cast<const btCompoundShape*>(shape);
+      if (compound->getNumChildShapes() == 1 && compound->getChildTransform(0).getBasis() == btMatrix3x3::getIdentity())
+        compound->getChildShape(0)->calculateLocalInertia(dynamic->mass, inertia);  // the shape's own (a cylinder's)
+      else
+        shape->calculateLocalInertia(dynamic->mass, inertia);  // Bullet's: its bounding box's
+      btRigidBody::btRigidBodyConstructionInfo info(dynamic->mass, nullptr, shape, inertia);
+      info.m_startWorldTransform = Bt(objects[o].X_WO * Translation(c));
+      // Bullet multiplies the two bodies' coefficients: the hand's and the fixed objects' are
+      // config.friction, so this gives the configured coefficient against both.
+      info.m_friction = dynamic->friction / config.friction;
+      auto body = std::make_unique<btRigidBody>(info);
+      body->setActivationState(DISABLE_DEACTIVATION);  // a resting bottle must still feel the hand
+      w.world.addRigidBody(body.get(), kDynamicGroup, kRobotGroup | kObjectGroup | kDynamicGroup);
+      body->setUserIndex(-1 - o);
+      w.com_O.push_back(c);
+      w.objects.push_back(std::move(body));
+      continue;
+    }
     object->setUserIndex(-1 - o);
-    w.world.addCollisionObject(object.get(), kObjectGroup, kRobotGroup);
+    w.world.addCollisionObject(object.get(), kObjectGroup, kRobotGroup | kDynamicGroup);
     w.objects.push_back(std::move(object));
   }
   // Joint limits of the hand (a pressed compliant finger stops at its limit, as a real one).
@@ -210,7 +251,12 @@ SimulatedWorld::SimulatedWorld(const Robot& robot, const std::vector<SceneObject
 SimulatedWorld::~SimulatedWorld() {
   Impl& w = *impl_;
   for (auto& l : w.limits) w.world.removeMultiBodyConstraint(l.get());
-  for (auto& o : w.objects) w.world.removeCollisionObject(o.get());
+  for (auto& o : w.objects) {
+    if (auto* body = btRigidBody::upcast(o.get()))
+      w.world.removeRigidBody(body);
+    else
+      w.world.removeCollisionObject(o.get());
+  }
   for (auto& c : w.colliders) w.world.removeCollisionObject(c.get());
   w.world.removeMultiBody(w.body.get());
 }
@@ -362,6 +408,32 @@ std::vector<SimContact> SimulatedWorld::Contacts() const {
     }
   }
   return out;
+}
+
+bool SimulatedWorld::IsDynamic(int o) const {
+  CF_THROW_UNLESS(o >= 0 && o < static_cast<int>(objects_.size()), "SimulatedWorld: no object ", o);
+  return btRigidBody::upcast(impl_->objects[static_cast<std::size_t>(o)].get()) != nullptr;
+}
+
+Eigen::Isometry3d SimulatedWorld::ObjectPose(int o) const {
+  if (!IsDynamic(o)) return objects_[static_cast<std::size_t>(o)].X_WO;
+  const btTransform& X = impl_->objects[static_cast<std::size_t>(o)]->getWorldTransform();
+  Eigen::Isometry3d X_WF = Eigen::Isometry3d::Identity();
+  const btMatrix3x3& R = X.getBasis();
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) X_WF.linear()(r, c) = R[r][c];
+  X_WF.translation() = Eig(X.getOrigin());
+  return X_WF * Translation(-impl_->com_O[static_cast<std::size_t>(o)]);
+}
+
+Eigen::Vector3d SimulatedWorld::ObjectVelocity(int o) const {
+  if (!IsDynamic(o)) return Eigen::Vector3d::Zero();
+  return Eig(btRigidBody::upcast(impl_->objects[static_cast<std::size_t>(o)].get())->getLinearVelocity());
+}
+
+void SimulatedWorld::PushObject(int o, const Eigen::Vector3d& f_W) {
+  CF_THROW_UNLESS(IsDynamic(o), "SimulatedWorld::PushObject: object ", o, " is fixed");
+  btRigidBody::upcast(impl_->objects[static_cast<std::size_t>(o)].get())->applyCentralForce(Bt(f_W));
 }
 
 SimWrench SimulatedWorld::ContactWrenchOnHand() const {

@@ -89,5 +89,71 @@ TEST_F(PressFixture, PressingOneCentimetreFollowsTheStiffnessAndTheReactionWrenc
             << reading.force.transpose() << " vs contacts + weight " << (contact.force + weight).transpose() << "\n";
 }
 
+
+// A 0.5 kg box free on the table, the robot far from it: Coulomb friction on a plane.
+struct SlidingBoxFixture : ::testing::Test {
+  Robot robot = predictor::LoadRobot(kDir + "robots/builtin.yaml");
+  static constexpr double kMass = 0.5, kMu = 0.4, kG = 9.81;
+  std::vector<SceneObject> objects;
+  SimulatedWorldConfig config;
+  SlidingBoxFixture() {
+    const std::vector<SceneObject> scene = predictor::LoadObjects(kDir + "scenes/builtin_objects.yaml");
+    objects.push_back(scene.front());  // the table, top at z = 0.75
+    SceneObject box;
+    box.name = "crate";
+    box.shapes.push_back({Geometry::Box(Eigen::Vector3d(0.1, 0.1, 0.1)), Eigen::Isometry3d::Identity()});
+    box.X_WO.translation() = Eigen::Vector3d(0.9, -0.3, 0.8);
+    objects.push_back(box);
+    config.dynamic_objects.push_back({"crate", kMass, kMu});
+  }
+  // Steps `seconds` with `push` (N) on the box; returns its horizontal displacement.
+  static double Run(SimulatedWorld* w, double seconds, const Eigen::Vector3d& push) {
+    const Eigen::Vector3d start = w->ObjectPose(1).translation();
+    for (int i = 0; i < static_cast<int>(std::lround(seconds / 0.001)); ++i) {
+      if (push.norm() > 0) w->PushObject(1, push);
+      w->Step();
+    }
+    return (w->ObjectPose(1).translation() - start).head<2>().norm();
+  }
+};
+
+TEST_F(SlidingBoxFixture, APushMovesTheBoxAsItsMassAndFrictionSay) {
+  SimulatedWorld world(robot, objects, config);
+  ASSERT_TRUE(world.IsDynamic(1));
+  ASSERT_FALSE(world.IsDynamic(0));
+  Run(&world, 0.3, Eigen::Vector3d::Zero());  // settles on the table
+  EXPECT_NEAR(world.ObjectPose(1).translation().z(), 0.8, 1e-3) << "rests on the table top";
+  // Below the friction limit μ m g = 1.96 N: it stays.
+  EXPECT_LT(Run(&world, 0.3, Eigen::Vector3d(0.8 * kMu * kMass * kG, 0, 0)), 1e-3);
+  // Beyond it: a = (F − μ m g) / m, so after t the speed is a t and the way a t² / 2.
+  const double F = 4.0, t = 0.2, a = (F - kMu * kMass * kG) / kMass;
+  const double way = Run(&world, t, Eigen::Vector3d(0, F, 0));
+  EXPECT_NEAR(world.ObjectVelocity(1).y(), a * t, 0.05 * a * t);
+  EXPECT_NEAR(way, a * t * t / 2, 0.05 * a * t * t / 2);
+  // Let go, it slides to rest decelerating at μ g: v² / (2 μ g) further.
+  const double v = world.ObjectVelocity(1).norm();
+  const double further = Run(&world, 1.0, Eigen::Vector3d::Zero());
+  EXPECT_NEAR(further, v * v / (2 * kMu * kG), 0.05 * v * v / (2 * kMu * kG));
+  EXPECT_LT(world.ObjectVelocity(1).norm(), 1e-3);
+  EXPECT_NEAR(world.ObjectPose(1).linear().col(2).z(), 1.0, 1e-4) << "slides without tipping";
+}
+
+TEST_F(SlidingBoxFixture, BadDynamicObjectsAreErrorsNamingThem) {
+  auto expect_error = [&](const DynamicObjectConfig& d, const std::string& words) {
+    SimulatedWorldConfig c;
+    c.dynamic_objects.push_back(d);
+    try {
+      SimulatedWorld world(robot, objects, c);
+      ADD_FAILURE() << "accepted " << d.name;
+    } catch (const std::exception& e) {
+      EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+    }
+  };
+  expect_error({"mug", 0.5, 0.5}, "'mug' is not one of the objects");
+  expect_error({"table", 0.5, 0.5}, "'table' is an environment object");
+  expect_error({"crate", 0.0, 0.5}, "mass must be > 0");
+  expect_error({"crate", 0.5, std::nan("")}, "friction must be > 0");
+}
+
 }  // namespace
 }  // namespace contactfusion::scene

@@ -85,6 +85,7 @@ class SensorModels {
   std::normal_distribution<double> normal_{0.0, 1.0};
   Eigen::Vector3d bias_{Eigen::Vector3d::Zero()};
   std::unique_ptr<scene::RayCaster> caster_;
+  std::vector<int> caster_objects_;  // the caster's index of each world object
   std::vector<scene::Ray> rays_;
   std::vector<scene::RayHit> hits_;
 };

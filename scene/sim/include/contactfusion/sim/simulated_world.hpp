@@ -3,15 +3,18 @@
 /// The physics stand-in for a real robot (predictor/validation/README.md "The world"): the robot as a
 /// Bullet btMultiBody (double precision) driven by a compliant joint-torque controller — PD
 /// torques with gains that give the hand a chosen Cartesian stiffness, plus gravity
-/// compensation from the project's own kinematics — and the objects fixed in the world. It
-/// reports what a simulator knows exactly: joint positions, the reaction wrench at the F/T
-/// sensor and the robot–object contact points (ground truth). Sensor noise is not its job.
+/// compensation from the project's own kinematics — and the objects, fixed in the world or
+/// free to move (rigid bodies with a mass and a friction: a bottle the hand pushes and lifts).
+/// It reports what a simulator knows exactly: joint positions, the reaction wrench at the F/T
+/// sensor, the robot–object contact points and every object's pose (ground truth). Sensor
+/// noise is not its job.
 /// Not thread-safe; one world per thread (scene/README.md "Pitfalls").
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "contactfusion/scene/kinematics.hpp"
@@ -19,6 +22,13 @@
 #include "contactfusion/scene/robot_config.hpp"
 
 namespace contactfusion::scene {
+
+/// An object that moves: a rigid body resting on what is under it.
+struct DynamicObjectConfig {
+  std::string name;     ///< of an object given to the world (not an environment one)
+  double mass{0.5};     ///< kg; inertia from its shape (uniform density)
+  double friction{0.5}; ///< Coulomb coefficient against the fixed objects and against the hand
+};
 
 struct SimulatedWorldConfig {
   double dt{0.001};                ///< physics step (s); the F/T rate
@@ -32,6 +42,7 @@ struct SimulatedWorldConfig {
   double null_damping{1.0};            ///< N·m·s/rad
   double finger_stiffness{5};          ///< N·m/rad of actuated hand joints
   double finger_damping{0.02};         ///< N·m·s/rad of every hand joint
+  std::vector<DynamicObjectConfig> dynamic_objects;  ///< the rest are fixed
 };
 
 /// One Bullet contact point between a robot link and an object.
@@ -52,8 +63,9 @@ struct SimWrench {
 
 class SimulatedWorld {
  public:
-  /// @pre `robot` has a force_torque sensor; `robot` outlives the world. Environment objects
-  /// (the table) and the others are all fixed.
+  /// @pre `robot` has a force_torque sensor; `robot` outlives the world. Objects are fixed but
+  /// those in config.dynamic_objects. @throws Error naming a dynamic object that is unknown,
+  /// an environment object, or has a mass or friction that is not positive and finite.
   SimulatedWorld(const Robot& robot, const std::vector<SceneObject>& objects, const SimulatedWorldConfig& config = {});
   ~SimulatedWorld();
   SimulatedWorld(const SimulatedWorld&) = delete;
@@ -83,7 +95,16 @@ class SimulatedWorld {
   /// cross-check of SensorWrench()).
   SimWrench ContactWrenchOnHand() const;
   const Robot& robot() const { return robot_; }
+  /// The objects as given (their poses the initial ones: ObjectPose() for where they are).
   const std::vector<SceneObject>& objects() const { return objects_; }
+  /// Where object `o` is now (its initial pose for a fixed one).
+  Eigen::Isometry3d ObjectPose(int o) const;
+  bool IsDynamic(int o) const;
+  /// Linear velocity of object `o`'s centre of mass (m/s; zero for a fixed one).
+  Eigen::Vector3d ObjectVelocity(int o) const;
+  /// Applies `f_W` (N) at object `o`'s centre of mass during the next Step() (a scripted
+  /// push; @pre IsDynamic(o)).
+  void PushObject(int o, const Eigen::Vector3d& f_W);
   /// Mass of the links beyond the F/T sensor (kg) and their centre of mass (world).
   double hand_mass() const { return hand_mass_; }
 
