@@ -1,9 +1,10 @@
-# cmake -DOUTPUT=F.cpp -DCSS=report.css -DJS=report.js -P EmbedReportAssets.cmake
-# Writes the validation report's stylesheet and script as two C++ strings, so the report
-# opens offline and the assets stay readable files in the repository.
+# cmake -DOUTPUT=F.cpp -DCSS=report.css -DJS=report.js -DGRASP_JS=grasp_report.js -P EmbedReportAssets.cmake
+# Writes the reports' stylesheet and scripts as C++ strings, so a report opens offline and
+# the assets stay readable files in the repository.
 file(READ "${CSS}" css)
 file(READ "${JS}" js)
-foreach(text css js)
+file(READ "${GRASP_JS}" grasp_js)
+foreach(text css js grasp_js)
   string(FIND "${${text}}" ")cfasset\"" clash)
   if(NOT clash EQUAL -1)
     message(FATAL_ERROR "${text} holds the raw-string delimiter )cfasset\"")
@@ -11,7 +12,8 @@ foreach(text css js)
 endforeach()
 file(WRITE "${OUTPUT}" "// Generated from predictor/validation/report/ by cmake/EmbedReportAssets.cmake.\n"
   "namespace contactfusion::predictor {\n"
-  "extern const char* const kReportCss;\nextern const char* const kReportJs;\n"
+  "extern const char* const kReportCss;\nextern const char* const kReportJs;\nextern const char* const kGraspReportJs;\n"
   "const char* const kReportCss = R\"cfasset(${css})cfasset\";\n"
   "const char* const kReportJs = R\"cfasset(${js})cfasset\";\n"
+  "const char* const kGraspReportJs = R\"cfasset(${grasp_js})cfasset\";\n"
   "}  // namespace contactfusion::predictor\n")

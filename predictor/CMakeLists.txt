@@ -2,6 +2,7 @@
 # target; the link lines below are the only allowed direction of includes.
 add_subdirectory(generators)
 add_subdirectory(prediction)
+add_subdirectory(grasp)
 add_subdirectory(io)
 add_subdirectory(dds)
 add_subdirectory(server)

@@ -22,15 +22,16 @@ LAYERS = [
     ("scene/", "scene", {"common", "scene"}),
     ("predictor/generators/", "generators", {"common", "fusion", "scene", "generators"}),
     ("predictor/prediction/", "prediction", {"common", "fusion", "scene", "generators", "prediction"}),
+    ("predictor/grasp/", "grasp", {"common", "fusion", "scene", "generators", "prediction", "grasp"}),
     ("predictor/io/", "io", {"common", "fusion", "scene", "generators", "prediction", "io"}),
     # DDS stands alone (the client links it without the fusion); the server is the service on it.
     ("predictor/dds/", "dds", {"dds"}),
     ("predictor/client/", "client", {"dds", "client"}),
     ("predictor/server/", "server", {"common", "fusion", "scene", "generators", "prediction", "io", "dds", "server"}),
     ("predictor/validation/", "validation",
-     {"common", "fusion", "scene", "sim", "generators", "prediction", "io", "validation"}),
+     {"common", "fusion", "scene", "sim", "generators", "prediction", "grasp", "io", "validation"}),
     ("predictor/cli/", "cli",
-     {"common", "fusion", "scene", "sim", "generators", "prediction", "io", "validation", "dds", "server", "client",
+     {"common", "fusion", "scene", "sim", "generators", "prediction", "grasp", "io", "validation", "dds", "server", "client",
       "cli"}),
 ]
 INCLUDE = re.compile(r'^\s*#\s*include\s*[<"]([^">]+)[">]', re.M)

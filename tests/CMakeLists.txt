@@ -83,6 +83,10 @@ if(CONTACTFUSION_BUILD_TESTS)
     predictor/prediction/prediction_service_test.cpp)
   target_link_libraries(prediction_tests PRIVATE contactfusion_prediction contactfusion_io contactfusion_cli)
 
+  contactfusion_add_test_binary(grasp_tests
+    predictor/grasp/grasp_controller_test.cpp)
+  target_link_libraries(grasp_tests PRIVATE contactfusion_grasp)
+
   contactfusion_add_test_binary(io_tests
     predictor/io/fuse_config_test.cpp
     predictor/io/fuse_records_test.cpp
@@ -102,7 +106,8 @@ if(CONTACTFUSION_BUILD_TESTS)
     predictor/validation/sensor_models_test.cpp
     predictor/validation/touch_metrics_test.cpp
     predictor/validation/confidence_fit_test.cpp
-    predictor/validation/surprise_experiment_test.cpp)
+    predictor/validation/surprise_experiment_test.cpp
+    predictor/validation/grasp_experiment_test.cpp)
   target_link_libraries(validation_tests PRIVATE contactfusion_validation ZLIB::ZLIB)
 
   contactfusion_add_test_binary(cli_tests

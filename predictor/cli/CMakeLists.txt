@@ -10,6 +10,7 @@ contactfusion_library(contactfusion_cli cli
   src/replay_command.cpp
   src/validate_command.cpp
   src/surprise_command.cpp
+  src/grasp_command.cpp
   src/calibrate_ft_command.cpp
   src/progress_bar.cpp
   src/serve_command.cpp

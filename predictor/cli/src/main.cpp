@@ -13,6 +13,7 @@
 #include "contactfusion/cli/simrobot_command.hpp"
 #include "contactfusion/cli/validate_command.hpp"
 #include "contactfusion/cli/surprise_command.hpp"
+#include "contactfusion/cli/grasp_command.hpp"
 #include "contactfusion/common/log.hpp"
 
 namespace {
@@ -103,6 +104,17 @@ int Run(int argc, char** argv) {
   surprise_cmd->add_option("--report", surprise.report, "output folder for results.json (default: surprise-report)");
   surprise_cmd->add_flag("--no-progress", no_progress, "no progress bar (drawn only when standard error is a terminal)");
 
+  contactfusion::predictor::GraspCommandOptions grasp;
+  CLI::App* grasp_cmd = app.add_subcommand(
+      "grasp", "Run the grasping experiment: a bottle off where the robot believes it, grasped open loop and on contacts");
+  grasp_cmd->add_option("--scenario", grasp.common.scenario, "grasp scenario YAML (default: config/scenarios/grasp_bottle.yaml)");
+  auto* grasp_seed = grasp_cmd->add_option("--seed", grasp.common.seed, "the seed of the run (default 1)");
+  grasp_cmd->add_option("--seeds", grasp.common.seeds, "A-B: every seed from A to B; the figures pool them")->excludes(grasp_seed);
+  grasp_cmd->add_option("--trials", grasp.trials, "trials per seed (default: the scenario's, 50)");
+  grasp_cmd->add_option("--jobs", grasp.common.jobs, "threads (default 2)");
+  grasp_cmd->add_option("--report", grasp.common.report, "output folder for results.json, timing.json, report.html (default: grasp-report)");
+  grasp_cmd->add_flag("--no-progress", no_progress, "no progress bar (drawn only when standard error is a terminal)");
+
   contactfusion::predictor::CalibrateFtOptions calibrate;
   CLI::App* calibrate_cmd = app.add_subcommand(
       "calibrate-ft", "Estimate the hand's mass and centre of mass behind the F/T sensor from still poses");
@@ -165,6 +177,10 @@ int Run(int argc, char** argv) {
   }
   if (*simrobot_cmd) return contactfusion::predictor::RunSimRobot(simrobot, std::cout, std::cerr);
   if (*replay_cmd) return contactfusion::predictor::RunReplay(replay, std::cin, std::cout, std::cerr);
+  if (*grasp_cmd) {
+    grasp.common.progress = !no_progress && contactfusion::predictor::StderrIsTerminal();
+    return contactfusion::predictor::RunGrasp(grasp, std::cout, std::cerr);
+  }
   if (*surprise_cmd) {
     surprise.progress = !no_progress && contactfusion::predictor::StderrIsTerminal();
     return contactfusion::predictor::RunSurprise(surprise, std::cout, std::cerr);

@@ -56,6 +56,8 @@ std::string Dump(const Json& json, int indent) {
   return json.dump(indent, ' ', false, Json::error_handler_t::replace);
 }
 
+}  // namespace
+
 void WriteFile(const std::string& path, const std::string& text) {
   WriteAtomically(path, std::filesystem::path(path).extension().string(), [&](const std::string& tmp) {
     std::ofstream out(tmp, std::ios::binary);
@@ -72,6 +74,8 @@ std::string ReadScript(const std::string& path, const char* package) {
                   package, ")");
   return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
+
+namespace {
 
 // ---- Table cells (shared by the terminal and HTML tables) ----
 
@@ -154,6 +158,8 @@ std::string Summary(const ValidationResults& results) {
          std::to_string(results.two_region_touches) + " with two or more contact regions";
 }
 
+}  // namespace
+
 // A script's text must not end the <script> element early: "</script" (any case) becomes
 // "<\/script", which means the same inside JavaScript strings and regular expressions.
 std::string EscapeScript(const std::string& code) {
@@ -186,6 +192,8 @@ std::string EscapeJsonForHtml(const std::string& json) {
   }
   return out;
 }
+
+namespace {
 
 int ClassIndex(ViewVoxel::Class cls) {
   switch (cls) {

@@ -30,31 +30,6 @@ Eigen::Vector3d AimPoint(const scene::SceneObject& o, double height) {
   return p;
 }
 
-// The mirror's robot: every joint origin off by U(±e) per axis (a real robot's calibration).
-scene::Robot PerturbRobot(scene::Robot robot, double e, std::mt19937_64* rng) {
-  std::uniform_real_distribution<double> u(-e, e);
-  for (std::size_t j = 0; j < robot.model.joints().size(); ++j) {
-    Eigen::Isometry3d X = robot.model.joints()[j].X_PJ;
-    X.translation() += Eigen::Vector3d(u(*rng), u(*rng), u(*rng));
-    robot.model.SetJointOrigin(static_cast<int>(j), X);
-  }
-  return robot;
-}
-
-scene::PoseEstimate NoisyPose(const Eigen::Isometry3d& X_true, const MirrorErrorConfig& e, std::mt19937_64* rng) {
-  std::normal_distribution<double> n(0, 1);
-  const double rot = e.object_rotation_sigma_deg * M_PI / 180;
-  scene::PoseEstimate est;
-  est.X_WO = X_true;
-  est.X_WO.translation() += e.object_position_sigma * Eigen::Vector3d(n(*rng), n(*rng), n(*rng));
-  const Eigen::Vector3d w = rot * Eigen::Vector3d(n(*rng), n(*rng), n(*rng));
-  if (w.norm() > 0) est.X_WO.linear() = Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix() * X_true.linear();
-  est.covariance.setZero();
-  est.covariance.diagonal() << Eigen::Vector3d::Constant(e.object_position_sigma * e.object_position_sigma),
-      Eigen::Vector3d::Constant(rot * rot);
-  return est;
-}
-
 // Ground truth: Bullet's contact points grouped into regions (single linkage), each the
 // force-weighted centroid of its points.
 std::vector<Eigen::Vector3d> GroundTruth(const std::vector<scene::SimContact>& contacts, const ProtocolConfig& p) {
@@ -272,6 +247,30 @@ Recording SimulateTouch(const Setup& s, const std::string& object, int direction
 }
 
 }  // namespace
+
+scene::Robot PerturbRobot(scene::Robot robot, double e, std::mt19937_64* rng) {
+  std::uniform_real_distribution<double> u(-e, e);
+  for (std::size_t j = 0; j < robot.model.joints().size(); ++j) {
+    Eigen::Isometry3d X = robot.model.joints()[j].X_PJ;
+    X.translation() += Eigen::Vector3d(u(*rng), u(*rng), u(*rng));
+    robot.model.SetJointOrigin(static_cast<int>(j), X);
+  }
+  return robot;
+}
+
+scene::PoseEstimate NoisyPose(const Eigen::Isometry3d& X_true, const MirrorErrorConfig& e, std::mt19937_64* rng) {
+  std::normal_distribution<double> n(0, 1);
+  const double rot = e.object_rotation_sigma_deg * M_PI / 180;
+  scene::PoseEstimate est;
+  est.X_WO = X_true;
+  est.X_WO.translation() += e.object_position_sigma * Eigen::Vector3d(n(*rng), n(*rng), n(*rng));
+  const Eigen::Vector3d w = rot * Eigen::Vector3d(n(*rng), n(*rng), n(*rng));
+  if (w.norm() > 0) est.X_WO.linear() = Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix() * X_true.linear();
+  est.covariance.setZero();
+  est.covariance.diagonal() << Eigen::Vector3d::Constant(e.object_position_sigma * e.object_position_sigma),
+      Eigen::Vector3d::Constant(rot * rot);
+  return est;
+}
 
 int FindObject(const std::vector<scene::SceneObject>& objects, const std::string& name) {
   for (std::size_t i = 0; i < objects.size(); ++i)

@@ -14,6 +14,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <random>
 #include <string>
 #include <thread>
 #include <vector>
@@ -58,6 +59,12 @@ struct Setup {
   std::map<std::string, scene::PoseEstimate> mirror_poses;  // per target object the mirror knows
   std::map<std::string, scene::SceneObject> aims;  // per target: its shapes where the hand aims
 };
+
+/// The mirror's robot: every joint origin off by U(±e) per axis (a real robot's calibration).
+scene::Robot PerturbRobot(scene::Robot robot, double e, std::mt19937_64* rng);
+/// What perception reports of an object at X_true: N(0, σ) per axis in position and rotation,
+/// with that covariance.
+scene::PoseEstimate NoisyPose(const Eigen::Isometry3d& X_true, const MirrorErrorConfig& e, std::mt19937_64* rng);
 
 /// The index of `name` in `objects`, or -1.
 int FindObject(const std::vector<scene::SceneObject>& objects, const std::string& name);

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 
 #include "contactfusion/common/error.hpp"
 #include "contactfusion/scene/surface_samples.hpp"
@@ -49,6 +50,31 @@ btVector3 BoxInertia(const Link& link, double mass) {
                    mass / 12 * (s.x() * s.x() + s.y() * s.y()));
 }
 
+// A moving object's two coefficients; Bullet's own rule (the product of the two bodies') has
+// one per body, so the pair's coefficient is set when the contact point is made.
+struct PairFriction {
+  double against_objects, against_robot;
+};
+bool CombineFriction(btManifoldPoint& point, const btCollisionObjectWrapper* a, int, int, const btCollisionObjectWrapper* b,
+                     int, int) {
+  const btCollisionObject* A = a->getCollisionObject();
+  const btCollisionObject* B = b->getCollisionObject();
+  auto friction_of = [](const btCollisionObject* o) {
+    return (o->getCollisionFlags() & btCollisionObject::CF_CUSTOM_MATERIAL_CALLBACK) ? static_cast<const PairFriction*>(o->getUserPointer())
+                                                                                       : nullptr;
+  };
+  const PairFriction* fa = friction_of(A);
+  const PairFriction* fb = friction_of(B);
+  if (fa && fb) {
+    point.m_combinedFriction = std::min(fa->against_objects, fb->against_objects);
+  } else if (fa || fb) {
+    const btCollisionObject* other = fa ? B : A;
+    const PairFriction* f = fa ? fa : fb;
+    point.m_combinedFriction = btMultiBodyLinkCollider::upcast(other) ? f->against_robot : f->against_objects;
+  }
+  return false;
+}
+
 }  // namespace
 
 struct SimulatedWorld::Impl {
@@ -63,6 +89,7 @@ struct SimulatedWorld::Impl {
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
   std::vector<std::unique_ptr<btCollisionObject>> objects;  // fixed ones as such, moving ones btRigidBody
   std::vector<Eigen::Vector3d> com_O;     // per object: the rigid body's origin in the object frame
+  std::vector<std::unique_ptr<PairFriction>> frictions;  // the moving objects'
   std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits;
   std::vector<int> hand_links;            // beyond the F/T sensor
   std::vector<Eigen::Vector3d> com, com1, com2;  // their centres of mass now, one and two steps ago
@@ -183,6 +210,12 @@ SimulatedWorld::SimulatedWorld(const Robot& robot, const std::vector<SceneObject
                     "': mass must be > 0 kg, got ", d.mass);
     CF_THROW_UNLESS(std::isfinite(d.friction) && d.friction > 0, "SimulatedWorld: dynamic object '", d.name,
                     "': friction must be > 0, got ", d.friction);
+    CF_THROW_UNLESS(std::isfinite(d.grip_friction) && d.grip_friction > 0, "SimulatedWorld: dynamic object '", d.name,
+                    "': grip_friction must be > 0, got ", d.grip_friction);
+  }
+  if (!config.dynamic_objects.empty()) {
+    static std::once_flag installed;  // Bullet's hook is one global; every world installs the same
+    std::call_once(installed, [] { gContactAddedCallback = CombineFriction; });
   }
   for (int o = 0; o < static_cast<int>(objects.size()); ++o) {
     const auto dynamic = std::find_if(config.dynamic_objects.begin(), config.dynamic_objects.end(),
@@ -207,10 +240,11 @@ SimulatedWorld::SimulatedWorld(const Robot& robot, const std::vector<SceneObject
         shape->calculateLocalInertia(dynamic->mass, inertia);  // Bullet's: its bounding box's
       btRigidBody::btRigidBodyConstructionInfo info(dynamic->mass, nullptr, shape, inertia);
       info.m_startWorldTransform = Bt(objects[o].X_WO * Translation(c));
-      // Bullet multiplies the two bodies' coefficients: the hand's and the fixed objects' are
-      // config.friction, so this gives the configured coefficient against both.
-      info.m_friction = dynamic->friction / config.friction;
+      info.m_friction = dynamic->friction;  // replaced per contact pair (CombineFriction)
       auto body = std::make_unique<btRigidBody>(info);
+      w.frictions.push_back(std::make_unique<PairFriction>(PairFriction{dynamic->friction, dynamic->grip_friction}));
+      body->setUserPointer(w.frictions.back().get());
+      body->setCollisionFlags(body->getCollisionFlags() | btCollisionObject::CF_CUSTOM_MATERIAL_CALLBACK);
       body->setActivationState(DISABLE_DEACTIVATION);  // a resting bottle must still feel the hand
       w.world.addRigidBody(body.get(), kDynamicGroup, kRobotGroup | kObjectGroup | kDynamicGroup);
       body->setUserIndex(-1 - o);

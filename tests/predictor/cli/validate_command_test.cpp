@@ -1,5 +1,6 @@
 #include "contactfusion/cli/validate_command.hpp"
 #include "contactfusion/cli/surprise_command.hpp"
+#include "contactfusion/cli/grasp_command.hpp"
 
 #include <gtest/gtest.h>
 
@@ -7,6 +8,7 @@
 #include <sstream>
 
 #include "contactfusion/common/error.hpp"
+#include "contactfusion/validation/grasp_experiment.hpp"
 #include "test_utils.hpp"
 
 namespace contactfusion::predictor {
@@ -66,6 +68,34 @@ TEST(SurpriseCommandTest, BadOptionsAreErrorsNamingTheOptionOrFile) {
   EXPECT_EQ(RunSurprise(o, out, err), 2);
   EXPECT_NE(err.str().find("--seeds: got '1-2x'"), std::string::npos) << err.str();
   EXPECT_TRUE(out.str().empty());
+}
+
+// `grasp` too, and its --trials within the scenario's max_trials.
+TEST(GraspCommandTest, BadOptionsAreErrorsNamingTheOptionOrFile) {
+  GraspCommandOptions o;
+  o.common.progress = false;
+  std::ostringstream out, err;
+  o.common.scenario = "/nonexistent/grasp.yaml";
+  EXPECT_EQ(RunGrasp(o, out, err), 2);
+  EXPECT_NE(err.str().find("/nonexistent/grasp.yaml"), std::string::npos) << err.str();
+  o.common.scenario = std::string(CONTACTFUSION_SOURCE_DIR) + "/config/scenarios/grasp_bottle.yaml";  // the shipped file loads
+  o.trials = 0;
+  EXPECT_EQ(RunGrasp(o, out, err), 2);
+  EXPECT_NE(err.str().find("--trials: expected 1..1000"), std::string::npos) << err.str();
+  o.trials = 1001;
+  EXPECT_EQ(RunGrasp(o, out, err), 2);
+  o.trials = 2;
+  o.common.jobs = 0;
+  EXPECT_EQ(RunGrasp(o, out, err), 2);
+  EXPECT_NE(err.str().find("--jobs: expected 1..64"), std::string::npos) << err.str();
+  o.common.jobs = 2;
+  o.common.seeds = "1-200";
+  EXPECT_EQ(RunGrasp(o, out, err), 2);
+  EXPECT_NE(err.str().find("--seeds"), std::string::npos) << err.str();
+  EXPECT_TRUE(out.str().empty());
+  o.common.seeds = "";
+  o.common.scenario = std::string(CONTACTFUSION_SOURCE_DIR) + "/config/scenarios/grasp_bottle_noise_only.yaml";
+  EXPECT_NO_THROW(LoadGraspScenario(o.common.scenario)) << "the noise-only variant loads through its base";
 }
 
 }  // namespace

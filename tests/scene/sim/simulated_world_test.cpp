@@ -104,7 +104,7 @@ struct SlidingBoxFixture : ::testing::Test {
     box.shapes.push_back({Geometry::Box(Eigen::Vector3d(0.1, 0.1, 0.1)), Eigen::Isometry3d::Identity()});
     box.X_WO.translation() = Eigen::Vector3d(0.9, -0.3, 0.8);
     objects.push_back(box);
-    config.dynamic_objects.push_back({"crate", kMass, kMu});
+    config.dynamic_objects.push_back({"crate", kMass, kMu, 0.8});
   }
   // Steps `seconds` with `push` (N) on the box; returns its horizontal displacement.
   static double Run(SimulatedWorld* w, double seconds, const Eigen::Vector3d& push) {
@@ -149,10 +149,11 @@ TEST_F(SlidingBoxFixture, BadDynamicObjectsAreErrorsNamingThem) {
       EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
     }
   };
-  expect_error({"mug", 0.5, 0.5}, "'mug' is not one of the objects");
-  expect_error({"table", 0.5, 0.5}, "'table' is an environment object");
-  expect_error({"crate", 0.0, 0.5}, "mass must be > 0");
-  expect_error({"crate", 0.5, std::nan("")}, "friction must be > 0");
+  expect_error({"mug", 0.5, 0.5, 0.5}, "'mug' is not one of the objects");
+  expect_error({"table", 0.5, 0.5, 0.5}, "'table' is an environment object");
+  expect_error({"crate", 0.0, 0.5, 0.5}, "mass must be > 0");
+  expect_error({"crate", 0.5, std::nan(""), 0.5}, "friction must be > 0");
+  expect_error({"crate", 0.5, 0.5, -1}, "grip_friction must be > 0");
 }
 
 }  // namespace

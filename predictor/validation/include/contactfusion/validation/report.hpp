@@ -41,6 +41,16 @@ void WriteTimingJson(const ValidationTiming& timing, const std::string& path);
 /// rows that have them ("—" otherwise). UTF-8; ends with a newline.
 std::string TableText(const ValidationResults& results);
 
+/// Writes `text` to `path` atomically (a temporary file in its folder, then renamed).
+/// @throws contactfusion::LoadError naming `path` if it cannot be written.
+void WriteFile(const std::string& path, const std::string& text);
+/// The text of a JavaScript file a report inlines. @throws LoadError naming it and `package`.
+std::string ReadScript(const std::string& path, const char* package);
+/// JavaScript made safe inside a <script> element ("</script" cannot end it early).
+std::string EscapeScript(const std::string& code);
+/// JSON made safe inside <script type="application/json"> (<, >, & as \u escapes).
+std::string EscapeJsonForHtml(const std::string& json);
+
 /// Terminal columns of UTF-8 text (every character the tables use is one column wide).
 std::size_t DisplayWidth(const std::string& text);
 /// `text` with &, <, > and " escaped for HTML.

@@ -27,7 +27,8 @@ namespace contactfusion::scene {
 struct DynamicObjectConfig {
   std::string name;     ///< of an object given to the world (not an environment one)
   double mass{0.5};     ///< kg; inertia from its shape (uniform density)
-  double friction{0.5}; ///< Coulomb coefficient against the fixed objects and against the hand
+  double friction{0.3};       ///< Coulomb coefficient against what it stands on (fixed or moving objects)
+  double grip_friction{0.8};  ///< Coulomb coefficient against the robot (a rubber-padded hand)
 };
 
 struct SimulatedWorldConfig {
