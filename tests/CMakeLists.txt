@@ -131,8 +131,9 @@ if(CONTACTFUSION_BUILD_TESTS)
     predictor/server/input_monitor_test.cpp
     predictor/server/prediction_server_test.cpp
     predictor/server/security_test.cpp
+    predictor/server/grasp_over_dds_test.cpp
     LOCK server_test_domain)
-  target_link_libraries(server_tests PRIVATE contactfusion_server contactfusion_client)
+  target_link_libraries(server_tests PRIVATE contactfusion_server contactfusion_client contactfusion_validation)
 
   # The fuzz harnesses (tests/fuzz): one library for libFuzzer's binaries and for CTest's
   # replay of their corpora and regressions.

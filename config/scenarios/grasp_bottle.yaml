@@ -44,6 +44,7 @@ controller:                              # the grasp primitive (predictor/grasp/
   grasp_point: [-0.007, 0, 0.07]         # in the palm: between the fingers at the palm face
   palm_depth: 0.035                      # m: a contact no deeper than this beyond it is on the palm side
   centred: 0.02                          # m: a smaller correction is not made; the hand closes
+  palm_centred: 0.025                    # m: a palm-side contact further off the axis: correct by it
   speed: 0.03                            # m/s guarded approach
   move_speed: 0.04                       # m/s of a correction (back off and shift)
   standoff: 0.14                         # m before the believed front where the approach starts (the open fingers reach 9 cm ahead)

@@ -34,6 +34,7 @@ void ValidateGraspControllerConfig(const GraspControllerConfig& c, const std::st
                                    {"finger_stiffness", c.finger_stiffness}, {"lift_time", c.lift_time}})
     CF_THROW_UNLESS(std::isfinite(value) && value > 0, where, ".", key, ": expected a finite value > 0, got ", value);
   for (const auto& [key, value] : {std::pair<const char*, double>{"palm_depth", c.palm_depth}, {"centred", c.centred},
+                                   {"palm_centred", c.palm_centred},
                                    {"overshoot", c.overshoot}, {"back_off", c.back_off}, {"close_time", c.close_time},
                                    {"lift", c.lift}, {"hold_time", c.hold_time}, {"lift_gain", c.lift_gain}})
     CF_THROW_UNLESS(std::isfinite(value) && value >= 0, where, ".", key, ": expected a finite value >= 0, got ", value);
@@ -111,11 +112,13 @@ bool GraspController::ActOn(double t, const Eigen::Isometry3d& X_WP_measured,
   a.p_W = best->contact.centroid_W;
   a.on_palm_side = rel.z() <= config_.palm_depth;
   a.lateral = rel.x();
-  // Felt on the palm side, the object is in front of the palm, between the fingers: close.
+  // Felt on the palm side near the axis, the object is in front of the palm, between the
+  // fingers: close. Felt at the edge of the palm side, its axis is about there: move by that.
   // Felt on a finger, it is inside the open hand against that finger, its axis a radius
   // further in: move toward it by that much.
   const double sign = a.lateral < 0 ? -1.0 : 1.0;
-  const double shift = a.on_palm_side ? 0.0 : a.lateral - sign * std::min(std::abs(a.lateral), target_.radius);
+  double shift = a.lateral - sign * std::min(std::abs(a.lateral), target_.radius);
+  if (a.on_palm_side) shift = std::abs(a.lateral) <= config_.palm_centred ? 0.0 : a.lateral;
   if (std::abs(shift) <= config_.centred || corrections_ >= config_.max_corrections) {
     acted_.push_back(a);
     Close(t, X_WP_measured);

@@ -128,6 +128,36 @@ void ApplyFingers(const Joints& j, const grasp::GraspCommand& c, Eigen::VectorXd
   }
 }
 
+// The experiment's feed: the service in-process, each reading handed to it at once.
+class ServiceFeed : public GraspContactFeed {
+ public:
+  ServiceFeed(const ts::Setup& s, const GraspControllerRow& row, const std::string& object) {
+    RowConfig r;
+    r.name = row.name;
+    r.sources = row.sources;
+    r.simulator = row.simulator;
+    r.refine = row.refine;
+    svc_ = ts::MakeRowService(s, r, false);
+    if (const auto o = svc_->mirror().FindObject(object)) object_ = scene::ObjectIndex(*o);
+  }
+  void Deliver(const Reading& reading) override { predictor::Deliver(reading, svc_.get()); }
+  void Latest(const scene::KinematicsData&, std::vector<AttributedContact>* out) override {
+    svc_->TakeCycles(&cycles_);
+    if (!cycles_.empty()) latest_ = cycles_.back().contacts;
+    *out = latest_;
+  }
+  std::optional<Eigen::Vector3d> Believed() const override {
+    if (!object_) return std::nullopt;
+    return Eigen::Vector3d(svc_->ObjectBelief(*object_).X_WO.translation());
+  }
+
+ private:
+  std::unique_ptr<PredictionService> svc_;
+  std::optional<scene::ObjectIndex> object_;
+  std::vector<CycleOutput> cycles_;
+  std::vector<AttributedContact> latest_;
+};
+
 struct TrialRun {
   GraspOutcome outcome;
   std::optional<GraspView> view;
@@ -136,7 +166,7 @@ struct TrialRun {
 
 // One controller on one trial, from the start pose to the end of the hold (or a failure).
 TrialRun SimulateTrial(const ts::Setup& s, const GraspScenarioConfig& sc, const GraspControllerRow& row, const TrialDraw& draw,
-                       int object, bool keep_view) {
+                       int object, bool keep_view, GraspContactFeed* feed, const std::function<void(double)>& pace) {
   const auto started = ts::Clock::now();
   TrialRun run;
   GraspOutcome& out = run.outcome;
@@ -168,34 +198,30 @@ TrialRun SimulateTrial(const ts::Setup& s, const GraspScenarioConfig& sc, const 
     return run;
   }
 
-  std::unique_ptr<PredictionService> svc;
-  int mirror_object = -1;
-  if (row.contacts) {
-    RowConfig r;
-    r.name = row.name;
-    r.sources = row.sources;
-    r.simulator = row.simulator;
-    r.refine = row.refine;
-    svc = ts::MakeRowService(s, r, false);
-    scene::PoseEstimate e = draw.believed;
-    e.stamp = At(0);
-    svc->OnObjectPose(sc.object.name, e);
-    if (const auto o = svc->mirror().FindObject(sc.object.name)) mirror_object = *o;
+  if (feed) {  // perception's estimate, once, at the start
+    Reading pose;
+    pose.kind = Reading::Kind::kObjectPose;
+    pose.stamp = At(0);
+    pose.object = sc.object.name;
+    pose.object_pose = draw.believed;
+    pose.object_pose.stamp = pose.stamp;
+    feed->Deliver(pose);
   }
-  const bool depth = svc && NeedsDepth(row) && s.robot.depth_camera && sc.noise.depth_rate > 0;
+  const bool depth = feed && NeedsDepth(row) && s.robot.depth_camera && sc.noise.depth_rate > 0;
   const double dt = scene::SimulatedWorldConfig{}.dt;
   scene::KinematicsData measured(s.mirror_robot.model);
   std::vector<std::string> names;
   std::vector<double> q;
   std::vector<double> fingers(joints.actuated.size());
-  std::vector<CycleOutput> cycles;
   std::vector<AttributedContact> contacts;
+  const std::vector<AttributedContact> none;
   std::vector<std::pair<double, std::shared_ptr<const generators::DepthImage>>> in_flight;
   double next_tactile = 0, next_depth = 0, next_ik = 0, next_view = 0;
   bool tared = false;
   Eigen::Vector3d object_start = world.ObjectPose(object).translation();
   Eigen::Vector3d held_at = Eigen::Vector3d::Zero();
   bool pushed_measured = false, hold_started = false;
+  std::vector<bool> acted_real;  // per contact acted on: was the hand touching anything then
   if (keep_view) {
     run.view.emplace();
     run.view->controller = row.name;
@@ -203,6 +229,7 @@ TrialRun SimulateTrial(const ts::Setup& s, const GraspScenarioConfig& sc, const 
   const std::size_t steps = static_cast<std::size_t>(std::ceil((sc.settle + sc.max_time) / dt));
   for (std::size_t k = 0; k < steps; ++k) {
     const double t = static_cast<double>(k + 1) * dt;
+    if (pace) pace(t);
     world.SetTarget(q_target);
     world.Step();
     const Timestamp stamp = At(t);
@@ -213,15 +240,31 @@ TrialRun SimulateTrial(const ts::Setup& s, const GraspScenarioConfig& sc, const 
     const Eigen::Isometry3d X_WP = measured.X_WL[static_cast<std::size_t>(joints.palm)];
     for (std::size_t f = 0; f < fingers.size(); ++f) fingers[f] = q[static_cast<std::size_t>(joints.actuated[f])];
     // The service watches until the hand closes: the primitive reads no contact after that.
-    if (svc && controller.closing_since() < 0) {
-      svc->OnJointState(stamp, *s.names, q);
+    if (feed && controller.closing_since() < 0) {
+      Reading r;
+      r.kind = Reading::Kind::kJointState;
+      r.stamp = stamp;
+      r.joint_names = s.names;
+      r.joint_positions = q;
+      feed->Deliver(r);
       if (!tared && t >= sc.settle) {
-        svc->Tare();
+        Reading tare;
+        tare.kind = Reading::Kind::kTare;
+        tare.stamp = stamp;
+        feed->Deliver(tare);
         tared = true;
       }
-      svc->OnWrench(wrench);
+      Reading w;
+      w.kind = Reading::Kind::kWrench;
+      w.stamp = stamp;
+      w.wrench = wrench;
+      feed->Deliver(w);
       if (t + 1e-9 >= next_tactile) {
-        svc->OnTactile(sensors.Tactile(stamp));
+        Reading tactile;
+        tactile.kind = Reading::Kind::kTactile;
+        tactile.stamp = stamp;
+        tactile.tactile = sensors.Tactile(stamp);
+        feed->Deliver(tactile);
         next_tactile += 1.0 / sc.noise.tactile_rate;
       }
       if (depth && t + 1e-9 >= next_depth) {
@@ -229,15 +272,20 @@ TrialRun SimulateTrial(const ts::Setup& s, const GraspScenarioConfig& sc, const 
         next_depth += 1.0 / sc.noise.depth_rate;
       }
       while (!in_flight.empty() && in_flight.front().first <= t + 1e-9) {
-        svc->OnDepth(*in_flight.front().second);
+        Reading image;
+        image.kind = Reading::Kind::kDepth;
+        image.stamp = in_flight.front().second->stamp;  // capture time; delivered late
+        image.depth = in_flight.front().second;
+        feed->Deliver(image);
         in_flight.erase(in_flight.begin());
       }
-      svc->TakeCycles(&cycles);
-      if (!cycles.empty()) contacts = cycles.back().contacts;
+      feed->Latest(measured, &contacts);
     }
     if (t < sc.settle) continue;
     if (!pushed_measured && t <= sc.settle + dt) object_start = world.ObjectPose(object).translation();  // rested
-    const grasp::GraspCommand& cmd = controller.Step(t, X_WP, fingers, svc ? contacts : std::vector<AttributedContact>{});
+    const std::size_t acted_before = controller.acted().size();
+    const grasp::GraspCommand& cmd = controller.Step(t, X_WP, fingers, feed ? contacts : none);
+    if (controller.acted().size() > acted_before) acted_real.push_back(!world.Contacts().empty());
     ApplyFingers(joints, cmd, &q_target);
     if (t + 1e-9 >= next_ik) {
       Eigen::VectorXd q_ik = q_target;
@@ -260,8 +308,8 @@ TrialRun SimulateTrial(const ts::Setup& s, const GraspScenarioConfig& sc, const 
       v.t.push_back(t - sc.settle);
       v.hand_W.push_back(measured.X_WL[static_cast<std::size_t>(joints.palm)] * sc.controller.grasp_point);
       v.object_W.push_back(p_obj);
-      v.believed_W.push_back(mirror_object >= 0 ? Eigen::Vector3d(svc->ObjectBelief(scene::ObjectIndex(mirror_object)).X_WO.translation())
-                                                : Eigen::Vector3d(draw.believed.X_WO.translation()));
+      const std::optional<Eigen::Vector3d> believed = feed ? feed->Believed() : std::nullopt;
+      v.believed_W.push_back(believed ? *believed : Eigen::Vector3d(draw.believed.X_WO.translation()));
       v.phase.emplace_back(grasp::PhaseName(cmd.phase));
       next_view = t + kViewPeriod;
     }
@@ -273,6 +321,7 @@ TrialRun SimulateTrial(const ts::Setup& s, const GraspScenarioConfig& sc, const 
   }
   out.corrections = controller.corrections();
   out.acted = controller.acted();
+  for (std::size_t i = 0; i < out.acted.size() && i < acted_real.size(); ++i) out.acted[i].real = acted_real[i];
   if (run.view) run.view->acted = out.acted;
   if (controller.phase() != grasp::GraspPhase::kDone) {
     out.failure = std::string("timed out in phase ") + grasp::PhaseName(controller.phase());
@@ -413,6 +462,36 @@ GraspScenarioConfig LoadGraspScenario(const std::string& path) {
   return c;
 }
 
+namespace {
+
+// A seed's setup for the experiment: the validation's, with this experiment's F/T threshold.
+ts::Setup GraspSetup(const ScenarioConfig& touch, const GraspScenarioConfig& sc, int seed) {
+  ts::Setup s = ts::MakeSetup(touch, seed);
+  s.generators.force_torque.detection_threshold = sc.detection_threshold;
+  return s;
+}
+
+// The grasped object's index in the world, checked.
+int GraspedObject(const GraspScenarioConfig& sc, const ts::Setup& s) {
+  const int object = ts::FindObject(s.objects, sc.object.name);
+  CF_THROW_UNLESS(object >= 0, sc.name, ": object.name: no object '", sc.object.name, "' in ", sc.objects);
+  CF_THROW_UNLESS(!s.objects[static_cast<std::size_t>(object)].environment, sc.name, ": object.name: '", sc.object.name,
+                  "' is an environment object");
+  FindJoints(s.mirror_robot, sc.controller, sc.name);  // names every bad joint before the runs
+  return object;
+}
+
+}  // namespace
+
+GraspOutcome RunGraspTrial(const GraspScenarioConfig& sc, int seed, int trial, const GraspControllerRow& row,
+                           GraspContactFeed* feed, const std::function<void(double t)>& pace) {
+  const ScenarioConfig touch = AsTouchScenario(sc);
+  const ts::Setup setup = GraspSetup(touch, sc, seed);
+  const int object = GraspedObject(sc, setup);
+  const TrialDraw draw = Draw(sc, setup.objects[static_cast<std::size_t>(object)], seed, trial);
+  return SimulateTrial(setup, sc, row, draw, object, false, row.contacts ? feed : nullptr, pace).outcome;
+}
+
 GraspResults RunGraspExperiment(const GraspScenarioConfig& sc, const GraspOptions& options, GraspTiming* timing) {
   const auto started = ts::Clock::now();
   const int trials = options.trials < 0 ? sc.trials : options.trials;
@@ -422,15 +501,8 @@ GraspResults RunGraspExperiment(const GraspScenarioConfig& sc, const GraspOption
                   " trials (max_trials), got ", trials);
   const ScenarioConfig touch = AsTouchScenario(sc);
   std::vector<ts::Setup> setups;
-  for (int seed : options.seeds) {
-    setups.push_back(ts::MakeSetup(touch, seed));
-    setups.back().generators.force_torque.detection_threshold = sc.detection_threshold;
-  }
-  const int object = ts::FindObject(setups.front().objects, sc.object.name);
-  CF_THROW_UNLESS(object >= 0, sc.name, ": object.name: no object '", sc.object.name, "' in ", sc.objects);
-  CF_THROW_UNLESS(!setups.front().objects[static_cast<std::size_t>(object)].environment, sc.name, ": object.name: '",
-                  sc.object.name, "' is an environment object");
-  FindJoints(setups.front().mirror_robot, sc.controller, sc.name);  // names every bad joint before the runs
+  for (int seed : options.seeds) setups.push_back(GraspSetup(touch, sc, seed));
+  const int object = GraspedObject(sc, setups.front());
 
   GraspResults results;
   results.scenario = sc.name;
@@ -454,9 +526,11 @@ GraspResults RunGraspExperiment(const GraspScenarioConfig& sc, const GraspOption
       n, options.jobs,
       [&](int i) {
         const int s = i / per_seed, trial = (i % per_seed) / rows, r = i % rows;
-        runs[static_cast<std::size_t>(i)] =
-            SimulateTrial(setups[static_cast<std::size_t>(s)], sc, sc.controllers[static_cast<std::size_t>(r)],
-                          draws[static_cast<std::size_t>(s) * trials + trial], object, s == 0 && trial == 0);
+        const ts::Setup& setup = setups[static_cast<std::size_t>(s)];
+        const GraspControllerRow& row = sc.controllers[static_cast<std::size_t>(r)];
+        std::unique_ptr<ServiceFeed> feed = row.contacts ? std::make_unique<ServiceFeed>(setup, row, sc.object.name) : nullptr;
+        runs[static_cast<std::size_t>(i)] = SimulateTrial(setup, sc, row, draws[static_cast<std::size_t>(s) * trials + trial], object,
+                                                          s == 0 && trial == 0, feed.get(), {});
       },
       [&] {
         if (options.progress) options.progress(static_cast<double>(++reported) / n, "grasp trials");

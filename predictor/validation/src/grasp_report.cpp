@@ -30,7 +30,7 @@ Json Number(double v, double per_unit) { return std::isfinite(v) ? Json(Round(v,
 
 Json ActedJson(const grasp::ActedContact& a) {
   return {{"t", Round(a.t, 1e6)}, {"p", Point(a.p_W)}, {"palm_side", a.on_palm_side}, {"lateral", Round(a.lateral, 1e6)},
-          {"shift", Round(a.shift, 1e6)}};
+          {"shift", Round(a.shift, 1e6)}, {"real", a.real}};
 }
 
 Json ResultsJson(const GraspResults& r) {

@@ -107,10 +107,18 @@ TEST(GraspControllerTest, APalmSideContactOrASmallCorrectionClosesTheHandWhereIt
   {
     Primitive run(c, true);
     for (int i = 0; i < 300; ++i) run.Step();
-    run.Step({OnHand(run.InHand(Eigen::Vector3d(0.03, 0, 0.02)))});  // palm side, off to one side
+    run.Step({OnHand(run.InHand(Eigen::Vector3d(0.02, 0, 0.02)))});  // palm side, within palm_centred
     EXPECT_EQ(run.controller.phase(), GraspPhase::kClose);
     EXPECT_NEAR(run.controller.closing_since(), run.t, 1e-12);
     EXPECT_EQ(run.controller.corrections(), 0);
+  }
+  {
+    Primitive run(c, true);
+    for (int i = 0; i < 300; ++i) run.Step();
+    run.Step({OnHand(run.InHand(Eigen::Vector3d(-0.04, 0, 0.02)))});  // at the palm side's edge
+    EXPECT_EQ(run.controller.phase(), GraspPhase::kCorrect);
+    ASSERT_EQ(run.controller.acted().size(), 1u);
+    EXPECT_NEAR(run.controller.acted()[0].shift, -0.04, 1e-9) << "the object's axis is about where its front was felt";
   }
   {
     Primitive run(c, true);

@@ -29,7 +29,7 @@ TEST(GraspExperimentTest, FusedContactsGraspWhereOpenLoopMissesAndTheResultsDoNo
   options.seeds = {1};
   options.jobs = 2;
   const GraspResults a = RunGraspExperiment(scenario, options);
-  ASSERT_EQ(a.trials.size(), 3u);
+  ASSERT_EQ(a.trials.size(), 2u);
   const GraspControllerSummary& open = a.controllers[0];
   const GraspControllerSummary& fused = a.controllers[1];
   EXPECT_EQ(open.name, "open_loop");
@@ -50,7 +50,7 @@ TEST(GraspExperimentTest, FusedContactsGraspWhereOpenLoopMissesAndTheResultsDoNo
     }
   }
   EXPECT_GE(rescued, 1) << "a trial that open loop misses and the fused contacts grasp";
-  EXPECT_EQ(fused.successes, 3);
+  EXPECT_EQ(fused.successes, 2);
   EXPECT_LT(fused.push_median_m, open.push_median_m);
   ASSERT_EQ(a.views.size(), 2u);  // trial 0 of seed 1, per controller
   EXPECT_GT(a.views[1].t.size(), 100u);

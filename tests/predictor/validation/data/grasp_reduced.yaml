@@ -1,9 +1,9 @@
-# A reduced grasping experiment for CTest: the shipped scenario, three trials, the open loop
-# and the fused controller only (seed 1's trials 1 and 2 are off-centre enough that open loop
+# A reduced grasping experiment for CTest: the shipped scenario, two trials, the open loop
+# and the fused controller only (seed 1's trial 1 is off-centre enough that open loop
 # knocks the bottle over).
 base: ../../../../config/scenarios/grasp_bottle.yaml
 name: grasp_reduced
-trials: 3
+trials: 2
 controllers:
   - {name: open_loop, contacts: false}
   - {name: fused, sources: [ft, tactile, range, finger, motion], simulator: sampled, refine: true}

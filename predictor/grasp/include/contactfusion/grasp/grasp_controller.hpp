@@ -47,6 +47,9 @@ struct GraspControllerConfig {
   double palm_depth{0.035};
   /// m: a correction smaller than this is not made (the open fingers take the object in).
   double centred{0.02};
+  /// m: a palm-side contact further than this off the grasp axis is at the edge of the palm
+  /// side: the object's axis is about there, or further — correct by it.
+  double palm_centred{0.025};
   double speed{0.02};       ///< m/s of the guarded approach
   double move_speed{0.04};  ///< m/s of a correction (backing off and shifting, in free space)
   double standoff{0.06};    ///< m before the believed front where the approach starts
@@ -76,6 +79,7 @@ struct GraspControllerConfig {
     a->Visit("grasp_point", &grasp_point);
     a->Visit("palm_depth", &palm_depth);
     a->Visit("centred", &centred);
+    a->Visit("palm_centred", &palm_centred);
     a->Visit("speed", &speed);
     a->Visit("move_speed", &move_speed);
     a->Visit("standoff", &standoff);
@@ -116,6 +120,7 @@ struct ActedContact {
   bool on_palm_side{false};                      ///< else on a finger
   double lateral{0};                             ///< m from the grasp axis along the closing direction
   double shift{0};                               ///< m: the correction it asked for (0: it closed the hand)
+  bool real{false};  ///< filled by a caller that knows the truth (a simulation): was the hand touching anything
 };
 
 /// What the controller commands: the palm link's pose and each finger's joints.

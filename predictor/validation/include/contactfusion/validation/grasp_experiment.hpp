@@ -11,10 +11,12 @@
 
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "contactfusion/grasp/grasp_controller.hpp"
+#include "contactfusion/io/readings.hpp"
 #include "contactfusion/validation/scenario.hpp"
 #include "contactfusion/validation/sensor_models.hpp"
 
@@ -191,6 +193,28 @@ struct GraspOptions {
   int jobs{1};
   std::function<void(double fraction, const std::string& what)> progress;
 };
+
+/// Where a trial's contacts come from: the robot's readings go in as its drivers deliver them,
+/// the latest cycle's contacts come out. The experiment's own is an in-process
+/// PredictionService; a test brings a server over DDS and the client library.
+class GraspContactFeed {
+ public:
+  virtual ~GraspContactFeed() = default;
+  /// One reading (joint state, wrench, tare, tactile, depth, object pose), in stamp order.
+  virtual void Deliver(const Reading& reading) = 0;
+  /// The contacts of the newest cycle received (kept until a newer one), `measured` the
+  /// robot's kinematics now (its own model, at the encoders' reading).
+  virtual void Latest(const scene::KinematicsData& measured, std::vector<AttributedContact>* out) = 0;
+  /// What the feed believes of the object's position (the view's "believed"), if it can tell.
+  virtual std::optional<Eigen::Vector3d> Believed() const { return std::nullopt; }
+};
+
+/// One trial of the experiment — trial `trial` of `seed`, exactly as RunGraspExperiment draws
+/// and simulates it — with `row`'s controller on `feed`'s contacts (nullptr: open loop).
+/// `pace(t)` is called before every step of simulated time t (s), for a caller that must keep
+/// the simulation at the wall clock's rate. @throws LoadError for a bad scenario.
+GraspOutcome RunGraspTrial(const GraspScenarioConfig& scenario, int seed, int trial, const GraspControllerRow& row,
+                           GraspContactFeed* feed, const std::function<void(double t)>& pace = {});
 
 /// @throws LoadError for a bad scenario or options (too many seeds or trials).
 GraspResults RunGraspExperiment(const GraspScenarioConfig& scenario, const GraspOptions& options,
