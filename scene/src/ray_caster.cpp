@@ -230,6 +230,34 @@ void RayCaster::SetRobotPoses(const KinematicsData& data) {
     for (auto& b : impl_->links[l]) impl_->Place(&b, data.X_WL[l] * b.X_BS);
 }
 
+namespace {
+
+// The nearest hit of the segment among `primitives[i]` for i in `candidates` (all when null),
+// in their order, closer than `hit` already is.
+void CastPrimitives(const std::vector<Primitive>& primitives, const std::vector<int>* candidates, const Eigen::Vector3d& from_W,
+                    const Eigen::Vector3d& to_W, RayHit* hit) {
+  const Eigen::Vector3d d_W = to_W - from_W;
+  const double len2 = d_W.squaredNorm();
+  if (len2 <= 0) return;
+  const std::size_t n = candidates ? candidates->size() : primitives.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    const Primitive& p = primitives[candidates ? static_cast<std::size_t>((*candidates)[k]) : k];
+    // Bounding sphere first: the segment's closest approach to its centre.
+    const double s = std::clamp((p.c_W - from_W).dot(d_W) / len2, 0.0, hit->fraction);
+    if ((from_W + s * d_W - p.c_W).squaredNorm() > p.radius * p.radius) continue;
+    double t;
+    Eigen::Vector3d n_S;
+    if (!Intersect(p, p.X_SW * from_W, p.X_SW.linear() * d_W, &t, &n_S) || t >= hit->fraction) continue;
+    hit->hit = true;
+    hit->fraction = t;
+    hit->p_W = from_W + t * d_W;
+    hit->n_W = (p.R_WS * n_S).normalized();
+    hit->body = p.body;
+  }
+}
+
+}  // namespace
+
 RayHit RayCaster::Cast(const Eigen::Vector3d& from_W, const Eigen::Vector3d& to_W) const {
   RayHit hit;
   if (impl_->has_meshes) {
@@ -246,28 +274,63 @@ RayHit RayCaster::Cast(const Eigen::Vector3d& from_W, const Eigen::Vector3d& to_
       hit.body.index = cb.m_collisionObject->getUserIndex2();
     }
   }
-  const Eigen::Vector3d d_W = to_W - from_W;
-  const double len2 = d_W.squaredNorm();
-  if (len2 <= 0) return hit;
-  for (const Primitive& p : impl_->primitives) {
-    // Bounding sphere first: the segment's closest approach to its centre.
-    const double s = std::clamp((p.c_W - from_W).dot(d_W) / len2, 0.0, hit.fraction);
-    if ((from_W + s * d_W - p.c_W).squaredNorm() > p.radius * p.radius) continue;
-    double t;
-    Eigen::Vector3d n_S;
-    if (!Intersect(p, p.X_SW * from_W, p.X_SW.linear() * d_W, &t, &n_S) || t >= hit.fraction) continue;
-    hit.hit = true;
-    hit.fraction = t;
-    hit.p_W = from_W + t * d_W;
-    hit.n_W = (p.R_WS * n_S).normalized();
-    hit.body = p.body;
-  }
+  CastPrimitives(impl_->primitives, nullptr, from_W, to_W, &hit);
   return hit;
 }
 
 void RayCaster::CastBatch(const std::vector<Ray>& rays, std::vector<RayHit>* hits) const {
   hits->resize(rays.size());
-  for (std::size_t i = 0; i < rays.size(); ++i) (*hits)[i] = Cast(rays[i].from_W, rays[i].to_W);
+  const std::vector<Primitive>& primitives = impl_->primitives;
+  const bool one_origin = !rays.empty() && std::all_of(rays.begin(), rays.end(), [&](const Ray& r) { return r.from_W == rays.front().from_W; });
+  if (!one_origin) {
+    for (std::size_t i = 0; i < rays.size(); ++i) (*hits)[i] = Cast(rays[i].from_W, rays[i].to_W);
+    return;
+  }
+  // A camera's rays: neighbours in the list point nearly the same way, so each block of them
+  // tests only the primitives whose bounding sphere its cone of directions can reach (the
+  // same hits, in the same order, as Cast: the culling is conservative).
+  constexpr std::size_t kBlock = 32;
+  const Eigen::Vector3d o = rays.front().from_W;
+  std::vector<double> angle(primitives.size()), half(primitives.size());
+  std::vector<bool> around(primitives.size());
+  for (std::size_t p = 0; p < primitives.size(); ++p) {
+    const Eigen::Vector3d v = primitives[p].c_W - o;
+    const double d = v.norm();
+    around[p] = d <= primitives[p].radius * (1 + 1e-9) + 1e-12;  // the origin inside its sphere
+    half[p] = around[p] ? M_PI : std::asin(std::min(1.0, primitives[p].radius / d));
+  }
+  std::vector<int> candidates;
+  candidates.reserve(primitives.size());
+  for (std::size_t b = 0; b < rays.size(); b += kBlock) {
+    const std::size_t e = std::min(rays.size(), b + kBlock);
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (std::size_t i = b; i < e; ++i) mean += (rays[i].to_W - o).normalized();
+    double spread = M_PI;  // a degenerate block tests everything
+    if (mean.norm() > 1e-9) {
+      mean.normalize();
+      double cos_min = 1.0;
+      for (std::size_t i = b; i < e; ++i) cos_min = std::min(cos_min, mean.dot((rays[i].to_W - o).normalized()));
+      spread = std::acos(std::clamp(cos_min, -1.0, 1.0));
+    }
+    candidates.clear();
+    for (std::size_t p = 0; p < primitives.size(); ++p) {
+      if (!around[p]) {
+        const Eigen::Vector3d v = (primitives[p].c_W - o).normalized();
+        angle[p] = std::acos(std::clamp(mean.dot(v), -1.0, 1.0));
+        if (angle[p] > half[p] + spread + 1e-6) continue;  // no ray of the block comes near it
+      }
+      candidates.push_back(static_cast<int>(p));
+    }
+    for (std::size_t i = b; i < e; ++i) {
+      if (impl_->has_meshes) {
+        (*hits)[i] = Cast(rays[i].from_W, rays[i].to_W);
+        continue;
+      }
+      RayHit hit;
+      CastPrimitives(primitives, &candidates, rays[i].from_W, rays[i].to_W, &hit);
+      (*hits)[i] = hit;
+    }
+  }
 }
 
 double RayCaster::SphereConvexDistance(double radius, const Eigen::Vector3d& c_W, int object) const {

@@ -68,6 +68,48 @@ Eigen::Isometry3d RandomPose(std::mt19937& rng, const Eigen::Vector3d& centre) {
 
 // FCL and Bullet answer the same questions the same way (scene/README.md): 1,000 seeded
 // cases on the built-in objects.
+// A camera's batch takes the culled path (one origin): every hit exactly as ray by ray.
+TEST(RayCasterTest, ABatchFromOneOriginHitsExactlyAsRayByRay) {
+  const Robot robot = predictor::LoadRobot(kSource + "/config/robots/builtin.yaml");
+  const auto objects = predictor::LoadObjects(kSource + "/config/scenes/grasp_bottle.yaml");  // primitives only
+  RayCaster caster;
+  caster.AddRobot(robot.model);
+  for (const auto& o : objects) caster.AddObject(o.name, o.shapes, o.X_WO);
+  KinematicsData d(robot.model);
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(robot.model.num_positions());
+  q[1] = 0.5;
+  q[3] = 1.5;
+  ForwardKinematics(robot.model, robot.X_WB, q, &d);
+  caster.SetRobotPoses(d);
+  // The head camera's rays, every other pixel, jittered as the simulated sensor does.
+  const DepthCamera& cam = *robot.depth_camera;
+  const Eigen::Isometry3d X_WC = d.X_WL[static_cast<std::size_t>(cam.link)] * cam.X_LC;
+  std::mt19937 rng(7);
+  std::normal_distribution<double> jitter(0, 0.8);
+  std::vector<Ray> rays;
+  for (int v = 0; v < cam.height; v += 2)
+    for (int u = 0; u < cam.width; u += 2) {
+      const Eigen::Vector3d dir((u + jitter(rng) - cam.cx) / cam.fx, (v + jitter(rng) - cam.cy) / cam.fy, 1.0);
+      rays.push_back({X_WC.translation(), X_WC * (dir * 5.0)});
+    }
+  rays.push_back({X_WC.translation(), X_WC.translation()});  // degenerate
+  std::vector<RayHit> batch;
+  caster.CastBatch(rays, &batch);
+  int hits = 0, robot_hits = 0;
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    const RayHit one = caster.Cast(rays[i].from_W, rays[i].to_W);
+    ASSERT_EQ(batch[i].hit, one.hit) << i;
+    if (!one.hit) continue;
+    ++hits;
+    robot_hits += one.body.kind == BodyRef::Kind::kLink;
+    EXPECT_EQ(batch[i].fraction, one.fraction) << i;
+    EXPECT_EQ(batch[i].body.index, one.body.index) << i;
+    EXPECT_EQ(batch[i].n_W, one.n_W) << i;
+  }
+  EXPECT_GT(hits, 1000);
+  EXPECT_GT(robot_hits, 10) << "the arm is in view";
+}
+
 TEST(RayCasterTest, FclAndBulletAgreeOnBuiltinObjects) {
   const auto objects = predictor::LoadObjects(kSource + "/config/scenes/builtin_objects.yaml");
   std::mt19937 rng(2014);
