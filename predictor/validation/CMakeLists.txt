@@ -2,12 +2,12 @@
 # metrics and the report; the surprise and the grasping (§VI-B) experiments on the same
 # world. The reports' stylesheet and scripts are files of their own, embedded at build time.
 set(report_assets ${CMAKE_CURRENT_SOURCE_DIR}/report/report.css ${CMAKE_CURRENT_SOURCE_DIR}/report/report.js
-  ${CMAKE_CURRENT_SOURCE_DIR}/report/grasp_report.js)
+  ${CMAKE_CURRENT_SOURCE_DIR}/report/grasp_report.js ${CMAKE_CURRENT_SOURCE_DIR}/report/view3d.js)
 set(report_assets_cpp ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp)
 add_custom_command(OUTPUT ${report_assets_cpp}
   COMMAND ${CMAKE_COMMAND} -DOUTPUT=${report_assets_cpp} -DCSS=${CMAKE_CURRENT_SOURCE_DIR}/report/report.css
           -DJS=${CMAKE_CURRENT_SOURCE_DIR}/report/report.js
-          -DGRASP_JS=${CMAKE_CURRENT_SOURCE_DIR}/report/grasp_report.js -P ${PROJECT_SOURCE_DIR}/cmake/EmbedReportAssets.cmake
+          -DGRASP_JS=${CMAKE_CURRENT_SOURCE_DIR}/report/grasp_report.js -DVIEW_JS=${CMAKE_CURRENT_SOURCE_DIR}/report/view3d.js -P ${PROJECT_SOURCE_DIR}/cmake/EmbedReportAssets.cmake
   DEPENDS ${report_assets} ${PROJECT_SOURCE_DIR}/cmake/EmbedReportAssets.cmake
   COMMENT "Embedding the report's stylesheet and script")
 contactfusion_library(contactfusion_validation validation

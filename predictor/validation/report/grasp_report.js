@@ -7,16 +7,7 @@ const DATA = JSON.parse(document.getElementById('report-data').textContent);
 const COLOURS = {background: 0xf7f7f7, table: 0xc8b89a, hand: 0x1f5fbf, truth: 0x1a8f3a, believed: 0xe08a00,
                  acted: 0xd62728, object: 0x6fbf73};
 
-function createRenderer() {
-  if (typeof THREE === 'undefined') return null;
-  try {
-    const probe = document.createElement('canvas');
-    if (!(probe.getContext('webgl') || probe.getContext('experimental-webgl'))) return null;
-    return new THREE.WebGLRenderer({antialias: true, preserveDrawingBuffer: true});
-  } catch (e) {
-    return null;
-  }
-}
+// createRenderer() and orbitView() come from view3d.js, inlined before this script.
 
 function line(points, colour) {
   const geometry = new THREE.BufferGeometry().setFromPoints(points.map((p) => new THREE.Vector3(p[0], p[1], p[2])));
@@ -64,24 +55,9 @@ function drawViews() {
   }
   renderer.setPixelRatio(window.devicePixelRatio || 1);
   box.insertBefore(renderer.domElement, status);
-  const camera = new THREE.PerspectiveCamera(40, 1, 0.001, 100);
-  camera.up.set(0, 0, 1);
-  const orbit = {azimuth: -2.4, elevation: 0.6, distance: 0.6, center: new THREE.Vector3()};
   let scene = null;
-
-  function render() {
-    renderer.setSize(box.clientWidth, box.clientHeight);
-    camera.aspect = box.clientWidth / box.clientHeight;
-    const ce = Math.cos(orbit.elevation);
-    camera.position.set(orbit.center.x + orbit.distance * ce * Math.cos(orbit.azimuth),
-                        orbit.center.y + orbit.distance * ce * Math.sin(orbit.azimuth),
-                        orbit.center.z + orbit.distance * Math.sin(orbit.elevation));
-    camera.near = orbit.distance / 100;
-    camera.far = orbit.distance * 10;
-    camera.updateProjectionMatrix();
-    camera.lookAt(orbit.center);
-    renderer.render(scene, camera);
-  }
+  const orbit = {azimuth: -2.4, elevation: 0.6, distance: 0.6, center: new THREE.Vector3()};
+  const {render} = orbitView(renderer, box, () => scene, orbit);
 
   function show(index) {
     const view = DATA.views[index];
@@ -116,22 +92,6 @@ function drawViews() {
                          'orange: object (believed), red: contacts acted on';
   }
 
-  let drag = null;
-  renderer.domElement.addEventListener('pointerdown', (e) => { drag = {x: e.clientX, y: e.clientY}; });
-  window.addEventListener('pointerup', () => { drag = null; });
-  window.addEventListener('pointermove', (e) => {
-    if (drag === null) return;
-    orbit.azimuth -= 0.01 * (e.clientX - drag.x);
-    orbit.elevation = Math.max(-1.5, Math.min(1.5, orbit.elevation + 0.01 * (e.clientY - drag.y)));
-    drag = {x: e.clientX, y: e.clientY};
-    render();
-  });
-  renderer.domElement.addEventListener('wheel', (e) => {
-    e.preventDefault();
-    orbit.distance *= e.deltaY > 0 ? 1.1 : 1 / 1.1;
-    render();
-  }, {passive: false});
-  window.addEventListener('resize', render);
   select.addEventListener('change', () => show(Number(select.value)));
   show(0);
 }

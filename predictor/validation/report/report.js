@@ -125,23 +125,7 @@ function drawChart() {
 
 // ---- 3D view (Fig. 3): voxels of the hypothesis space, contacts and ground truth ----
 
-// A WebGL renderer, or null when this browser has no WebGL.
-function createRenderer() {
-  if (typeof THREE === 'undefined') return null;
-  let gl = null;
-  try {
-    const probe = document.createElement('canvas');
-    gl = probe.getContext('webgl') || probe.getContext('experimental-webgl');
-  } catch (e) {
-    gl = null;
-  }
-  if (!gl) return null;
-  try {
-    return new THREE.WebGLRenderer({antialias: true, preserveDrawingBuffer: true});
-  } catch (e) {
-    return null;
-  }
-}
+// createRenderer() and orbitView() come from view3d.js, inlined before this script.
 
 function instancedBoxes(points, size, colour) {
   const geometry = new THREE.BoxBufferGeometry(size, size, size);
@@ -255,26 +239,9 @@ function drawViews() {
   renderer.setPixelRatio(window.devicePixelRatio || 1);
   box.insertBefore(renderer.domElement, status);
 
-  const camera = new THREE.PerspectiveCamera(40, 1, 0.001, 100);
-  camera.up.set(0, 0, 1);  // z up, as the robot's world frame
-  const orbit = {azimuth: -0.9, elevation: 0.5, distance: 1, center: new THREE.Vector3()};
   let scene = null;
-
-  function render() {
-    const width = box.clientWidth;
-    const height = box.clientHeight;
-    renderer.setSize(width, height);
-    camera.aspect = width / height;
-    const ce = Math.cos(orbit.elevation);
-    camera.position.set(orbit.center.x + orbit.distance * ce * Math.cos(orbit.azimuth),
-                        orbit.center.y + orbit.distance * ce * Math.sin(orbit.azimuth),
-                        orbit.center.z + orbit.distance * Math.sin(orbit.elevation));
-    camera.near = orbit.distance / 100;
-    camera.far = orbit.distance * 10;
-    camera.updateProjectionMatrix();
-    camera.lookAt(orbit.center);
-    renderer.render(scene, camera);
-  }
+  const orbit = {azimuth: -0.9, elevation: 0.5, distance: 1, center: new THREE.Vector3()};
+  const {camera, render} = orbitView(renderer, box, () => scene, orbit);
 
   function show(index) {
     const view = DATA.views[index];
@@ -306,23 +273,6 @@ function drawViews() {
                          plural((view.bodies || []).length, 'body', 'bodies');
   }
 
-  // Drag to orbit, wheel to zoom.
-  let drag = null;
-  renderer.domElement.addEventListener('pointerdown', (e) => { drag = {x: e.clientX, y: e.clientY}; });
-  window.addEventListener('pointerup', () => { drag = null; });
-  window.addEventListener('pointermove', (e) => {
-    if (drag === null) return;
-    orbit.azimuth -= 0.01 * (e.clientX - drag.x);
-    orbit.elevation = Math.max(-1.5, Math.min(1.5, orbit.elevation + 0.01 * (e.clientY - drag.y)));
-    drag = {x: e.clientX, y: e.clientY};
-    render();
-  });
-  renderer.domElement.addEventListener('wheel', (e) => {
-    e.preventDefault();
-    orbit.distance *= e.deltaY > 0 ? 1.1 : 1 / 1.1;
-    render();
-  }, {passive: false});
-  window.addEventListener('resize', render);
   select.addEventListener('change', () => show(Number(select.value)));
   showDiscarded.addEventListener('change', () => show(Number(select.value)));
   show(0);

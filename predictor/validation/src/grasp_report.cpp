@@ -13,6 +13,7 @@ namespace contactfusion::predictor {
 // The reports' stylesheet and the grasp view's script (report/, embedded at build time).
 extern const char* const kReportCss;
 extern const char* const kGraspReportJs;
+extern const char* const kView3dJs;
 
 namespace {
 
@@ -170,6 +171,7 @@ void WriteGraspReportHtml(const GraspResults& r, const std::string& path, const 
        << "<div id=\"view-box\" class=\"view\"><p id=\"webgl-status\" class=\"status\"></p></div>\n"
        << "<script type=\"application/json\" id=\"report-data\">" << EscapeJsonForHtml(Dump(data, -1)) << "</script>\n"
        << "<script>\n" << EscapeScript(three_js) << "\n</script>\n"
+       << "<script>" << EscapeScript(std::string("\n") + kView3dJs) << "</script>\n"
        << "<script>" << EscapeScript(std::string("\n") + kGraspReportJs) << "</script>\n</body>\n</html>\n";
   WriteFile(path, html.str());
 }

@@ -20,6 +20,7 @@ namespace contactfusion::predictor {
 // report_test's pixel checks.
 extern const char* const kReportCss;
 extern const char* const kReportJs;
+extern const char* const kView3dJs;  // the 3D view's renderer and orbit camera (report/view3d.js)
 namespace {
 
 using Json = nlohmann::ordered_json;
@@ -514,6 +515,7 @@ void WriteReportHtml(const ValidationResults& results, const std::string& path, 
        << "</script>\n"
        << "<script>\n" << EscapeScript(three_js) << "\n</script>\n"
        << "<script>\n" << EscapeScript(chart_js) << "\n</script>\n"
+       << "<script>" << EscapeScript(std::string("\n") + kView3dJs) << "</script>\n"
        << "<script>" << EscapeScript(std::string("\n") + kReportJs) << "</script>\n"
        << "</body>\n</html>\n";
   WriteFile(path, html.str());

@@ -1,4 +1,5 @@
 #include "contactfusion/validation/report.hpp"
+#include "contactfusion/validation/grasp_experiment.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -532,12 +533,12 @@ TEST(ValidationReportTest, ReportHtmlInlinesTheScriptsAndEmbedsTheResultsJson) {
   WriteReportHtml(results, dir / "again.html");
   EXPECT_EQ(html, ReadFile(dir / "again.html")) << "report.html is deterministic";
 
-  // Four script elements (data, three.js, Chart.js, the page's) and no other "</script": the
-  // drop reason's "</script>" and anything in the libraries are escaped.
+  // Five script elements (data, three.js, Chart.js, the 3D view's camera, the page's) and no
+  // other "</script": the drop reason's "</script>" and anything in the libraries are escaped.
   const std::string lower = Lower(html);
-  EXPECT_EQ(Count(lower, "<script"), 4u);
-  EXPECT_EQ(Count(lower, "</script"), 4u);
-  EXPECT_EQ(Count(lower, "</script>\n"), 4u);
+  EXPECT_EQ(Count(lower, "<script"), 5u);
+  EXPECT_EQ(Count(lower, "</script"), 5u);
+  EXPECT_EQ(Count(lower, "</script>\n"), 5u);
   EXPECT_NE(html.find("REVISION=\"111\""), std::string::npos) << "three.js r111 inlined";
   EXPECT_NE(html.find("Chart.js v3.9.1"), std::string::npos) << "Chart.js 3.9.1 inlined";
   EXPECT_EQ(html.find("src=\""), std::string::npos) << "no external script or image";
@@ -670,6 +671,49 @@ TEST(ValidationReportTest, WithoutWebGlThe3dViewSaysSo) {
       << "status: '" << ElementText(run.dom, "webgl-status") << "'";
   // The chart needs no WebGL.
   EXPECT_EQ(ElementText(run.dom, "chart-status"), "Chart drawn: 3 rows, 9 touch slots");
+}
+
+// The grasping report's 3D view draws in a browser (WebGL by SwiftShader) and says what it shows.
+TEST(GraspReportTest, The3dViewDrawsATrialAndSaysWhatItShows) {
+  CF_REQUIRE(ReportScriptsInstalled(), "libjs-three / libjs-chart.js");
+  CF_REQUIRE(fs::exists(kChromium), kChromium);
+  GraspResults r;
+  r.scenario = "grasp_test";
+  r.seeds = {1};
+  r.object_radius = 0.03;
+  r.object_height = 0.2;
+  r.object_base_z = -0.1;
+  r.controllers.push_back({"fused", 1, 1, 0.001, 1.0, 6.0});
+  GraspTrialResult t;
+  t.seed = 1;
+  GraspOutcome o;
+  o.success = true;
+  o.acted.push_back({2.0, Eigen::Vector3d(0.6, 0.04, 0.85), false, 0.07, 0.04, true});
+  t.controllers.push_back(o);
+  r.trials.push_back(t);
+  GraspView v;
+  v.seed = 1;
+  v.controller = "fused";
+  for (int i = 0; i < 50; ++i) {
+    v.t.push_back(0.02 * i);
+    v.hand_W.emplace_back(0.45 + 0.003 * i, 0.0, 0.85);
+    v.object_W.emplace_back(0.62, 0.02, 0.85);
+    v.believed_W.emplace_back(0.62, -0.02, 0.85);
+    v.phase.emplace_back("approach");
+  }
+  v.acted = o.acted;
+  r.views.push_back(v);
+  const ScratchDir dir;
+  const std::string html = dir / "grasp.html";
+  WriteGraspReportHtml(r, html);
+  const ChromiumRun run = RunChromium(dir, html, "grasp", "--dump-dom");
+  ASSERT_EQ(run.status, 0) << run.log;
+  const std::string status = ElementText(run.dom, "webgl-status");
+  EXPECT_EQ(status.rfind("3D view: fused", 0), 0u) << "status: '" << status << "'\n" << run.log;
+  EXPECT_NE(status.find("50 samples"), std::string::npos) << status;
+  EXPECT_NE(status.find("1 contact(s) acted on"), std::string::npos) << status;
+  const ChromiumRun off = RunChromium(dir, html, "grasp_nowebgl", "--disable-3d-apis --dump-dom");
+  EXPECT_NE(ElementText(off.dom, "webgl-status").find("WebGL is not available"), std::string::npos);
 }
 
 }  // namespace contactfusion::predictor
