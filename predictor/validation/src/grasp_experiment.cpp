@@ -403,15 +403,9 @@ YAML::Node LoadWithBase(const std::string& path, int depth) {
 GraspScenarioConfig LoadGraspScenario(const std::string& path) {
   GraspScenarioConfig c;
   ReadStrict(LoadWithBase(path, 0), path, &c);
-  const std::filesystem::path dir = std::filesystem::absolute(path).parent_path();
-  auto resolve = [&](std::string* p, const char* key) {
-    CF_THROW_UNLESS(!p->empty(), path, ": ", key, ": expected a file path");
-    if (std::filesystem::path(*p).is_relative()) *p = (dir / *p).lexically_normal().string();
-    CF_THROW_UNLESS(std::filesystem::is_regular_file(*p), path, ": ", key, ": file not found: ", *p);
-  };
-  resolve(&c.robot, "robot");
-  resolve(&c.objects, "objects");
-  resolve(&c.service, "service");
+  ResolveScenarioFile(path, "robot", &c.robot);
+  ResolveScenarioFile(path, "objects", &c.objects);
+  ResolveScenarioFile(path, "service", &c.service);
   CF_THROW_UNLESS(!c.object.name.empty(), path, ": object.name: expected the name of the object to grasp");
   for (const auto& [key, value] : {std::pair<const char*, double>{"mass", c.object.mass}, {"friction", c.object.friction},
                                    {"grip_friction", c.object.grip_friction}, {"grasp_height", c.object.grasp_height}})

@@ -19,19 +19,13 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-double Round(double value, double per_unit) {
-  if (!std::isfinite(value)) return value;
-  const double r = std::round(value * per_unit) / per_unit;
-  return r == 0.0 ? 0.0 : r;
-}
+Json Point(const Eigen::Vector3d& p) { return Json::array({RoundTo(p.x(), 1e6), RoundTo(p.y(), 1e6), RoundTo(p.z(), 1e6)}); }
 
-Json Point(const Eigen::Vector3d& p) { return Json::array({Round(p.x(), 1e6), Round(p.y(), 1e6), Round(p.z(), 1e6)}); }
-
-Json Number(double v, double per_unit) { return std::isfinite(v) ? Json(Round(v, per_unit)) : Json(); }
+Json Number(double v, double per_unit) { return std::isfinite(v) ? Json(RoundTo(v, per_unit)) : Json(); }
 
 Json ActedJson(const grasp::ActedContact& a) {
-  return {{"t", Round(a.t, 1e6)}, {"p", Point(a.p_W)}, {"palm_side", a.on_palm_side}, {"lateral", Round(a.lateral, 1e6)},
-          {"shift", Round(a.shift, 1e6)}, {"real", a.real}};
+  return {{"t", RoundTo(a.t, 1e6)}, {"p", Point(a.p_W)}, {"palm_side", a.on_palm_side}, {"lateral", RoundTo(a.lateral, 1e6)},
+          {"shift", RoundTo(a.shift, 1e6)}, {"real", a.real}};
 }
 
 Json ResultsJson(const GraspResults& r) {
@@ -52,9 +46,9 @@ Json ResultsJson(const GraspResults& r) {
       Json acted = Json::array();
       for (const grasp::ActedContact& a : o.acted) acted.push_back(ActedJson(a));
       per.push_back({{"name", r.controllers[i].name}, {"success", o.success}, {"failure", o.failure},
-                     {"push_m", Round(o.push_m, 1e6)}, {"corrections", o.corrections},
-                     {"time_to_grasp_s", Number(o.time_to_grasp_s, 1e6)}, {"rise_m", Round(o.rise_m, 1e6)},
-                     {"slip_m", Round(o.slip_m, 1e6)}, {"contacts_acted", acted}});
+                     {"push_m", RoundTo(o.push_m, 1e6)}, {"corrections", o.corrections},
+                     {"time_to_grasp_s", Number(o.time_to_grasp_s, 1e6)}, {"rise_m", RoundTo(o.rise_m, 1e6)},
+                     {"slip_m", RoundTo(o.slip_m, 1e6)}, {"contacts_acted", acted}});
     }
     trials.push_back({{"seed", t.seed}, {"trial", t.trial}, {"offset", Point(t.offset_W)}, {"belief_error", Point(t.belief_error_W)},
                       {"controllers", per}});
@@ -65,19 +59,12 @@ Json ResultsJson(const GraspResults& r) {
 
 std::string Dump(const Json& j, int indent) { return j.dump(indent, ' ', false, Json::error_handler_t::replace); }
 
-std::string Fixed(double v, int digits) {
-  if (!std::isfinite(v)) return "—";
-  std::ostringstream os;
-  os << std::fixed << std::setprecision(digits) << v;
-  return os.str();
-}
-
 std::vector<std::vector<std::string>> Rows(const GraspResults& r) {
   std::vector<std::vector<std::string>> rows;
   for (const GraspControllerSummary& c : r.controllers) {
     const double rate = c.trials ? 100.0 * c.successes / c.trials : 0.0;
-    rows.push_back({c.name, std::to_string(c.successes) + "/" + std::to_string(c.trials) + " (" + Fixed(rate, 0) + " %)",
-                    Fixed(100 * c.push_median_m, 2), Fixed(c.corrections_mean, 2), Fixed(c.time_to_grasp_median_s, 2)});
+    rows.push_back({c.name, std::to_string(c.successes) + "/" + std::to_string(c.trials) + " (" + FixedText(rate, 0) + " %)",
+                    FixedText(100 * c.push_median_m, 2), FixedText(c.corrections_mean, 2), FixedText(c.time_to_grasp_median_s, 2)});
   }
   return rows;
 }
@@ -117,10 +104,10 @@ void WriteGraspResultsJson(const GraspResults& r, const std::string& path) { Wri
 
 void WriteGraspTimingJson(const GraspTiming& t, const std::string& path) {
   Json json;
-  json["total_s"] = Round(t.total_s, 1e3);
+  json["total_s"] = RoundTo(t.total_s, 1e3);
   json["jobs"] = t.jobs;
   Json per = Json::object();
-  for (const auto& [name, s] : t.controller_s) per[name] = Round(s, 1e3);
+  for (const auto& [name, s] : t.controller_s) per[name] = RoundTo(s, 1e3);
   json["controllers"] = per;
   WriteFile(path, Dump(json, 2) + "\n");
 }
@@ -128,13 +115,13 @@ void WriteGraspTimingJson(const GraspTiming& t, const std::string& path) {
 void WriteGraspReportHtml(const GraspResults& r, const std::string& path, const std::string& three_js_path) {
   const std::string three_js = ReadScript(three_js_path, "libjs-three");
   Json data = ResultsJson(r);
-  data["object"] = {{"radius", Round(r.object_radius, 1e6)}, {"height", Round(r.object_height, 1e6)},
-                    {"base_z", Round(r.object_base_z, 1e6)}};
+  data["object"] = {{"radius", RoundTo(r.object_radius, 1e6)}, {"height", RoundTo(r.object_height, 1e6)},
+                    {"base_z", RoundTo(r.object_base_z, 1e6)}};
   Json views = Json::array();
   for (const GraspView& v : r.views) {
     Json hand = Json::array(), object = Json::array(), believed = Json::array(), t = Json::array(), acted = Json::array();
     for (std::size_t i = 0; i < v.t.size(); ++i) {
-      t.push_back(Round(v.t[i], 1e3));
+      t.push_back(RoundTo(v.t[i], 1e3));
       hand.push_back(Point(v.hand_W[i]));
       object.push_back(Point(v.object_W[i]));
       believed.push_back(Point(v.believed_W[i]));
@@ -160,10 +147,10 @@ void WriteGraspReportHtml(const GraspResults& r, const std::string& path, const 
   for (const GraspControllerSummary& c : r.controllers) html << "<th>" << EscapeHtml(c.name) << "</th>";
   html << "</tr></thead>\n<tbody>\n";
   for (const GraspTrialResult& t : r.trials) {
-    html << "<tr><td>" << t.seed << "</td><td>" << t.trial << "</td><td>" << Fixed(100 * t.belief_error_W.x(), 1) << ", "
-         << Fixed(100 * t.belief_error_W.y(), 1) << "</td>";
+    html << "<tr><td>" << t.seed << "</td><td>" << t.trial << "</td><td>" << FixedText(100 * t.belief_error_W.x(), 1) << ", "
+         << FixedText(100 * t.belief_error_W.y(), 1) << "</td>";
     for (const GraspOutcome& o : t.controllers)
-      html << "<td>" << (o.success ? "held" : EscapeHtml(o.failure)) << "; push " << Fixed(100 * o.push_m, 1) << " cm, "
+      html << "<td>" << (o.success ? "held" : EscapeHtml(o.failure)) << "; push " << FixedText(100 * o.push_m, 1) << " cm, "
            << o.corrections << " corr.</td>";
     html << "</tr>\n";
   }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <iomanip>
 #include <iterator>
 #include <sstream>
 #include <string>
@@ -34,17 +35,8 @@ constexpr double kPerRate = 1e4;
 constexpr double kPerLikelihood = 1e4;
 constexpr double kPerTimingSecond = 1e3;
 
-// Rounds to 1/per_unit. Dividing by the integer count (rather than multiplying by the quantum)
-// gives the double nearest to the decimal, which nlohmann prints in its shortest form; -0
-// becomes 0 and NaN stays NaN (printed as null).
-double Round(double value, double per_unit) {
-  if (!std::isfinite(value)) return value;
-  const double rounded = std::round(value * per_unit) / per_unit;
-  return rounded == 0.0 ? 0.0 : rounded;
-}
-
 Json Point(const Eigen::Vector3d& p, double per_unit = kPerMetre) {
-  return Json::array({Round(p.x(), per_unit), Round(p.y(), per_unit), Round(p.z(), per_unit)});
+  return Json::array({RoundTo(p.x(), per_unit), RoundTo(p.y(), per_unit), RoundTo(p.z(), per_unit)});
 }
 
 Json Points(const std::vector<Eigen::Vector3d>& points) {
@@ -58,6 +50,22 @@ std::string Dump(const Json& json, int indent) {
 }
 
 }  // namespace
+
+// Rounds to 1/per_unit. Dividing by the integer count (rather than multiplying by the quantum)
+// gives the double nearest to the decimal, which nlohmann prints in its shortest form; -0
+// becomes 0 and NaN stays NaN (printed as null).
+double RoundTo(double value, double per_unit) {
+  if (!std::isfinite(value)) return value;
+  const double rounded = std::round(value * per_unit) / per_unit;
+  return rounded == 0.0 ? 0.0 : rounded;
+}
+
+std::string FixedText(double value, int digits) {
+  if (!std::isfinite(value)) return "—";
+  std::ostringstream os;
+  os << std::fixed << std::setprecision(digits) << value;
+  return os.str();
+}
 
 void WriteFile(const std::string& path, const std::string& text) {
   WriteAtomically(path, std::filesystem::path(path).extension().string(), [&](const std::string& tmp) {
@@ -209,7 +217,7 @@ int ClassIndex(ViewVoxel::Class cls) {
 Json Pose(const Eigen::Isometry3d& X) {
   Json out = Json::array();
   for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 4; ++c) out.push_back(Round(X.matrix()(r, c), kPerUnit));
+    for (int c = 0; c < 4; ++c) out.push_back(RoundTo(X.matrix()(r, c), kPerUnit));
   return out;
 }
 
@@ -233,15 +241,15 @@ Json BodyJson(const ViewBody& body, Json* meshes, std::vector<const scene::Trian
     shape["pose"] = Pose(placed.X_BS);
     switch (g.kind) {
       case scene::Geometry::Kind::kBox: shape["size"] = Point(g.size); break;
-      case scene::Geometry::Kind::kCylinder: shape["radius"] = Round(g.radius, kPerMetre); shape["length"] = Round(g.length, kPerMetre); break;
-      case scene::Geometry::Kind::kSphere: shape["radius"] = Round(g.radius, kPerMetre); break;
+      case scene::Geometry::Kind::kCylinder: shape["radius"] = RoundTo(g.radius, kPerMetre); shape["length"] = RoundTo(g.length, kPerMetre); break;
+      case scene::Geometry::Kind::kSphere: shape["radius"] = RoundTo(g.radius, kPerMetre); break;
       case scene::Geometry::Kind::kMesh: {
         if (!g.mesh) continue;
         auto it = std::find(seen->begin(), seen->end(), g.mesh.get());
         if (it == seen->end()) {
           Json vertices = Json::array(), triangles = Json::array();
           for (const Eigen::Vector3d& v : g.mesh->vertices)
-            for (int k = 0; k < 3; ++k) vertices.push_back(Round(v[k], kPerMetre));
+            for (int k = 0; k < 3; ++k) vertices.push_back(RoundTo(v[k], kPerMetre));
           for (const Eigen::Vector3i& t : g.mesh->triangles)
             for (int k = 0; k < 3; ++k) triangles.push_back(t[k]);
           (*meshes)["m" + std::to_string(seen->size())] = Json::object({{"vertices", std::move(vertices)}, {"triangles", std::move(triangles)}});
@@ -270,14 +278,14 @@ Json ViewsJson(const ValidationResults& results, Json* meshes) {
     CF_THROW_UNLESS(view.voxel_size > 0, "views[", i, "].voxel_size: got ", view.voxel_size, ", expected > 0");
     Json voxels = Json::array();
     for (const ViewVoxel& voxel : view.voxels) {
-      voxels.push_back(Json::array({Round(voxel.p_W.x(), kPerMetre), Round(voxel.p_W.y(), kPerMetre),
-                                    Round(voxel.p_W.z(), kPerMetre), ClassIndex(voxel.cls),
-                                    Round(voxel.likelihood, kPerLikelihood)}));
+      voxels.push_back(Json::array({RoundTo(voxel.p_W.x(), kPerMetre), RoundTo(voxel.p_W.y(), kPerMetre),
+                                    RoundTo(voxel.p_W.z(), kPerMetre), ClassIndex(voxel.cls),
+                                    RoundTo(voxel.likelihood, kPerLikelihood)}));
     }
     Json out;
     out["touch"] = view.touch;
     out["row"] = view.row;
-    out["voxel_size"] = Round(view.voxel_size, kPerMetre);
+    out["voxel_size"] = RoundTo(view.voxel_size, kPerMetre);
     out["voxels"] = std::move(voxels);
     out["contacts"] = Points(view.contacts_W);
     out["ground_truth"] = Points(view.ground_truth_W);
@@ -342,28 +350,28 @@ Json ResultsJson(const ValidationResults& results) {
     out["name"] = row.name;
     out["detected"] = row.detected;
     out["total"] = row.total;
-    out["error_mean_m"] = Round(row.error_mean_m, kPerMetre);
-    out["error_sd_m"] = Round(row.error_sd_m, kPerMetre);
-    out["sigma_mean_m"] = Round(row.sigma_mean_m, kPerMetre);
-    out["recall"] = Round(row.recall, kPerLikelihood);
-    out["precision"] = Round(row.precision, kPerLikelihood);
-    out["spurious_per_touch"] = Round(row.spurious_per_touch, kPerLikelihood);
-    out["top1_hit"] = Round(row.top1_hit, kPerLikelihood);
-    out["top1_error_m"] = Round(row.top1_error_m, kPerMetre);
-    out["delay_median_s"] = Round(row.delay_median_s, kPerSecond);
-    out["calibration_error"] = Round(row.calibration_error, kPerLikelihood);
-    out["false_per_s"] = Round(row.false_per_s, kPerRate);
+    out["error_mean_m"] = RoundTo(row.error_mean_m, kPerMetre);
+    out["error_sd_m"] = RoundTo(row.error_sd_m, kPerMetre);
+    out["sigma_mean_m"] = RoundTo(row.sigma_mean_m, kPerMetre);
+    out["recall"] = RoundTo(row.recall, kPerLikelihood);
+    out["precision"] = RoundTo(row.precision, kPerLikelihood);
+    out["spurious_per_touch"] = RoundTo(row.spurious_per_touch, kPerLikelihood);
+    out["top1_hit"] = RoundTo(row.top1_hit, kPerLikelihood);
+    out["top1_error_m"] = RoundTo(row.top1_error_m, kPerMetre);
+    out["delay_median_s"] = RoundTo(row.delay_median_s, kPerSecond);
+    out["calibration_error"] = RoundTo(row.calibration_error, kPerLikelihood);
+    out["false_per_s"] = RoundTo(row.false_per_s, kPerRate);
     Json bins = Json::array();
     for (const ReliabilityBin& b : row.reliability)
       bins.push_back(Json::object({{"count", b.count},
-                                   {"mean_confidence", Round(b.mean_confidence, kPerLikelihood)},
-                                   {"matched_share", Round(b.matched_share, kPerLikelihood)}}));
+                                   {"mean_confidence", RoundTo(b.mean_confidence, kPerLikelihood)},
+                                   {"matched_share", RoundTo(b.matched_share, kPerLikelihood)}}));
     out["reliability"] = std::move(bins);
     if (with_paper && row.paper) {
       out["paper"] = Json::object({{"detected", row.paper->detected},
                       {"total", row.paper->total},
-                      {"error_m", Round(row.paper->error_m, kPerMetre)},
-                      {"sigma_m", Round(row.paper->sigma_m, kPerMetre)}});
+                      {"error_m", RoundTo(row.paper->error_m, kPerMetre)},
+                      {"sigma_m", RoundTo(row.paper->sigma_m, kPerMetre)}});
     }
     return out;
   };
@@ -392,17 +400,17 @@ Json ResultsJson(const ValidationResults& results) {
     out["dropped"] = touch.dropped;
     out["drop_reason"] = touch.drop_reason;
     out["ground_truth"] = Points(touch.ground_truth_W);
-    out["stop_time_s"] = Round(touch.stop_time_s, kPerSecond);
+    out["stop_time_s"] = RoundTo(touch.stop_time_s, kPerSecond);
     Json touch_rows = Json::array();
     for (std::size_t r = 0; r < touch.rows.size(); ++r) {
       const TouchRowResult& result = touch.rows[r];
       Json contacts = Json::array();
       for (const ReportedContact& c : result.contacts)
         contacts.push_back(Json::object({{"centroid", Point(c.centroid_W)},
-                                         {"sigma_m", Round(c.sigma_m, kPerMetre)},
-                                         {"total_likelihood", Round(c.total_likelihood, kPerLikelihood)},
-                                         {"peak_likelihood", Round(c.peak_likelihood, kPerLikelihood)},
-                                         {"confidence", Round(c.confidence, kPerLikelihood)},
+                                         {"sigma_m", RoundTo(c.sigma_m, kPerMetre)},
+                                         {"total_likelihood", RoundTo(c.total_likelihood, kPerLikelihood)},
+                                         {"peak_likelihood", RoundTo(c.peak_likelihood, kPerLikelihood)},
+                                         {"confidence", RoundTo(c.confidence, kPerLikelihood)},
                                          {"sources", c.sources},
                                          {"link", c.link}}));
       Json match = Json::array();
@@ -410,13 +418,13 @@ Json ResultsJson(const ValidationResults& results) {
       touch_rows.push_back(Json::object({{"name", results.rows[r].name},
                             {"measured", result.measured},
                             {"detected", result.detected},
-                            {"error_m", Round(result.error_m, kPerMetre)},
-                            {"sigma_m", Round(result.sigma_m, kPerMetre)},
+                            {"error_m", RoundTo(result.error_m, kPerMetre)},
+                            {"sigma_m", RoundTo(result.sigma_m, kPerMetre)},
                             {"strongest", result.strongest},
                             {"strongest_distance_m", result.strongest >= 0 && std::isfinite(result.strongest_distance_m)
-                                                         ? Json(Round(result.strongest_distance_m, kPerMetre))
+                                                         ? Json(RoundTo(result.strongest_distance_m, kPerMetre))
                                                          : Json()},
-                            {"delay_s", result.delay_s ? Json(Round(*result.delay_s, kPerSecond)) : Json()},
+                            {"delay_s", result.delay_s ? Json(RoundTo(*result.delay_s, kPerSecond)) : Json()},
                             {"contacts", std::move(contacts)},
                             {"match", std::move(match)}}));
     }
@@ -435,9 +443,9 @@ void WriteResultsJson(const ValidationResults& results, const std::string& path)
 
 void WriteTimingJson(const ValidationTiming& timing, const std::string& path) {
   Json json;
-  json["total_s"] = Round(timing.total_s, kPerTimingSecond);
-  json["simulation_s"] = Round(timing.simulation_s, kPerTimingSecond);
-  json["fusion_s"] = Round(timing.fusion_s, kPerTimingSecond);
+  json["total_s"] = RoundTo(timing.total_s, kPerTimingSecond);
+  json["simulation_s"] = RoundTo(timing.simulation_s, kPerTimingSecond);
+  json["fusion_s"] = RoundTo(timing.fusion_s, kPerTimingSecond);
   json["jobs"] = timing.jobs;
   WriteFile(path, Dump(json, 2) + "\n");
 }

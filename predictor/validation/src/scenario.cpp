@@ -76,18 +76,19 @@ void ValidateMirrorErrors(const std::string& path, const std::string& key, const
                   e.moved_max);
 }
 
+void ResolveScenarioFile(const std::string& path, const char* key, std::string* file) {
+  CF_THROW_UNLESS(!file->empty(), path, ": ", key, ": expected a file path");
+  if (std::filesystem::path(*file).is_relative())
+    *file = (std::filesystem::absolute(path).parent_path() / *file).lexically_normal().string();
+  CF_THROW_UNLESS(std::filesystem::exists(*file), path, ": ", key, ": file not found: ", *file);
+}
+
 ScenarioConfig LoadScenario(const std::string& path) {
   ScenarioConfig c;
   ReadStrict(LoadYamlFile(path, "validation scenario"), path, &c);
-  const std::filesystem::path dir = std::filesystem::absolute(path).parent_path();
-  auto resolve = [&](std::string* p, const char* key) {
-    CF_THROW_UNLESS(!p->empty(), path, ": ", key, ": expected a file path");
-    if (std::filesystem::path(*p).is_relative()) *p = (dir / *p).lexically_normal().string();
-    CF_THROW_UNLESS(std::filesystem::exists(*p), path, ": ", key, ": file not found: ", *p);
-  };
-  resolve(&c.robot, "robot");
-  resolve(&c.objects, "objects");
-  resolve(&c.service, "service");
+  ResolveScenarioFile(path, "robot", &c.robot);
+  ResolveScenarioFile(path, "objects", &c.objects);
+  ResolveScenarioFile(path, "service", &c.service);
   PrepareTargets(path, "targets", &c.targets);
   ValidateMirrorErrors(path, "mirror_errors", c.mirror_errors);
   const ProtocolConfig& p = c.protocol;

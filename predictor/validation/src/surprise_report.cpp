@@ -46,14 +46,8 @@ double MedianAt(const std::vector<ObjectPoseTrack>& objects, std::size_t a, bool
   return Median(v);
 }
 
-double Round(double value, double per_unit) {
-  if (!std::isfinite(value)) return value;
-  const double r = std::round(value * per_unit) / per_unit;
-  return r == 0.0 ? 0.0 : r;
-}
-
 Json ErrorJson(const PoseError& e) {
-  return {{"position_m", Round(e.position_m, 1e6)}, {"rotation_deg", Round(e.rotation_rad * kDeg, 1e4)}};
+  return {{"position_m", RoundTo(e.position_m, 1e6)}, {"rotation_deg", RoundTo(e.rotation_rad * kDeg, 1e4)}};
 }
 
 }  // namespace
@@ -68,13 +62,6 @@ struct Table {
   std::string note;  // below it
 };
 
-std::string Fixed(double v, int digits) {
-  if (!std::isfinite(v)) return "—";
-  std::ostringstream os;
-  os << std::fixed << std::setprecision(digits) << v;
-  return os.str();
-}
-
 Table CasesTable(const SurpriseResults& r) {
   Table t;
   t.title = "Surprises per case (seeds pooled)";
@@ -85,14 +72,14 @@ Table CasesTable(const SurpriseResults& r) {
         {c.name, KindName(c.kind), std::to_string(normal ? c.all_touches : c.touches),
          normal ? "—" : std::to_string(c.detected) + "/" + std::to_string(c.touches) + " (" +
                             std::to_string(c.touches ? 100 * c.detected / c.touches : 0) + "%)",
-         c.delays_s.empty() ? "—" : Fixed(1000 * Median(c.delays_s), 0),
-         Fixed(c.all_touches ? static_cast<double>(c.false_onsets) / c.all_touches : 0.0, 2),
-         Fixed(c.free_time_s > 0 ? c.false_onsets_free / c.free_time_s : 0.0, 3),
+         c.delays_s.empty() ? "—" : FixedText(1000 * Median(c.delays_s), 0),
+         FixedText(c.all_touches ? static_cast<double>(c.false_onsets) / c.all_touches : 0.0, 2),
+         FixedText(c.free_time_s > 0 ? c.false_onsets_free / c.free_time_s : 0.0, 3),
          c.kind == SurpriseCaseKind::kMissing ? std::to_string(c.touches_with_contacts) + "/" + std::to_string(c.all_touches) : "—"});
   }
   for (const SurpriseCaseResult& c : r.cases)
     if (!c.contact_delays_s.empty())
-      t.note += c.name + ": the first reported contact came " + Fixed(1000 * Median(c.contact_delays_s), 0) +
+      t.note += c.name + ": the first reported contact came " + FixedText(1000 * Median(c.contact_delays_s), 0) +
                 " ms (median) after the true contact — no surprise about it can come sooner. ";
   for (const SurpriseCaseResult& c : r.cases)
     t.note += c.name + ": onsets " + std::to_string(c.onsets_unexpected) + " unexpected, " + std::to_string(c.onsets_missing) +
@@ -106,7 +93,7 @@ Table PoseTable(const SurpriseResults& r, const SurpriseCaseResult& c) {
   t.header = {"After", "Refined: position [cm]", "rotation [°]", "Depth posterior alone: position [cm]", "rotation [°]", "Objects"};
   std::vector<double> bp, br;
   for (const ObjectPoseTrack& o : c.objects) bp.push_back(o.before.position_m), br.push_back(o.before.rotation_rad);
-  t.rows.push_back({"no touch (the estimate)", Fixed(100 * Median(bp), 2), Fixed(kDeg * Median(br), 2), "", "",
+  t.rows.push_back({"no touch (the estimate)", FixedText(100 * Median(bp), 2), FixedText(kDeg * Median(br), 2), "", "",
                     std::to_string(c.objects.size())});
   for (std::size_t a = 0; a < r.pose_after.size(); ++a) {
     int n = 0, m = 0;
@@ -115,8 +102,8 @@ Table PoseTable(const SurpriseResults& r, const SurpriseCaseResult& c) {
     const double dp = MedianAt(c.objects, a, true, [](const PoseError& e) { return e.position_m; }, &m);
     const double dr = MedianAt(c.objects, a, true, [](const PoseError& e) { return e.rotation_rad; }, &m);
     if (n == 0) continue;
-    t.rows.push_back({std::to_string(r.pose_after[a]) + (r.pose_after[a] == 1 ? " touch" : " touches"), Fixed(100 * rp, 2),
-                      Fixed(kDeg * rr, 2), Fixed(100 * dp, 2), Fixed(kDeg * dr, 2), std::to_string(n)});
+    t.rows.push_back({std::to_string(r.pose_after[a]) + (r.pose_after[a] == 1 ? " touch" : " touches"), FixedText(100 * rp, 2),
+                      FixedText(kDeg * rr, 2), FixedText(100 * dp, 2), FixedText(kDeg * dr, 2), std::to_string(n)});
   }
   int lowered = 0, below_depth = 0, never_worse = 0, compared = 0;
   const std::size_t three = std::find(r.pose_after.begin(), r.pose_after.end(), 3) - r.pose_after.begin();
@@ -141,9 +128,9 @@ Table ErrorTable(const SurpriseResults& r) {
   for (const SurpriseCaseResult& c : r.cases) {
     if (c.measured == 0) continue;
     std::string per_seed;
-    for (const auto& [a, b] : c.error_per_seed_m) per_seed += (per_seed.empty() ? "" : "  ") + Fixed(100 * a, 2) + " | " + Fixed(100 * b, 2);
-    t.rows.push_back({c.name, Fixed(100 * c.error_fused_m, 2), std::to_string(c.detected_fused) + "/" + std::to_string(c.measured),
-                      Fixed(100 * c.error_refined_m, 2), std::to_string(c.detected_refined) + "/" + std::to_string(c.measured), per_seed});
+    for (const auto& [a, b] : c.error_per_seed_m) per_seed += (per_seed.empty() ? "" : "  ") + FixedText(100 * a, 2) + " | " + FixedText(100 * b, 2);
+    t.rows.push_back({c.name, FixedText(100 * c.error_fused_m, 2), std::to_string(c.detected_fused) + "/" + std::to_string(c.measured),
+                      FixedText(100 * c.error_refined_m, 2), std::to_string(c.detected_refined) + "/" + std::to_string(c.measured), per_seed});
   }
   return t;
 }
@@ -224,29 +211,29 @@ void WriteSurpriseResultsJson(const SurpriseResults& r, const std::string& path)
     k["touches"] = c.all_touches;
     k["scored"] = c.touches;
     k["detected"] = c.detected;
-    k["detection_rate"] = c.touches ? Round(static_cast<double>(c.detected) / c.touches, 1e4) : 0.0;
+    k["detection_rate"] = c.touches ? RoundTo(static_cast<double>(c.detected) / c.touches, 1e4) : 0.0;
     Json delays = Json::array();
-    for (double d : c.delays_s) delays.push_back(Round(d, 1e6));
+    for (double d : c.delays_s) delays.push_back(RoundTo(d, 1e6));
     k["delays_s"] = delays;
-    k["delay_median_s"] = c.delays_s.empty() ? Json() : Json(Round(Median(c.delays_s), 1e6));
+    k["delay_median_s"] = c.delays_s.empty() ? Json() : Json(RoundTo(Median(c.delays_s), 1e6));
     Json contact_delays = Json::array();
-    for (double d : c.contact_delays_s) contact_delays.push_back(Round(d, 1e6));
+    for (double d : c.contact_delays_s) contact_delays.push_back(RoundTo(d, 1e6));
     k["contact_delays_s"] = contact_delays;
     k["false_onsets"] = c.false_onsets;
     k["false_onsets_free"] = c.false_onsets_free;
     k["onsets_unexpected"] = c.onsets_unexpected;
     k["onsets_missing"] = c.onsets_missing;
-    k["false_per_touch"] = c.all_touches ? Round(static_cast<double>(c.false_onsets) / c.all_touches, 1e4) : 0.0;
-    k["free_time_s"] = Round(c.free_time_s, 1e6);
-    k["false_per_s_free"] = c.free_time_s > 0 ? Round(c.false_onsets_free / c.free_time_s, 1e4) : 0.0;
+    k["false_per_touch"] = c.all_touches ? RoundTo(static_cast<double>(c.false_onsets) / c.all_touches, 1e4) : 0.0;
+    k["free_time_s"] = RoundTo(c.free_time_s, 1e6);
+    k["false_per_s_free"] = c.free_time_s > 0 ? RoundTo(c.false_onsets_free / c.free_time_s, 1e4) : 0.0;
     k["touches_with_contacts"] = c.touches_with_contacts;
     k["measured"] = c.measured;
-    k["error_fused_m"] = Round(c.error_fused_m, 1e6);
-    k["error_refined_m"] = Round(c.error_refined_m, 1e6);
+    k["error_fused_m"] = RoundTo(c.error_fused_m, 1e6);
+    k["error_refined_m"] = RoundTo(c.error_refined_m, 1e6);
     k["detected_fused"] = c.detected_fused;
     k["detected_refined"] = c.detected_refined;
     Json per_seed = Json::array();
-    for (const auto& [a, b] : c.error_per_seed_m) per_seed.push_back({Round(a, 1e6), Round(b, 1e6)});
+    for (const auto& [a, b] : c.error_per_seed_m) per_seed.push_back({RoundTo(a, 1e6), RoundTo(b, 1e6)});
     k["error_per_seed_m"] = per_seed;
     Json objects = Json::array();
     for (const ObjectPoseTrack& o : c.objects) {

@@ -41,6 +41,12 @@ void WriteTimingJson(const ValidationTiming& timing, const std::string& path);
 /// rows that have them ("—" otherwise). UTF-8; ends with a newline.
 std::string TableText(const ValidationResults& results);
 
+/// `value` rounded to 1 / per_unit (the results files' rule: float noise below it cannot
+/// change a file); -0 becomes 0, NaN and infinities are kept.
+double RoundTo(double value, double per_unit);
+/// `value` with `digits` decimals for a table, "—" when it is not finite.
+std::string FixedText(double value, int digits);
+
 /// Writes `text` to `path` atomically (a temporary file in its folder, then renamed).
 /// @throws contactfusion::LoadError naming `path` if it cannot be written.
 void WriteFile(const std::string& path, const std::string& text);

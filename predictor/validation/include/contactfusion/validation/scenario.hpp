@@ -153,6 +153,10 @@ struct ScenarioConfig {
 /// become the contract's nine with the paper's figures. @throws LoadError (file:line: key).
 ScenarioConfig LoadScenario(const std::string& path);
 
+/// Makes `*file` (key `key` of the scenario at `path`) absolute against the scenario's folder.
+/// @throws LoadError (file: key) when it is empty or names no file.
+void ResolveScenarioFile(const std::string& path, const char* key, std::string* file);
+
 /// Generates each target's approaches (when it lists none) and checks them; `key` names the
 /// list in messages. @throws LoadError (file: key[i].field).
 void PrepareTargets(const std::string& path, const std::string& key, std::vector<TouchTargetConfig>* targets);
