@@ -1,12 +1,45 @@
 #include "contactfusion/scene/object_sdf.hpp"
 
 #include <cmath>
+#include <memory>
 
 #include "contactfusion/common/error.hpp"
 #include "contactfusion/scene/collision_world.hpp"
 #include "contactfusion/scene/ray_caster.hpp"
 
 namespace contactfusion::scene {
+
+namespace {
+
+// How deep p_S (the shape's own frame S) is inside a primitive: the distance to its surface,
+// exactly; ≤ 0 outside or on it.
+double DepthInPrimitive(const Geometry& g, const Eigen::Vector3d& p_S) {
+  switch (g.kind) {
+    case Geometry::Kind::kBox: return (0.5 * g.size - p_S.cwiseAbs()).minCoeff();
+    case Geometry::Kind::kCylinder: return std::min(g.radius - p_S.head<2>().norm(), 0.5 * g.length - std::abs(p_S.z()));
+    case Geometry::Kind::kSphere: return g.radius - p_S.norm();
+    case Geometry::Kind::kMesh: break;
+  }
+  return 0;
+}
+
+// Inside a closed mesh: odd crossings, every triangle counted, along three of five fixed
+// generic directions (a ray through an edge or vertex may count it twice; three such rays of
+// one point are rare); stops as soon as three agree.
+bool InsideMesh(const RayCaster& mesh, const Eigen::Vector3d& p, double far) {
+  static const Eigen::Vector3d kDirections[5] = {
+      Eigen::Vector3d(1, 0.013, 0.007).normalized(),   Eigen::Vector3d(-0.31, 0.77, 0.55).normalized(),
+      Eigen::Vector3d(0.13, -0.9, 0.41).normalized(),  Eigen::Vector3d(-0.45, -0.52, -0.72).normalized(),
+      Eigen::Vector3d(0.62, 0.21, -0.76).normalized()};
+  int odd = 0, even = 0;
+  for (const Eigen::Vector3d& dir : kDirections) {
+    (mesh.MeshCrossings(p, p + far * dir) % 2 == 1 ? odd : even) += 1;
+    if (odd == 3 || even == 3) break;
+  }
+  return odd >= 3;
+}
+
+}  // namespace
 
 ObjectSdf::ObjectSdf(const std::vector<PlacedGeometry>& shapes, double resolution, double margin) : h_(resolution) {
   CF_THROW_UNLESS(!shapes.empty() && resolution > 0 && margin >= 0, "ObjectSdf: expected shapes and a resolution > 0");
@@ -17,8 +50,12 @@ ObjectSdf::ObjectSdf(const std::vector<PlacedGeometry>& shapes, double resolutio
   n_ = ((box.sizes() + Eigen::Vector3d::Constant(2 * margin)) / h_).array().ceil().cast<int>() + 1;
   CollisionWorld distance(RobotModel{});
   const int object = distance.AddObject("o", shapes, Eigen::Isometry3d::Identity());
-  RayCaster rays;
-  rays.AddObject("o", shapes, Eigen::Isometry3d::Identity());
+  std::vector<std::unique_ptr<RayCaster>> meshes;  // one per mesh shape: parity is per closed part
+  for (const PlacedGeometry& s : shapes)
+    if (s.geometry.kind == Geometry::Kind::kMesh) {
+      meshes.push_back(std::make_unique<RayCaster>());
+      meshes.back()->AddObject("mesh", {s}, Eigen::Isometry3d::Identity());
+    }
   const double far = 10 * (box.sizes().norm() + margin);
   values_.resize(static_cast<std::size_t>(n_.prod()));
   for (int x = 0; x < n_.x(); ++x)
@@ -26,29 +63,23 @@ ObjectSdf::ObjectSdf(const std::vector<PlacedGeometry>& shapes, double resolutio
       for (int z = 0; z < n_.z(); ++z) {
         const Eigen::Vector3d p = origin_ + h_ * Eigen::Vector3d(x, y, z);
         // FCL gives the distance to a mesh's surface (inside or not) and 0 inside a
-        // primitive; the sign comes from ray parity along a slightly oblique direction.
+        // primitive. Inside a primitive the depth is its own, exactly (the deepest of those
+        // that hold the point: a lower bound where they overlap); else inside a mesh by ray
+        // parity with every triangle counted. (One first-hit ray after another counted two
+        // parts' shared face once: every grid point behind the sprayer's nozzle along that
+        // ray was "inside", a beam 6 cm deep out of the back of the sprayer.)
         double d = distance.DistanceToObject(p, object);
-        const Eigen::Vector3d dir = Eigen::Vector3d(1, 0.013, 0.007).normalized();
-        int crossings = 0;
-        Eigen::Vector3d from = p;
-        for (int k = 0; k < 32; ++k) {
-          const RayHit hit = rays.Cast(from, p + far * dir);
-          if (!hit.hit) break;
-          ++crossings;
-          from = hit.p_W + 1e-6 * dir;
-        }
-        if (crossings % 2 == 1) {
-          if (d <= 1e-9) {  // inside a primitive: the nearest surface along the axes
-            d = far;
-            for (int a = 0; a < 3; ++a)
-              for (double sgn : {-1.0, 1.0}) {
-                Eigen::Vector3d axis = Eigen::Vector3d::Zero();
-                axis[a] = sgn;
-                const RayHit h = rays.Cast(p, p + far * axis);
-                if (h.hit) d = std::min(d, (h.p_W - p).norm());
-              }
-          }
-          d = -d;
+        double depth = 0;
+        for (const PlacedGeometry& s : shapes)
+          if (s.geometry.kind != Geometry::Kind::kMesh) depth = std::max(depth, DepthInPrimitive(s.geometry, s.X_BS.inverse() * p));
+        if (depth > 0) {
+          d = -depth;
+        } else {
+          for (std::size_t m = 0; m < meshes.size(); ++m)
+            if (InsideMesh(*meshes[m], p, far)) {
+              d = -d;
+              break;
+            }
         }
         values_[static_cast<std::size_t>((x * n_.y() + y) * n_.z() + z)] = static_cast<float>(d);
       }

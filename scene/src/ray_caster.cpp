@@ -278,6 +278,17 @@ RayHit RayCaster::Cast(const Eigen::Vector3d& from_W, const Eigen::Vector3d& to_
   return hit;
 }
 
+int RayCaster::MeshCrossings(const Eigen::Vector3d& from_W, const Eigen::Vector3d& to_W) const {
+  if (!impl_->has_meshes) return 0;
+  // Every triangle the segment crosses, each once (Bullet reports each; the closest-hit
+  // callback would keep one of two coincident faces).
+  btCollisionWorld::AllHitsRayResultCallback cb(Bt(from_W), Bt(to_W));
+  cb.m_collisionFilterGroup = kMeshGroup;
+  cb.m_collisionFilterMask = kMeshGroup;
+  impl_->world.rayTest(Bt(from_W), Bt(to_W), cb);
+  return cb.m_hitFractions.size();
+}
+
 void RayCaster::CastBatch(const std::vector<Ray>& rays, std::vector<RayHit>* hits) const {
   hits->resize(rays.size());
   const std::vector<Primitive>& primitives = impl_->primitives;

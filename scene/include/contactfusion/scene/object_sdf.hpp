@@ -15,8 +15,10 @@ namespace contactfusion::scene {
 class ObjectSdf {
  public:
   /// Samples the shapes (object frame) on a grid of `resolution` (m) over their bounds
-  /// grown by `margin` (m). Inside is negative (a point is inside when a ray from it crosses
-  /// the closed surface an odd number of times). Cost: one FCL distance per grid point.
+  /// grown by `margin` (m). Inside is negative: inside any shape — a primitive exactly, a mesh
+  /// when rays from the point cross its triangles (every one counted, so two parts sharing a
+  /// face count two) an odd number of times along three of five directions. Cost: one FCL
+  /// distance and three to five ray casts per grid point.
   ObjectSdf(const std::vector<PlacedGeometry>& shapes, double resolution = 0.005, double margin = 0.03);
 
   /// Signed distance at p_O (object frame, m); outside the grid, the distance to the grid box

@@ -55,6 +55,9 @@ class RayCaster {
 
   /// The first hit along the segment from → to.
   RayHit Cast(const Eigen::Vector3d& from_W, const Eigen::Vector3d& to_W) const;
+  /// How many mesh triangles the segment from → to crosses, each counted (two coincident
+  /// faces count two; primitives are not counted): ray parity for inside tests.
+  int MeshCrossings(const Eigen::Vector3d& from_W, const Eigen::Vector3d& to_W) const;
   /// One Cast per ray (Bullet has no batch ray test in C++); `hits` is resized.
   void CastBatch(const std::vector<Ray>& rays, std::vector<RayHit>* hits) const;
   /// Distance between a sphere at c_W and a convex object (GJK, Bullet), for cross-checks
