@@ -4,6 +4,7 @@
 /// surprises, and refined object poses. The messages view storage kept here and reused from
 /// cycle to cycle, so steady state publishes without building strings.
 
+#include <deque>
 #include <string>
 #include <vector>
 
@@ -28,7 +29,10 @@ class CycleMessages {
   const char* SourceName(const predictor::PredictionService& service, fusion::SourceId id);
 
   std::string frame_id_;
-  std::vector<std::string> source_names_;  // by source id, filled on first use
+  // By source id, filled on first use. A deque: growing it keeps the names already handed out
+  // where they are (a vector moved them, and a message still pointing at a moved short string
+  // was read after free — AddressSanitizer, a grasp over DDS).
+  std::deque<std::string> source_names_;
   dds::msg::ContactArray contacts_{};
   std::vector<dds::msg::Contact> contact_storage_;
   std::vector<std::vector<char*>> contact_sources_;
