@@ -102,9 +102,11 @@ class DdsFeed : public predictor::GraspContactFeed {
   const scene::RobotModel& model_;
   dds::Participant participant_{kDomain};
   ReadingPublisher publisher_;
-  client::ContactsClient client_;
   std::mutex mutex_;
   client::Contacts latest_;
+  // Last, so it is destroyed first: its thread runs the callback, which writes latest_ (declared
+  // before mutex_ and latest_, it outlived them — a race ThreadSanitizer found).
+  client::ContactsClient client_;
   bool tared_{false};
   std::uint64_t received_{0};
 };

@@ -59,7 +59,9 @@ class ContactsClient {
   ~ContactsClient();
 
   /// `callback` runs on the client's own thread for every cycle received, in order; replaces
-  /// the previous one. It must return quickly (a slow one delays the next cycles).
+  /// the previous one. It must return quickly (a slow one delays the next cycles). It runs
+  /// until the client is destroyed: what it touches must outlive the client (as a class
+  /// member, declare the client after it).
   void OnContacts(std::function<void(const Contacts&)> callback);
 
   struct Result {
