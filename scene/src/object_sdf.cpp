@@ -11,18 +11,6 @@ namespace contactfusion::scene {
 
 namespace {
 
-// How deep p_S (the shape's own frame S) is inside a primitive: the distance to its surface,
-// exactly; ≤ 0 outside or on it.
-double DepthInPrimitive(const Geometry& g, const Eigen::Vector3d& p_S) {
-  switch (g.kind) {
-    case Geometry::Kind::kBox: return (0.5 * g.size - p_S.cwiseAbs()).minCoeff();
-    case Geometry::Kind::kCylinder: return std::min(g.radius - p_S.head<2>().norm(), 0.5 * g.length - std::abs(p_S.z()));
-    case Geometry::Kind::kSphere: return g.radius - p_S.norm();
-    case Geometry::Kind::kMesh: break;
-  }
-  return 0;
-}
-
 // Inside a closed mesh: odd crossings, every triangle counted, along three of five fixed
 // generic directions (a ray through an edge or vertex may count it twice; three such rays of
 // one point are rare); stops as soon as three agree.
@@ -51,10 +39,18 @@ ObjectSdf::ObjectSdf(const std::vector<PlacedGeometry>& shapes, double resolutio
   CollisionWorld distance(RobotModel{});
   const int object = distance.AddObject("o", shapes, Eigen::Isometry3d::Identity());
   std::vector<std::unique_ptr<RayCaster>> meshes;  // one per mesh shape: parity is per closed part
+  struct Primitive {
+    Geometry::Kind kind;
+    Eigen::Vector3d half;
+    Eigen::Isometry3d X_SB;
+  };
+  std::vector<Primitive> primitives;
   for (const PlacedGeometry& s : shapes)
     if (s.geometry.kind == Geometry::Kind::kMesh) {
       meshes.push_back(std::make_unique<RayCaster>());
       meshes.back()->AddObject("mesh", {s}, Eigen::Isometry3d::Identity());
+    } else {
+      primitives.push_back({s.geometry.kind, HalfExtents(s.geometry), s.X_BS.inverse()});
     }
   const double far = 10 * (box.sizes().norm() + margin);
   values_.resize(static_cast<std::size_t>(n_.prod()));
@@ -70,8 +66,7 @@ ObjectSdf::ObjectSdf(const std::vector<PlacedGeometry>& shapes, double resolutio
         // ray was "inside", a beam 6 cm deep out of the back of the sprayer.)
         double d = distance.DistanceToObject(p, object);
         double depth = 0;
-        for (const PlacedGeometry& s : shapes)
-          if (s.geometry.kind != Geometry::Kind::kMesh) depth = std::max(depth, DepthInPrimitive(s.geometry, s.X_BS.inverse() * p));
+        for (const Primitive& s : primitives) depth = std::max(depth, -PrimitiveSignedDistance(s.kind, s.half, s.X_SB * p));
         if (depth > 0) {
           d = -depth;
         } else {

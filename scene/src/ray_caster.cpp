@@ -182,9 +182,7 @@ struct RayCaster::Impl {
       world.addCollisionObject(b.object.get(), kPrimitiveGroup, kPrimitiveGroup);
       Primitive p;
       p.kind = g.kind;
-      p.half = g.kind == Geometry::Kind::kBox        ? Eigen::Vector3d(g.size / 2)
-               : g.kind == Geometry::Kind::kCylinder ? Eigen::Vector3d(g.radius, g.radius, g.length / 2)
-                                                     : Eigen::Vector3d::Constant(g.radius);
+      p.half = HalfExtents(g);
       p.radius = p.half.norm();
       p.body = {kind, index};
       b.primitive = static_cast<int>(primitives.size());

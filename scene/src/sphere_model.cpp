@@ -167,11 +167,7 @@ SphereModel::SphereModel(const RobotModel& model, const std::vector<int>& select
         link.primitives.clear();
         break;
       }
-      Primitive prim{g.geometry.kind, g.geometry.size / 2, g.X_BS.inverse()};
-      if (g.geometry.kind == Geometry::Kind::kCylinder)
-        prim.half_extents = Eigen::Vector3d(g.geometry.radius, g.geometry.radius, g.geometry.length / 2);
-      if (g.geometry.kind == Geometry::Kind::kSphere) prim.half_extents = Eigen::Vector3d::Constant(g.geometry.radius);
-      link.primitives.push_back(prim);
+      link.primitives.push_back({g.geometry.kind, HalfExtents(g.geometry), g.X_BS.inverse()});
     }
     for (const auto& sp : link.spheres) {
       link.bounds_L.extend(sp.c_L + Eigen::Vector3d::Constant(sp.radius));
@@ -234,23 +230,7 @@ void SphereModel::Update(const KinematicsData& data) {
 double SphereModel::PrimitiveDistance(const LinkModel& link, const Eigen::Vector3d& p_L) {
   double best = std::numeric_limits<double>::infinity();
   for (const Primitive& prim : link.primitives) {
-    const Eigen::Vector3d p = prim.X_SL * p_L;
-    double d = 0;
-    switch (prim.kind) {
-      case Geometry::Kind::kBox: {
-        const Eigen::Vector3d q = p.cwiseAbs() - prim.half_extents;
-        d = q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0);
-        break;
-      }
-      case Geometry::Kind::kCylinder: {
-        const Eigen::Vector2d q(p.head<2>().norm() - prim.half_extents.x(), std::abs(p.z()) - prim.half_extents.z());
-        d = q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0);
-        break;
-      }
-      case Geometry::Kind::kSphere: d = p.norm() - prim.half_extents.x(); break;
-      case Geometry::Kind::kMesh: break;  // never stored
-    }
-    best = std::min(best, d);
+    best = std::min(best, PrimitiveSignedDistance(prim.kind, prim.half_extents, prim.X_SL * p_L));  // never a mesh
   }
   return best;
 }

@@ -6,6 +6,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <algorithm>
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -53,6 +55,36 @@ struct PlacedGeometry {
 
 /// The body-frame box holding every shape (empty for no shapes).
 Eigen::AlignedBox3d Bounds(const std::vector<PlacedGeometry>& shapes);
+
+/// A primitive's half extents in its own frame: box, half its size; cylinder (r, r, length/2);
+/// sphere, its radius on each axis. @pre not a mesh.
+inline Eigen::Vector3d HalfExtents(const Geometry& g) {
+  switch (g.kind) {
+    case Geometry::Kind::kBox: return g.size / 2;
+    case Geometry::Kind::kCylinder: return Eigen::Vector3d(g.radius, g.radius, g.length / 2);
+    case Geometry::Kind::kSphere:
+    case Geometry::Kind::kMesh: break;
+  }
+  return Eigen::Vector3d::Constant(g.radius);
+}
+
+/// Exact signed distance of p_S (the shape's own frame) to a primitive of these half extents
+/// (HalfExtents): negative inside, minus the depth. Inline: the sphere model's hot path.
+inline double PrimitiveSignedDistance(Geometry::Kind kind, const Eigen::Vector3d& half, const Eigen::Vector3d& p_S) {
+  switch (kind) {
+    case Geometry::Kind::kBox: {
+      const Eigen::Vector3d q = p_S.cwiseAbs() - half;
+      return q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0);
+    }
+    case Geometry::Kind::kCylinder: {
+      const Eigen::Vector2d q(p_S.head<2>().norm() - half.x(), std::abs(p_S.z()) - half.z());
+      return q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0);
+    }
+    case Geometry::Kind::kSphere: return p_S.norm() - half.x();
+    case Geometry::Kind::kMesh: break;
+  }
+  return 0.0;
+}
 
 /// The cross-product matrix: Skew(a) b = a × b.
 inline Eigen::Matrix3d Skew(const Eigen::Vector3d& v) {
