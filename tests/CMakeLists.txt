@@ -129,6 +129,7 @@ if(CONTACTFUSION_BUILD_TESTS)
   contactfusion_add_test_binary(server_tests
     predictor/server/message_readings_test.cpp
     predictor/server/input_monitor_test.cpp
+    predictor/server/input_reorder_test.cpp
     predictor/server/prediction_server_test.cpp
     predictor/server/security_test.cpp
     predictor/server/grasp_over_dds_test.cpp

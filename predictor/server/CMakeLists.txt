@@ -4,6 +4,7 @@ contactfusion_library(contactfusion_server server
   src/cycle_messages.cpp
   src/marker_messages.cpp
   src/input_monitor.cpp
+  src/input_reorder.cpp
   src/reading_recorder.cpp
   src/reading_publisher.cpp
   src/hypothesis_sharing.cpp

@@ -138,6 +138,10 @@ int Run(int argc, char** argv) {
   serve_cmd->add_flag("--share", serve.share, "publish this server's hypothesis batches on hypotheses (multi-robot sharing)");
   serve_cmd->add_option("--share-from", serve.share_from,
                         "NS[=x,y,z,roll,pitch,yaw]: fuse that server's shared batches (its world in ours: m, degrees)");
+  serve_cmd->add_option("--reorder-hold-ms", serve.reorder_hold_ms,
+                        "longest a reading waits for a wrench stamped at or after it, so inputs reach the fusion in stamp "
+                        "order across topics (default 50)")
+      ->check(CLI::Range(0, 10000));
   bool depth_inline = false;
   serve_cmd->add_flag("--depth-inline", depth_inline, "prepare depth images on the fusion thread (they then delay the F/T cycles)");
 

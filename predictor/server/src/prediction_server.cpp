@@ -24,6 +24,7 @@
 #include "contactfusion/server/depth_thread.hpp"
 #include "contactfusion/server/hypothesis_sharing.hpp"
 #include "contactfusion/server/input_monitor.hpp"
+#include "contactfusion/server/input_reorder.hpp"
 #include "contactfusion/server/marker_messages.hpp"
 #include "contactfusion/server/message_readings.hpp"
 #include "contactfusion/server/reading_recorder.hpp"
@@ -34,28 +35,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 namespace msg = dds::msg;
 using predictor::Reading;
-
-// Deliver order at equal stamps: the joint state first (a wrench's cycle uses the posture of
-// its own instant), as the validation delivers them.
-int KindRank(Reading::Kind k) {
-  switch (k) {
-    case Reading::Kind::kJointState: return 0;
-    case Reading::Kind::kWrench: return 1;
-    case Reading::Kind::kTactile: return 2;
-    case Reading::Kind::kDepth: return 3;
-    default: return 4;
-  }
-}
-
-// A reading taken from a topic, waiting to be delivered in stamp order.
-struct Pending {
-  Reading reading;
-  std::string line;  // its codec line when it came through the codec (object poses)
-  int input{0};
-  std::uint64_t arrival{0};
-  dds_time_t sent{0};      // the writer's clock when it was written (DDS source timestamp)
-  dds_time_t received{0};  // ours when it was taken
-};
 
 // A ROS 2 service on its request and reply topics.
 template <class Request, class Response>
@@ -101,12 +80,12 @@ struct PredictionServer::Impl {
   CycleMessages cycle_messages;
   MarkerMessages marker_messages;
   std::unique_ptr<ReadingRecorder> recorder;
-  std::vector<Pending> pending;
-  std::vector<std::size_t> order;
+  std::unique_ptr<InputReorder> reorder;
+  std::vector<TakenReading> released;
   std::vector<predictor::CycleOutput> taken;
   std::vector<predictor::AttributedContact> latest_contacts;
   std::optional<Timestamp> latest_stamp, latest_cycle;
-  std::uint64_t arrivals{0}, cycles{0}, publish_failures{0};
+  std::uint64_t cycles{0}, publish_failures{0};
   std::optional<dds::Writer<msg::HypothesisBatch>> hypotheses;
   std::unique_ptr<BatchSharer> sharer;
   std::vector<std::unique_ptr<SharePeer>> peers;
@@ -120,6 +99,8 @@ struct PredictionServer::Impl {
     for (const std::string& r : o.remaps) remaps.Add(r);
     options.ns = dds::NormalizeNamespace(o.ns);
     service = std::make_unique<predictor::PredictionService>(predictor::LoadServiceSetup(o.config));
+    reorder = std::make_unique<InputReorder>(service->mirror().robot().force_torque.has_value(),
+                                             std::chrono::milliseconds(o.reorder_hold_ms));
     const scene::Robot& robot = service->mirror().robot();
     tactile_reader = std::make_unique<TactileReader>(robot.tactile_pads);
     auto name = [&](const std::string& relative, const std::string& type, const char* qos, const char* role) {
@@ -194,13 +175,13 @@ struct PredictionServer::Impl {
       return;
     }
     Warn(monitor.Received(input, r.stamp));
-    Pending& p = pending.emplace_back();
-    p.reading = std::move(r);
-    p.line = std::move(line);
-    p.input = input;
-    p.arrival = arrivals++;
-    p.sent = sent;
-    p.received = dds_time();
+    TakenReading t;
+    t.reading = std::move(r);
+    t.line = std::move(line);
+    t.input = input;
+    t.sent_ns = sent;
+    t.taken_ns = dds_time();
+    reorder->Add(std::move(t), Clock::now());
   }
 
   void TakeInputs() {
@@ -357,26 +338,19 @@ struct PredictionServer::Impl {
     });
   }
 
-  void Poll() {
+  // `all`: at shutdown, what is still held goes out too.
+  void Poll(bool all = false) {
     CommitDepth();
     TakeCommands();
-    pending.clear();
     TakeInputs();
-    order.resize(pending.size());
-    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-      const Pending& x = pending[a];
-      const Pending& y = pending[b];
-      if (x.reading.stamp != y.reading.stamp) return x.reading.stamp < y.reading.stamp;
-      if (KindRank(x.reading.kind) != KindRank(y.reading.kind)) return KindRank(x.reading.kind) < KindRank(y.reading.kind);
-      return x.arrival < y.arrival;
-    });
-    for (std::size_t i : order) {
-      const Pending& p = pending[i];
-      Deliver(p.reading, p.input, p.line);
-      if (p.sent > 0) {  // a wrench: its way from the robot's write to its contacts written
+    released.clear();
+    if (all) reorder->ReleaseAll(&released);
+    else reorder->Release(Clock::now(), &released);
+    for (const TakenReading& t : released) {
+      Deliver(t.reading, t.input, t.line);
+      if (t.sent_ns > 0) {  // a wrench: its way from the robot's write to its contacts written
         const dds_time_t now = dds_time();
-        monitor.WrenchLatency((p.received - p.sent) / 1e3, (now - p.sent) / 1e3);
+        monitor.WrenchLatency((t.taken_ns - t.sent_ns) / 1e3, (now - t.sent_ns) / 1e3);
       }
     }
   }
@@ -401,7 +375,8 @@ struct PredictionServer::Impl {
     auto next_markers = options.markers_rate > 0 ? start + period(options.markers_rate) : Clock::time_point::max();
     while (!stop.load()) {
       const auto now = Clock::now();
-      const auto next = std::min(next_diagnostics, next_markers);
+      auto next = std::min(next_diagnostics, next_markers);
+      if (auto held = reorder->NextDeadline()) next = std::min(next, *held);
       const auto wait = std::clamp(next - now, Clock::duration::zero(), Clock::duration(std::chrono::milliseconds(20)));
       waitset->Wait(std::chrono::duration_cast<std::chrono::nanoseconds>(wait).count());
       Poll();
@@ -420,7 +395,7 @@ struct PredictionServer::Impl {
         while (next_diagnostics <= after) next_diagnostics += period(options.diagnostics_rate);
       }
     }
-    Poll();  // what arrived before the stop, and the images still being prepared
+    Poll(/*all=*/true);  // what arrived before the stop, and the images still being prepared
     while (depth_thread && !depth_thread->Idle()) {
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
       CommitDepth();

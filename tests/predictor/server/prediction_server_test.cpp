@@ -13,6 +13,9 @@
 #include <chrono>
 #include <sstream>
 #include <thread>
+#include <map>
+#include <mutex>
+#include <algorithm>
 
 #include "contactfusion/client/contacts_client.hpp"
 #include "contactfusion/dds/entity.hpp"
@@ -136,6 +139,57 @@ TEST(PredictionServerTest, CyclesPerWrenchReachAClientAndServicesAnswer) {
   s.Stop();
   EXPECT_EQ(s.rc, 0);
   EXPECT_NE(s.log.str().find("cycles published"), std::string::npos) << s.log.str();
+}
+
+// DDS orders one writer's samples, not several topics': here the joint states run 5 ms ahead
+// of the wrenches (a driver of lower latency). Taken as they come, each joint state moved the
+// fusion's clock past the wrenches still on their way, whose cycles then carried its stamp
+// (the soak lost 38 cycles so). Each wrench's cycle must carry its own stamp, once.
+TEST(PredictionServerTest, EveryWrenchsCycleCarriesItsOwnStampWhenAnotherTopicRunsAhead) {
+  RunningServer s;
+  client::ContactsClient c({kNs, kDomain, ""});
+  std::mutex mutex;
+  std::vector<std::int64_t> stamps;
+  c.OnContacts([&](const client::Contacts& x) {
+    std::lock_guard<std::mutex> lock(mutex);
+    stamps.push_back(x.stamp_ns);
+  });
+  Robot robot;
+  ASSERT_TRUE(robot.WaitMatched());
+  ASSERT_TRUE(c.WaitForServer(5s));
+  constexpr int kLead = 5, kSteps = 200;
+  const std::int64_t t0 = robot.t_ns;
+  auto publish = [&](Reading::Kind kind, int ms) {
+    Reading r;
+    r.kind = kind;
+    r.stamp = Timestamp(t0 + ms * 1'000'000LL);
+    if (kind == Reading::Kind::kJointState) {
+      r.joint_names = robot.names;
+      r.joint_positions = {0.75, 1.45, 0.4, 0.6};
+    } else {
+      r.wrench.stamp = r.stamp;
+      r.wrench.force_S = {0, 0, -5};
+    }
+    robot.publisher.Publish(r);
+  };
+  for (int ms = 1; ms <= kLead; ++ms) publish(Reading::Kind::kJointState, ms);
+  for (int ms = 1; ms <= kSteps; ++ms) {
+    if (ms + kLead <= kSteps) publish(Reading::Kind::kJointState, ms + kLead);
+    publish(Reading::Kind::kWrench, ms);
+    std::this_thread::sleep_for(1ms);
+  }
+  const std::int64_t last = t0 + kSteps * 1'000'000LL;
+  EXPECT_TRUE(Eventually([&] {
+    std::lock_guard<std::mutex> lock(mutex);
+    return std::count(stamps.begin(), stamps.end(), last) > 0;
+  }));
+  s.Stop();
+  std::lock_guard<std::mutex> lock(mutex);
+  std::map<std::int64_t, int> per_stamp;
+  for (std::int64_t st : stamps) ++per_stamp[st];
+  int wrong = 0;
+  for (int ms = 1; ms <= kSteps; ++ms) wrong += per_stamp[t0 + ms * 1'000'000LL] != 1;
+  EXPECT_EQ(wrong, 0) << "of " << kSteps << " wrenches, " << wrong << " had no cycle of their own stamp or several";
 }
 
 TEST(PredictionServerTest, BadMessagesAreRefusedAndCountedWhileItKeepsCycling) {

@@ -2,7 +2,7 @@
 /// @file
 /// `contactfusion serve`: a PredictionService on live DDS topics, readable by ROS 2 nodes on
 /// rmw_cyclonedds. One thread: it waits on the inputs, hands every message received to the
-/// service in stamp order (the fusion never reads the wall clock), publishes each cycle's
+/// service in stamp order across topics (the fusion never reads the wall clock), publishes each cycle's
 /// contacts at once, the markers and diagnostics at their rates, and answers the tare, reset,
 /// plug and unplug services. Bad input is refused and counted, never fatal.
 
@@ -27,6 +27,9 @@ struct ServerOptions {
   /// Depth images are prepared on a thread of their own (false: on the fusion thread, where an
   /// image's milliseconds delay the F/T cycles behind it).
   bool depth_thread{true};
+  /// Inputs are delivered in stamp order across topics, paced by the F/T: a reading waits for
+  /// a wrench stamped at or after it, at most this long (ms; input_reorder.hpp says why).
+  int reorder_hold_ms{50};
   /// Publish this server's own hypothesis batches on `hypotheses` (multi-robot sharing).
   bool share{false};
   /// Other servers whose `hypotheses` are fused here: "NS" or "NS=x,y,z,roll,pitch,yaw" — their
