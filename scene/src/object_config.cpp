@@ -20,6 +20,8 @@ std::vector<SceneObject> BuildObjects(const SceneObjectsConfig& config, const st
     const int kinds = !c.mesh.empty() + !c.box.empty() + !c.cylinder.empty() + (c.sphere != 0);
     CF_THROW_UNLESS(kinds == 1, where, ": expected exactly one of mesh, box, cylinder, sphere (got ", kinds, ")");
     CF_THROW_UNLESS(c.pose.xyz.allFinite() && c.pose.rpy.allFinite(), where, ".pose: expected finite xyz and rpy");
+    CF_THROW_UNLESS(c.pose.xyz.cwiseAbs().maxCoeff() <= kMaxObjectDistance, where, ".pose.xyz: expected within ",
+                    kMaxObjectDistance, " m of the world origin");
     auto finite = [](const std::vector<double>& v) {
       return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
     };
@@ -29,10 +31,11 @@ std::vector<SceneObject> BuildObjects(const SceneObjectsConfig& config, const st
     obj.name = c.name;
     obj.X_WO = c.pose.ToIsometry();
     obj.environment = c.environment;
-    CF_THROW_UNLESS(c.position_sigma >= 0 && std::isfinite(c.position_sigma), where,
-                    ".position_sigma: expected a standard deviation >= 0 (m), got ", c.position_sigma);
-    CF_THROW_UNLESS(c.rotation_sigma >= 0 && std::isfinite(c.rotation_sigma), where,
-                    ".rotation_sigma: expected a standard deviation >= 0 (rad), got ", c.rotation_sigma);
+    const double max_sigma = std::sqrt(kMaxVariance);
+    CF_THROW_UNLESS(c.position_sigma >= 0 && c.position_sigma <= max_sigma, where,
+                    ".position_sigma: expected a standard deviation from 0 to ", max_sigma, " (m), got ", c.position_sigma);
+    CF_THROW_UNLESS(c.rotation_sigma >= 0 && c.rotation_sigma <= max_sigma, where,
+                    ".rotation_sigma: expected a standard deviation from 0 to ", max_sigma, " (rad), got ", c.rotation_sigma);
     obj.covariance.diagonal() << Eigen::Vector3d::Constant(c.position_sigma * c.position_sigma),
         Eigen::Vector3d::Constant(c.rotation_sigma * c.rotation_sigma);
     PlacedGeometry shape;

@@ -1,6 +1,7 @@
 #include "contactfusion/scene/object_sdf.hpp"
 
 #include <cmath>
+#include <limits>
 #include <memory>
 
 #include "contactfusion/common/error.hpp"
@@ -81,6 +82,10 @@ ObjectSdf::ObjectSdf(const std::vector<PlacedGeometry>& shapes, double resolutio
 }
 
 double ObjectSdf::Distance(const Eigen::Vector3d& p_O, Eigen::Vector3d* gradient) const {
+  if (!p_O.allFinite()) {  // no cell to look up (casting NaN to an index is undefined)
+    if (gradient != nullptr) gradient->setZero();
+    return std::numeric_limits<double>::quiet_NaN();
+  }
   const Eigen::Vector3d g = (p_O - origin_) / h_;
   const Eigen::Vector3d hi = (n_.cast<double>().array() - 1.0 - 1e-9).matrix();
   const Eigen::Vector3d c = g.cwiseMax(Eigen::Vector3d::Zero()).cwiseMin(hi);

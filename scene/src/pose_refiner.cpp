@@ -42,6 +42,7 @@ RefinedPose RefinePose(const scene::ObjectSdf& sdf, const scene::PoseEstimate& p
       for (std::size_t i = 0; i < contacts_W.size(); ++i) {
         const Eigen::Vector3d& c = contacts_W[i];
         const double w = sigmas.empty() ? w_default : 1.0 / (sigmas[i] * sigmas[i]);
+        if (!c.allFinite() || !std::isfinite(w)) continue;  // a point or σ that says nothing
         const Eigen::Vector3d v = c - X.translation();
         Eigen::Vector3d grad_O;
         const double d = sdf.Distance(Rt * v, &grad_O);
@@ -57,6 +58,7 @@ RefinedPose RefinePose(const scene::ObjectSdf& sdf, const scene::PoseEstimate& p
         cost += c2 > 0 ? w * c2 * std::log1p(d * d / c2) : w * d * d;
       }
       const Vector6d step = -H.ldlt().solve(g);
+      if (!step.allFinite()) break;  // keep the last finite pose
       delta += step;
       *iterations = it + 1;
       if (step.norm() < 1e-7) break;
@@ -83,7 +85,7 @@ RefinedPose RefinePose(const scene::ObjectSdf& sdf, const scene::PoseEstimate& p
     int iterations = 0;
     const auto [cost, delta] = solve(start, &H, &iterations);
     out.iterations += iterations;
-    if (cost < best) {
+    if (cost < best && delta.allFinite() && H.allFinite()) {
       best = cost;
       best_H = H;
       best_delta = delta;
@@ -94,8 +96,16 @@ RefinedPose RefinePose(const scene::ObjectSdf& sdf, const scene::PoseEstimate& p
   out.estimate.covariance = 0.5 * (out.estimate.covariance + out.estimate.covariance.transpose());
   out.estimate.stamp = prior.stamp;
   double sum = 0;
-  for (const auto& c : contacts_W) sum += std::pow(sdf.Distance(out.estimate.X_WO.inverse() * c), 2);
-  out.rms_distance = contacts_W.empty() ? 0.0 : std::sqrt(sum / static_cast<double>(contacts_W.size()));
+  if (!out.estimate.X_WO.matrix().allFinite() || !out.estimate.covariance.allFinite()) {
+    out.estimate = prior;  // nothing finite came of it: the prior stands
+  }
+  std::size_t used = 0;
+  for (const auto& c : contacts_W)
+    if (c.allFinite()) {
+      sum += std::pow(sdf.Distance(out.estimate.X_WO.inverse() * c), 2);
+      ++used;
+    }
+  out.rms_distance = used == 0 ? 0.0 : std::sqrt(sum / static_cast<double>(used));
   return out;
 }
 

@@ -13,6 +13,11 @@ std::optional<Refusal> CheckCovariance(const Matrix6d& c) {
   if (!c.allFinite()) return Refusal{RefusalKind::kNotFinite, "covariance has non-finite entries"};
   const double scale = std::max(1e-300, c.cwiseAbs().maxCoeff());
   if ((c - c.transpose()).cwiseAbs().maxCoeff() > 1e-9 * scale) return Refusal{RefusalKind::kInvalid, "covariance is not symmetric"};
+  if (c.diagonal().maxCoeff() > kMaxVariance) {
+    std::ostringstream os;
+    os << "covariance has a variance of " << c.diagonal().maxCoeff() << ", above " << kMaxVariance << " (σ 100 m or 100 rad)";
+    return Refusal{RefusalKind::kInvalid, os.str()};
+  }
   Eigen::SelfAdjointEigenSolver<Matrix6d> eig(c);
   const double smallest = eig.eigenvalues().minCoeff();
   if (smallest < -1e-12 * scale) {
@@ -87,6 +92,11 @@ std::optional<Refusal> SceneMirror::SetObjectEstimate(int object, const PoseEsti
   const Eigen::Matrix3d R = estimate.X_WO.linear();
   if ((R * R.transpose() - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-6 || R.determinant() < 0)
     return Refusal{RefusalKind::kInvalid, "object '" + objects_[object].name + "': rotation is not orthonormal"};
+  // Finite is not enough: a position of 1e300 m overflows the products downstream (the
+  // refiner's residuals became NaN, found by fuzzing the server's messages).
+  if (estimate.X_WO.translation().cwiseAbs().maxCoeff() > kMaxObjectDistance)
+    return Refusal{RefusalKind::kInvalid, "object '" + objects_[object].name + "': position beyond " +
+                                              std::to_string(static_cast<int>(kMaxObjectDistance)) + " m of the world origin"};
   if (auto why = CheckCovariance(estimate.covariance)) return Refusal{why->kind, "object '" + objects_[object].name + "': " + why->detail};
   estimates_[object] = estimate;
   collision_->SetObjectPose(object, estimate.X_WO);

@@ -3,12 +3,40 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 
 #include "contactfusion/scene/mesh_loader.hpp"
 
 namespace contactfusion::scene {
 namespace {
+
+// What a fuzzed stream can hand the refiner: a NaN contact is left out (the result is the one
+// without it), a prior it cannot solve from keeps the prior, and the distance field answers a
+// NaN point with NaN and no gradient (casting NaN to a cell index is undefined: UBSan found it).
+TEST(SceneRefinerTest, NonFiniteInputsLeaveAFiniteEstimate) {
+  const std::vector<scene::PlacedGeometry> shapes{{scene::Geometry::Box({0.08, 0.12, 0.2}), Eigen::Isometry3d::Identity()}};
+  const scene::ObjectSdf sdf(shapes, 0.005, 0.05);
+  Eigen::Vector3d gradient(1, 1, 1);
+  EXPECT_TRUE(std::isnan(sdf.Distance(Eigen::Vector3d(std::nan(""), 0, 0), &gradient)));
+  EXPECT_EQ(gradient, Eigen::Vector3d::Zero());
+  scene::PoseEstimate prior;
+  prior.X_WO.translation() = Eigen::Vector3d(0.61, 0.25, 0.75);
+  prior.covariance.diagonal() << 4e-4, 4e-4, 4e-4, 1e-3, 1e-3, 1e-3;
+  const std::vector<Eigen::Vector3d> contacts{{0.66, 0.25, 0.75}, {0.62, 0.19, 0.76}, {0.6, 0.26, 0.86}};
+  std::vector<Eigen::Vector3d> with_nan = contacts;
+  with_nan.insert(with_nan.begin() + 1, Eigen::Vector3d(std::nan(""), 0.2, 0.7));
+  const RefinedPose clean = RefinePose(sdf, prior, contacts), dirty = RefinePose(sdf, prior, with_nan);
+  ASSERT_TRUE(dirty.estimate.X_WO.matrix().allFinite());
+  EXPECT_TRUE(dirty.estimate.X_WO.isApprox(clean.estimate.X_WO, 1e-12));
+  EXPECT_NEAR(dirty.rms_distance, clean.rms_distance, 1e-12);
+  scene::PoseEstimate absurd = prior;
+  absurd.X_WO.translation().x() = 1e300;
+  absurd.covariance(0, 0) = 1e300;
+  const RefinedPose r = RefinePose(sdf, absurd, contacts);
+  EXPECT_TRUE(r.estimate.X_WO.matrix().allFinite());
+  EXPECT_TRUE(r.estimate.covariance.allFinite());
+}
 
 // Issue 5: positions perturbed by N(0, 2 cm) per axis (and 2° rotation); 3 contacts with
 // N(0, 3 mm) noise whose normals span 3D; position error < 5 mm in ≥ 90 % of 50 trials.

@@ -86,6 +86,14 @@ TEST(SceneMirrorTest, ObjectEstimatesAreCheckedAndSampled) {
   bad = e;
   bad.covariance(3, 3) = std::numeric_limits<double>::infinity();
   EXPECT_TRUE(mirror.SetObjectEstimate(box, bad));
+  // Finite but absurd (fuzzing the server's messages: a position of 1e300 m made the
+  // refiner's residuals NaN): refused where it enters, naming the bound.
+  bad = e;
+  bad.X_WO.translation().x() = 1e300;
+  EXPECT_NE(mirror.SetObjectEstimate(box, bad)->detail.find("beyond 10000 m"), std::string::npos);
+  bad = e;
+  bad.covariance(0, 0) = 1e300;
+  EXPECT_NE(mirror.SetObjectEstimate(box, bad)->detail.find("above 10000"), std::string::npos);
   EXPECT_TRUE(mirror.SetObjectEstimate(99, e));
   EXPECT_EQ(mirror.Snapshot().objects[box].stamp, Timestamp(7));
 }
@@ -113,7 +121,11 @@ TEST(SceneMirrorTest, ObjectPoseSigmaFromTheSceneFile) {
   EXPECT_DOUBLE_EQ(e.covariance(5, 5), 0.035 * 0.035);
   EXPECT_DOUBLE_EQ(e.covariance(0, 1), 0.0);
   const std::string bad = test::WriteTempFile("bad.yaml", "objects:\n  - {name: can, sphere: 0.03, position_sigma: -1}\n");
-  EXPECT_THROWS_MESSAGE(predictor::LoadObjects(bad), contactfusion::LoadError, "objects\\[0\\] \\('can'\\)\\.position_sigma: expected a standard deviation >= 0");
+  EXPECT_THROWS_MESSAGE(predictor::LoadObjects(bad), contactfusion::LoadError, "objects\\[0\\] \\('can'\\)\\.position_sigma: expected a standard deviation from 0 to 100");
+  const std::string huge = test::WriteTempFile("huge.yaml", "objects:\n  - {name: can, sphere: 0.03, rotation_sigma: 1e200}\n");
+  EXPECT_THROWS_MESSAGE(predictor::LoadObjects(huge), contactfusion::LoadError, "\\.rotation_sigma: expected a standard deviation from 0 to 100");
+  const std::string far = test::WriteTempFile("far.yaml", "objects:\n  - {name: can, sphere: 0.03, pose: {xyz: [1e300, 0, 0]}}\n");
+  EXPECT_THROWS_MESSAGE(predictor::LoadObjects(far), contactfusion::LoadError, "\\.pose\\.xyz: expected within 10000 m");
 }
 
 }  // namespace

@@ -24,7 +24,12 @@ int KindRank(Reading::Kind k) {
 InputReorder::InputReorder(bool paced, std::chrono::nanoseconds max_hold) : paced_(paced), max_hold_(max_hold) {}
 
 void InputReorder::Add(TakenReading&& r, Clock::time_point now) {
-  if (r.reading.kind == Reading::Kind::kWrench && (!pace_ || r.reading.stamp > *pace_)) pace_ = r.reading.stamp;
+  // Only a wrench the service will take paces: a NaN one (refused there) stamped far ahead
+  // would otherwise release everything early from then on.
+  const auto& w = r.reading.wrench;
+  if (r.reading.kind == Reading::Kind::kWrench && w.force_S.allFinite() && w.torque_S.allFinite() &&
+      (!pace_ || r.reading.stamp > *pace_))
+    pace_ = r.reading.stamp;
   held_.push_back(Held{std::move(r), now + max_hold_, arrivals_++});
 }
 

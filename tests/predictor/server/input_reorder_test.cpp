@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -49,6 +50,14 @@ TEST(InputReorderTest, AReadingAheadOfTheWrenchesWaitsForTheWrenchOfItsStamp) {
   r.Release(t0 + 2ms, &out);
   EXPECT_EQ(Names(out), "j2 w2 j3 w3 j4 w4 j5 w5 j6 w6 j7 w7 j8 w8 j9 w9 j10 w10 t10");
   EXPECT_EQ(r.held(), 1u);  // t20 waits for the wrench of 20 ms
+  // A NaN wrench (the service refuses it) does not pace, however far ahead it is stamped.
+  TakenReading nan = Taken(Reading::Kind::kWrench, 5000);
+  nan.reading.wrench.torque_S.y() = std::nan("");
+  r.Add(std::move(nan), t0 + 3ms);
+  out.clear();
+  r.Release(t0 + 3ms, &out);
+  EXPECT_EQ(Names(out), "");
+  EXPECT_EQ(r.held(), 2u);
 }
 
 TEST(InputReorderTest, ASilentForceTorqueHoldsTheOthersNoLongerThanTheHold) {

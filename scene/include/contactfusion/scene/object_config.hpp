@@ -12,6 +12,12 @@
 namespace contactfusion::scene {
 
 /// One object: exactly one of `mesh`, `box`, `cylinder` (radius, length) or `sphere`.
+/// The largest variance an object estimate may carry (m² or rad²: σ of 100 m or 100 rad), and
+/// the farthest an object may be from the world origin (m). Beyond them a finite number still
+/// overflows the products of sampling and refinement.
+inline constexpr double kMaxVariance = 1e4;
+inline constexpr double kMaxObjectDistance = 1e4;
+
 struct ObjectConfig {
   std::string name;
   std::string mesh;                                 ///< path, relative to the config's folder

@@ -104,7 +104,8 @@ class SceneMirror {
   MirrorSnapshot published_;
 };
 
-/// Why `covariance` is not a valid 6×6 covariance (symmetric PSD, finite), or nullopt.
+/// Why `covariance` is not a valid 6×6 covariance (symmetric PSD, finite, no variance above
+/// kMaxVariance, object_config.hpp), or nullopt.
 std::optional<Refusal> CheckCovariance(const Matrix6d& covariance);
 
 }  // namespace contactfusion::scene
