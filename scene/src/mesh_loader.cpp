@@ -93,7 +93,8 @@ std::vector<std::string> SearchPaths(const MeshSearch& search) {
 }  // namespace
 
 std::shared_ptr<const TriangleMesh> LoadMesh(const std::string& path, const Eigen::Vector3d& scale, int max_triangles) {
-  CF_THROW_UNLESS(fs::is_regular_file(path), path, ": mesh file not found");
+  std::error_code not_there;  // a name too long for the system is "not found" too, not a throw
+  CF_THROW_UNLESS(fs::is_regular_file(path, not_there), path, ": mesh file not found");
   // An ASCII STL spends about 250 bytes per triangle, a binary one 50, OBJ and DAE less:
   // a file beyond 200 bytes per allowed triangle (and 1 MB) would exceed the limit anyway,
   // and is refused before assimp reads it into memory.
@@ -183,7 +184,8 @@ void CheckAllowed(const std::string& uri, const std::string& file, const MeshSea
 std::string ResolveMeshUri(const std::string& uri, const MeshSearch& search) {
   const std::vector<std::string> candidates = MeshCandidates(uri, search);
   for (const auto& c : candidates) {
-    if (!fs::is_regular_file(c)) continue;
+    std::error_code ec;  // a name too long for the system is not a candidate (and no throw)
+    if (!fs::is_regular_file(c, ec)) continue;
     CheckAllowed(uri, c, search);
     return c;
   }

@@ -141,6 +141,17 @@ TEST(MeshLoaderTest, ObjectMeshesStayInTheSceneFoldersAllowed) {
   EXPECT_EQ(BuildObjects(config, scene, "scene.yaml").size(), 1u);
 }
 
+// A name longer than the system takes (found by fuzzing the robot config): std::filesystem
+// throws its own error from the lookup; it is "not found", naming the URI, like any other.
+TEST(MeshLoaderTest, ANameTooLongForTheSystemIsNotFound) {
+  MeshSearch s;
+  s.model_dir = ::testing::TempDir();
+  s.use_environment = false;
+  const std::string uri = "package://" + std::string(5000, 'x') + "/m.stl";
+  EXPECT_THROWS_MESSAGE(ResolveMeshUri(uri, s), LoadError, "not found; tried");
+  EXPECT_THROWS_MESSAGE(LoadMesh(std::string(5000, 'y') + ".stl"), LoadError, "mesh file not found");
+}
+
 TEST(MeshLoaderTest, CandidatesFollowDesignOrder) {
   MeshSearch s;
   s.model_dir = "/robots/arm";

@@ -12,7 +12,8 @@ namespace fs = std::filesystem;
 
 std::string DataDir() {
   if (const char* env = std::getenv("CONTACTFUSION_DATA_DIR"); env != nullptr && *env != '\0') {
-    CF_THROW_UNLESS(fs::is_directory(fs::path(env) / "config"), "CONTACTFUSION_DATA_DIR=", env,
+    std::error_code ec;
+    CF_THROW_UNLESS(fs::is_directory(fs::path(env) / "config", ec), "CONTACTFUSION_DATA_DIR=", env,
                     ": expected a folder holding config/ (the share/contactfusion of an install)");
     return env;
   }

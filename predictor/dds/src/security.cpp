@@ -32,9 +32,10 @@ dds_qos_t* CreateSecurityQos(const std::string& dir) {
                         ? std::string(" when the project was built)")
                         : " in " + std::string(CONTACTFUSION_DDS_SECURITY_PLUGIN_DIR) + ")"));
   const fs::path folder(dir);
-  if (!fs::is_directory(folder)) throw DdsError("--security " + dir + ": not a folder");
+  std::error_code ec;  // a name too long for the system is "not a folder", not a filesystem_error
+  if (!fs::is_directory(folder, ec)) throw DdsError("--security " + dir + ": not a folder");
   for (const std::string& name : SecurityFileNames())
-    if (!fs::is_regular_file(folder / name))
+    if (!fs::is_regular_file(folder / name, ec))
       throw DdsError("--security " + dir + ": " + name + " is missing (a security folder holds identity_ca.pem, cert.pem, " +
                      "key.pem, permissions_ca.pem, governance.p7s, permissions.p7s; scripts/make_security.sh makes them)");
   dds_qos_t* q = dds_create_qos();

@@ -383,7 +383,8 @@ YAML::Node LoadWithBase(const std::string& path, int depth) {
   CF_THROW_UNLESS(!base.empty(), path, ": base: expected a file path");
   const std::filesystem::path dir = std::filesystem::absolute(path).parent_path();
   if (std::filesystem::path(base).is_relative()) base = (dir / base).lexically_normal().string();
-  CF_THROW_UNLESS(std::filesystem::is_regular_file(base), path, ": base: file not found: ", base);
+  std::error_code ec;
+  CF_THROW_UNLESS(std::filesystem::is_regular_file(base, ec), path, ": base: file not found: ", base);
   LoadGraspScenario(base);  // a bad base is named as such
   GraspScenarioConfig keys;  // this file's own keys and values, checked with their lines
   ReadStrict(node, path, &keys);

@@ -80,7 +80,8 @@ void ResolveScenarioFile(const std::string& path, const char* key, std::string* 
   CF_THROW_UNLESS(!file->empty(), path, ": ", key, ": expected a file path");
   if (std::filesystem::path(*file).is_relative())
     *file = (std::filesystem::absolute(path).parent_path() / *file).lexically_normal().string();
-  CF_THROW_UNLESS(std::filesystem::exists(*file), path, ": ", key, ": file not found: ", *file);
+  std::error_code ec;  // a name too long for the system is "not found", not a throw
+  CF_THROW_UNLESS(std::filesystem::exists(*file, ec), path, ": ", key, ": file not found: ", *file);
 }
 
 ScenarioConfig LoadScenario(const std::string& path) {

@@ -234,7 +234,8 @@ SurpriseScenarioConfig LoadSurpriseScenario(const std::string& path) {
   CF_THROW_UNLESS(!c.base.empty(), path, ": base: expected the validation scenario the cases run on");
   if (std::filesystem::path(c.base).is_relative())
     c.base = (std::filesystem::absolute(path).parent_path() / c.base).lexically_normal().string();
-  CF_THROW_UNLESS(std::filesystem::exists(c.base), path, ": base: file not found: ", c.base);
+  std::error_code ec;
+  CF_THROW_UNLESS(std::filesystem::exists(c.base, ec), path, ": base: file not found: ", c.base);
   CF_THROW_UNLESS(!c.cases.empty(), path, ": cases: expected at least one case");
   CF_THROW_UNLESS(c.max_seeds >= 1, path, ": max_seeds: expected >= 1, got ", c.max_seeds);
   for (std::size_t i = 0; i < c.pose_after.size(); ++i)
