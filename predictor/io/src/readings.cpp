@@ -251,7 +251,9 @@ std::string FormatReading(const Reading& r, const std::string& depth_file) {
     case Reading::Kind::kReset:
     case Reading::Kind::kDepthCommit: break;
   }
-  return j.dump();
+  // A name that is not UTF-8 (a plug request's source, say) is written with U+FFFD, not
+  // thrown: the recorder must never stop the server (the service refuses such names anyway).
+  return j.dump(-1, ' ', false, json::error_handler_t::replace);
 }
 
 std::optional<Refusal> Deliver(const Reading& r, PredictionService* service) {

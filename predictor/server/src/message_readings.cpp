@@ -140,6 +140,8 @@ std::optional<Refusal> ReadObjectPose(const std::string& object, const dds::msg:
     *out = std::move(*r);
   } catch (const predictor::InputError& e) {
     return Refuse(RefusalKind::kInvalid, e.what());
+  } catch (const nlohmann::json::exception&) {  // found by fuzzing: it escaped and stopped the server
+    return Refuse(RefusalKind::kInvalid, "an object pose whose name is not UTF-8");
   }
   return std::nullopt;
 }

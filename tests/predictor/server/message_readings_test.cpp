@@ -145,6 +145,24 @@ TEST(MessageReadingsTest, ObjectPoseThroughTheCodecSoItsLineReplaysExactly) {
   why = ReadObjectPose("box", HeaderAt(9), pose, &r, &line);
   ASSERT_TRUE(why);
   EXPECT_EQ(why->kind, RefusalKind::kNotFinite);
+  // A name that is not UTF-8 (fuzzing the server's messages): refused, not a json exception
+  // out of the server's loop.
+  pose.covariance[3] = 0;
+  why = ReadObjectPose("b\x86x", HeaderAt(9), pose, &r, &line);
+  ASSERT_TRUE(why);
+  EXPECT_NE(why->detail.find("not UTF-8"), std::string::npos);
+}
+
+// The recorder's line of a reading whose name is not UTF-8 (a plug request's source) is
+// written, not thrown: the recorder must never stop the server.
+TEST(MessageReadingsTest, AReadingWithANameNotUtf8IsStillFormatted) {
+  Reading r;
+  r.kind = Reading::Kind::kPlug;
+  r.source = "ft\xff";
+  r.settings_text = "{}";
+  std::string line;
+  ASSERT_NO_THROW(line = predictor::FormatReading(r, ""));
+  EXPECT_NE(line.find("\"plug\""), std::string::npos);
 }
 
 }  // namespace
