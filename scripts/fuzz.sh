@@ -41,7 +41,8 @@ run_target() {
     fuse_record) split -l 1 -a 4 config/examples/two_contacts.jsonl "$out/seeds/example_" ;;
     reading) split -l 1 -a 4 config/examples/readings.jsonl "$out/seeds/example_" ;;
   esac
-  local log=$out/fuzz.log rc
+  local log=$out/fuzz.log rc began
+  began=$(date +%s)
   set +e
   (cd "$out" && ../../build-fuzz/tests/fuzz/fuzz_"$t" -max_total_time="$seconds" -runs="$runs" -timeout=10 -rss_limit_mb=2048 \
      -max_len=262144 -print_final_stats=1 corpus seeds) > "$log" 2>&1
@@ -50,9 +51,10 @@ run_target() {
   local execs took files result line
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
   took=$(sed -n 's/^Done \([0-9]*\) runs in \([0-9]*\) second.*/\2/p' "$log" | tail -1)
+  [ -n "$took" ] || took=$(( $(date +%s) - began ))  # a finding ends the run without "Done"
   files=$(ls "$out/corpus" | wc -l)
   if [ $rc -eq 0 ]; then result=ok; else result="FINDING (exit $rc; see $log)"; fi
-  line="$t: ${execs:-?} executions in ${took:-$seconds} s, corpus $files inputs: $result"
+  line="$t: ${execs:-?} executions in ${took} s, corpus $files inputs: $result"
   echo "fuzz: $line"
   echo "$(date -u +%F) $line" >> fuzz-report/summary.txt
   [ $rc -eq 0 ]
