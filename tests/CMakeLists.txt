@@ -8,8 +8,10 @@ if(CONTACTFUSION_BUILD_TESTS)
   # (build/tests → build/share/contactfusion), exactly as the installed command does.
   # LOCK NAME: the binary's cases never run at the same time as others holding NAME (the
   # in-process server tests share one DDS domain and namespace).
+  # SERIAL FILTER: the cases matching that gtest filter run with no other test beside them
+  # (a real-time assertion that needs a core of its own).
   function(contactfusion_add_test_binary name)
-    cmake_parse_arguments(arg "" "LOCK" "" ${ARGN})
+    cmake_parse_arguments(arg "" "LOCK;SERIAL" "" ${ARGN})
     set(ARGN ${arg_UNPARSED_ARGUMENTS})
     add_executable(${name} ${ARGN})
     target_link_libraries(${name} PRIVATE GTest::gtest_main)
@@ -18,7 +20,10 @@ if(CONTACTFUSION_BUILD_TESTS)
     target_compile_definitions(${name} PRIVATE
       CONTACTFUSION_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
       CONTACTFUSION_ROBOTS_DIR="${CONTACTFUSION_ROBOTS_DIR}")
-    if(arg_LOCK)
+    if(arg_SERIAL)
+      gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "-${arg_SERIAL}" PROPERTIES RESOURCE_LOCK ${arg_LOCK})
+      gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "${arg_SERIAL}" PROPERTIES RUN_SERIAL TRUE)
+    elseif(arg_LOCK)
       gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES RESOURCE_LOCK ${arg_LOCK})
     else()
       gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
@@ -133,7 +138,8 @@ if(CONTACTFUSION_BUILD_TESTS)
     predictor/server/prediction_server_test.cpp
     predictor/server/security_test.cpp
     predictor/server/grasp_over_dds_test.cpp
-    LOCK server_test_domain)
+    LOCK server_test_domain
+    SERIAL *MalformedFlood*)
   target_link_libraries(server_tests PRIVATE contactfusion_server contactfusion_client contactfusion_validation)
 
   # The fuzz harnesses (tests/fuzz): one library for libFuzzer's binaries and for CTest's
