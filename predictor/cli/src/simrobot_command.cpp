@@ -135,7 +135,9 @@ int RunSimRobot(const SimRobotOptions& options, std::ostream& out, std::ostream&
     const scene::Robot robot = LoadRobot(scenario.robot);
     participant = std::make_unique<dds::Participant>(options.domain, options.security_dir);
     publisher = std::make_unique<server::ReadingPublisher>(*participant, dds::NormalizeNamespace(options.ns), robot.tactile_pads, objects, remaps);
-    client = std::make_unique<client::ContactsClient>(client::ClientOptions{options.ns, options.domain, options.security_dir});
+    // The client on the publisher's participant, made after its writers: the handshake below
+    // then proves the server knows them all.
+    client = std::make_unique<client::ContactsClient>(*participant, options.ns);
   } catch (const std::exception& e) {
     err << "contactfusion simrobot: " << e.what() << '\n';
     return 2;
@@ -155,12 +157,19 @@ int RunSimRobot(const SimRobotOptions& options, std::ostream& out, std::ostream&
   });
   const auto wait = std::chrono::milliseconds(static_cast<int>(options.wait_s * 1000));
   const auto give_up = Clock::now() + wait;
-  while (!(publisher->Matched() && client->WaitForServer(std::chrono::milliseconds(10)))) {
+  // Matched here is our side of the discovery only; until the server has matched us too, it
+  // drops our inputs and writes its cycles past our reader (seen under load: the first
+  // wrench's cycle never came). A reset answered proves the server knows every endpoint of
+  // this participant made before the reset's, so one is asked until it is.
+  bool found = false;
+  while (!found) {
     if (Clock::now() >= give_up) {
       err << "contactfusion simrobot: no server on namespace " << options.ns << " within " << options.wait_s
           << " s (is `contactfusion serve` running with the same --namespace and domain?)\n";
       return 4;
     }
+    found = publisher->Matched() && client->WaitForServer(std::chrono::milliseconds(10)) &&
+            client->Reset(std::chrono::milliseconds(200)).success;
   }
   out << "contactfusion simrobot: server found; " << run.touches.size() << " touches, "
       << (options.fast ? "as fast as the server keeps up" : "in real time") << std::endl;

@@ -3,6 +3,7 @@
 #include <atomic>
 #include <cstring>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include "contactfusion/dds/entity.hpp"
@@ -85,7 +86,8 @@ Contacts FromMessage(const msg::ContactArray& m) {
 }
 
 struct ContactsClient::Impl {
-  dds::Participant participant;
+  std::optional<dds::Participant> own;  // none: on the caller's
+  const dds::Participant& participant;
   std::string ns;
   dds::Reader<msg::ContactArray> contacts;
   TriggerClient tare, reset;
@@ -96,9 +98,11 @@ struct ContactsClient::Impl {
   std::atomic<std::uint64_t> received{0};
   std::thread thread;
 
-  explicit Impl(const ClientOptions& o)
-      : participant(o.domain, o.security_dir),
-        ns(dds::NormalizeNamespace(o.ns)),
+  explicit Impl(const ClientOptions& o) : Impl(std::make_optional<dds::Participant>(o.domain, o.security_dir), nullptr, o.ns) {}
+  Impl(std::optional<dds::Participant>&& p, const dds::Participant* theirs, const std::string& name)
+      : own(std::move(p)),
+        participant(theirs != nullptr ? *theirs : *own),
+        ns(dds::NormalizeNamespace(name)),
         contacts(participant, msg::Descriptor<msg::ContactArray>(), dds::TopicName(dds::ResolveName(ns, "contacts")), dds::kCyclesQos),
         tare(participant, dds::ResolveName(ns, "tare")),
         reset(participant, dds::ResolveName(ns, "reset")),
@@ -123,6 +127,8 @@ struct ContactsClient::Impl {
 };
 
 ContactsClient::ContactsClient(const ClientOptions& options) : impl_(std::make_unique<Impl>(options)) {}
+ContactsClient::ContactsClient(const dds::Participant& participant, const std::string& ns)
+    : impl_(std::make_unique<Impl>(std::nullopt, &participant, ns)) {}
 ContactsClient::~ContactsClient() = default;
 
 void ContactsClient::OnContacts(std::function<void(const Contacts&)> callback) {

@@ -141,6 +141,24 @@ TEST(PredictionServerTest, CyclesPerWrenchReachAClientAndServicesAnswer) {
   EXPECT_NE(s.log.str().find("cycles published"), std::string::npos) << s.log.str();
 }
 
+// The robot's program with its client on its own publisher's participant (as simrobot): once a
+// reset is answered, the server knows the writers and the contacts reader, so the very first
+// wrench has its cycle — no warm-up readings, none resent. (Under CI load the client's side
+// matched before the server's and the first cycle was written past it.)
+TEST(PredictionServerTest, AClientOnThePublishersParticipantHasTheFirstWrenchsCycleAfterAReset) {
+  RunningServer s;
+  Robot robot;
+  client::ContactsClient c(robot.participant, kNs);
+  std::atomic<std::int64_t> newest{0};
+  c.OnContacts([&](const client::Contacts& x) { newest = x.stamp_ns; });
+  ASSERT_TRUE(robot.WaitMatched());
+  ASSERT_TRUE(c.WaitForServer(5s));
+  ASSERT_TRUE(Eventually([&] { return c.Reset(200ms).success; }));
+  robot.Step();
+  EXPECT_TRUE(Eventually([&] { return newest.load() == robot.t_ns; })) << "newest cycle " << newest.load();
+  EXPECT_EQ(c.received(), 1u);
+}
+
 // DDS orders one writer's samples, not several topics': here the joint states run 5 ms ahead
 // of the wrenches (a driver of lower latency). Taken as they come, each joint state moved the
 // fusion's clock past the wrenches still on their way, whose cycles then carried its stamp

@@ -20,6 +20,10 @@
 
 #include "contactfusion/dds/messages.hpp"
 
+namespace contactfusion::dds {
+class Participant;
+}
+
 namespace contactfusion::client {
 
 using Vec3 = std::array<double, 3>;
@@ -56,6 +60,11 @@ class ContactsClient {
  public:
   /// @throws std::invalid_argument for a bad namespace, dds::DdsError when DDS fails.
   explicit ContactsClient(const ClientOptions& options = {});
+  /// On a participant of the caller's (it must outlive the client): a program that also
+  /// publishes the robot's inputs makes its writers first and then the client on the same
+  /// participant, so a successful `Reset` or `Tare` proves the server has discovered them
+  /// all (see `WaitForServer`).
+  ContactsClient(const dds::Participant& participant, const std::string& ns);
   ~ContactsClient();
 
   /// `callback` runs on the client's own thread for every cycle received, in order; replaces
@@ -73,6 +82,10 @@ class ContactsClient {
   Result Tare(std::chrono::milliseconds timeout = std::chrono::seconds(2));
   Result Reset(std::chrono::milliseconds timeout = std::chrono::seconds(2));
   /// Waits until a server publishes contacts and answers services; @return whether it does.
+  /// This sees our side of the discovery only: the server may not yet know this client, so
+  /// the first cycles can still miss it. A successful `Reset` or `Tare` afterwards proves it
+  /// does (DDS announces one participant's endpoints in the order they were made, and the
+  /// contacts reader is made before the services').
   bool WaitForServer(std::chrono::milliseconds timeout);
   /// Cycles received so far.
   std::uint64_t received() const;
