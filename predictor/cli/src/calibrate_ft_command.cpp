@@ -64,7 +64,7 @@ int RunCalibrateFt(const CalibrateFtOptions& options, std::istream& stdin_stream
           R_ref = hand.SensorPose(mirror.kinematics()).linear();
         }
       } else if (r->kind == Reading::Kind::kWrench && q_ref.size() > 0) {
-        CF_THROW_UNLESS(r->wrench.force_S.allFinite() && r->wrench.torque_S.allFinite(), where, ": wrench: not finite");
+        CF_THROW_UNLESS(r->wrench.finite(), where, ": wrench: not finite");
         f_sum += flip ? -r->wrench.force_S : r->wrench.force_S;
         t_sum += flip ? -r->wrench.torque_S : r->wrench.torque_S;
         ++count;

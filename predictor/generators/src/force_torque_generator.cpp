@@ -39,7 +39,7 @@ std::optional<Refusal> ForceTorqueGenerator::Generate(const WrenchReading& readi
   batch->hypotheses.clear();
   batch->stamp = reading.stamp;
   batch->type = fusion::HypothesisType::kRegular;
-  if (!reading.force_S.allFinite() || !reading.torque_S.allFinite()) return Refusal{RefusalKind::kNotFinite, "nan: wrench is not finite"};
+  if (!reading.finite()) return Refusal{RefusalKind::kNotFinite, "nan: wrench is not finite"};
   if (!recent_.empty() && reading.stamp <= recent_.back().first) recent_.clear();  // time went back: restart
   recent_.emplace_back(reading.stamp, Compensate(reading, data));
   const std::int64_t window = DurationFromSeconds(config_.filter_window).count();

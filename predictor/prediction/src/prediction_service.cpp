@@ -263,7 +263,7 @@ std::optional<Refusal> PredictionService::OnWrench(const generators::WrenchReadi
   // A refused wrench must have no effect at all: checked before the tare and the simulator's
   // prediction, which would otherwise run at its stamp (a flood of NaN wrenches with stamps
   // in the future put the simulator's batches there, and its real ones became stale).
-  if (!raw.force_S.allFinite() || !raw.torque_S.allFinite())
+  if (!raw.finite())
     return Counted(Refusal{RefusalKind::kNotFinite, "nan: wrench is not finite"});
   // The driver's sign convention, once, here: everything after sees the wrench on the hand.
   generators::WrenchReading reading = raw;

@@ -26,9 +26,7 @@ InputReorder::InputReorder(bool paced, std::chrono::nanoseconds max_hold) : pace
 void InputReorder::Add(TakenReading&& r, Clock::time_point now) {
   // Only a wrench the service will take paces: a NaN one (refused there) stamped far ahead
   // would otherwise release everything early from then on.
-  const auto& w = r.reading.wrench;
-  if (r.reading.kind == Reading::Kind::kWrench && w.force_S.allFinite() && w.torque_S.allFinite() &&
-      (!pace_ || r.reading.stamp > *pace_))
+  if (r.reading.kind == Reading::Kind::kWrench && r.reading.wrench.finite() && (!pace_ || r.reading.stamp > *pace_))
     pace_ = r.reading.stamp;
   held_.push_back(Held{std::move(r), now + max_hold_, arrivals_++});
 }

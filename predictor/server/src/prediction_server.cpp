@@ -172,7 +172,7 @@ struct PredictionServer::Impl {
   void Queue(int input, std::optional<Refusal> why, Reading&& r, std::string line = "", dds_time_t sent = 0) {
     // A non-finite wrench is refused here, as the service would: held in the reorder it waited
     // out the hold among hundreds of others under a flood, and the cycles were lost meanwhile.
-    if (!why && r.kind == Reading::Kind::kWrench && !(r.wrench.force_S.allFinite() && r.wrench.torque_S.allFinite()))
+    if (!why && r.kind == Reading::Kind::kWrench && !r.wrench.finite())
       why = Refusal{RefusalKind::kNotFinite, "nan: wrench is not finite"};
     if (why) {
       monitor.Refused(input, *why, true);

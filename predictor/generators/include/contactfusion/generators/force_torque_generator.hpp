@@ -27,6 +27,8 @@ struct WrenchReading {
   Timestamp stamp;
   Eigen::Vector3d force_S{Eigen::Vector3d::Zero()};   ///< N
   Eigen::Vector3d torque_S{Eigen::Vector3d::Zero()};  ///< N·m
+  /// Every component a number: what a wrench must be to be taken anywhere.
+  bool finite() const { return force_S.allFinite() && torque_S.allFinite(); }
 };
 
 struct Wrench {
