@@ -119,6 +119,14 @@ bool Eventually(F&& f, std::chrono::milliseconds within = 5s) {
   return f();
 }
 
+// Both sides of the discovery: a reset answered on a client made after the robot's writers on
+// their participant proves the server knows them all and the client's reader (the matched
+// status is one side's; before the server has matched us too, it drops our first samples and
+// writes its first cycles past us).
+bool Handshake(client::ContactsClient& c) {
+  return c.WaitForServer(5s) && Eventually([&] { return c.Reset(200ms).success; });
+}
+
 TEST(PredictionServerTest, CyclesPerWrenchReachAClientAndServicesAnswer) {
   RunningServer s;
   client::ContactsClient c({kNs, kDomain, ""});
@@ -148,12 +156,11 @@ TEST(PredictionServerTest, CyclesPerWrenchReachAClientAndServicesAnswer) {
 TEST(PredictionServerTest, AClientOnThePublishersParticipantHasTheFirstWrenchsCycleAfterAReset) {
   RunningServer s;
   Robot robot;
+  std::atomic<std::int64_t> newest{0};  // before the client: its callback touches it until the client goes
   client::ContactsClient c(robot.participant, kNs);
-  std::atomic<std::int64_t> newest{0};
   c.OnContacts([&](const client::Contacts& x) { newest = x.stamp_ns; });
   ASSERT_TRUE(robot.WaitMatched());
-  ASSERT_TRUE(c.WaitForServer(5s));
-  ASSERT_TRUE(Eventually([&] { return c.Reset(200ms).success; }));
+  ASSERT_TRUE(Handshake(c));
   robot.Step();
   EXPECT_TRUE(Eventually([&] { return newest.load() == robot.t_ns; })) << "newest cycle " << newest.load();
   EXPECT_EQ(c.received(), 1u);
@@ -165,16 +172,16 @@ TEST(PredictionServerTest, AClientOnThePublishersParticipantHasTheFirstWrenchsCy
 // (the soak lost 38 cycles so). Each wrench's cycle must carry its own stamp, once.
 TEST(PredictionServerTest, EveryWrenchsCycleCarriesItsOwnStampWhenAnotherTopicRunsAhead) {
   RunningServer s;
-  client::ContactsClient c({kNs, kDomain, ""});
+  Robot robot;
   std::mutex mutex;
   std::vector<std::int64_t> stamps;
+  client::ContactsClient c(robot.participant, kNs);  // every cycle counts: no warm-up to lose
   c.OnContacts([&](const client::Contacts& x) {
     std::lock_guard<std::mutex> lock(mutex);
     stamps.push_back(x.stamp_ns);
   });
-  Robot robot;
   ASSERT_TRUE(robot.WaitMatched());
-  ASSERT_TRUE(c.WaitForServer(5s));
+  ASSERT_TRUE(Handshake(c));
   constexpr int kLead = 5, kSteps = 200;
   const std::int64_t t0 = robot.t_ns;
   auto publish = [&](Reading::Kind kind, int ms) {
@@ -214,14 +221,16 @@ TEST(PredictionServerTest, BadMessagesAreRefusedAndCountedWhileItKeepsCycling) {
   RunningServer s;
   Robot robot;
   Diagnostics diagnostics;
-  client::ContactsClient c({kNs, kDomain, ""});
-  std::atomic<std::int64_t> newest{0};
-  c.OnContacts([&](const client::Contacts& x) { newest = x.stamp_ns; });
   ASSERT_TRUE(robot.WaitMatched());
   dds::Writer<msg::JointState> joints(robot.participant, msg::Descriptor<msg::JointState>(), dds::TopicName(kNs + "/joint_states"), dds::kSensorQos);
   dds::Writer<msg::WrenchStamped> wrench(robot.participant, msg::Descriptor<msg::WrenchStamped>(), dds::TopicName(kNs + "/wrench"), dds::kSensorQos);
   dds::Writer<msg::Image> depth(robot.participant, msg::Descriptor<msg::Image>(), dds::TopicName(kNs + "/depth/image"), dds::kSensorQos);
+  // After the writers, on their participant: the counts below are exact, none may be lost.
+  std::atomic<std::int64_t> newest{0};
+  client::ContactsClient c(robot.participant, kNs);
+  c.OnContacts([&](const client::Contacts& x) { newest = x.stamp_ns; });
   ASSERT_TRUE(Eventually([&] { return joints.Matched() > 0 && wrench.Matched() > 0 && depth.Matched() > 0; }));
+  ASSERT_TRUE(Handshake(c));
   char empty[] = "", elbow[] = "elbow", rgb[] = "rgb8";
   for (int i = 0; i < 20; ++i) {
     robot.Step();

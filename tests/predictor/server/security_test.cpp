@@ -122,10 +122,13 @@ TEST(SecurityTest, OnlyParticipantsOfTheCaReachTheFusionAndItsContacts) {
   // The robot, with its certificate: joint states and wrenches, and a client reading contacts.
   dds::Participant robot(kDomain, (certs / "ours" / "robot").string());
   ReadingPublisher publisher(robot, kNs, {}, {});
-  client::ContactsClient client({kNs, kDomain, (certs / "ours" / "robot").string()});
   std::atomic<std::int64_t> newest{0};
+  // On the robot's participant, after its writers: a reset answered proves the server has
+  // matched them (matched here is only our side; the count below is exact).
+  client::ContactsClient client(robot, kNs);
   client.OnContacts([&](const client::Contacts& c) { newest = c.stamp_ns; });
   ASSERT_TRUE(Eventually([&] { return publisher.Matched(); }, 10s)) << "the secured robot never matched the server";
+  ASSERT_TRUE(Eventually([&] { return client.Reset(200ms).success; }, 10s)) << "the secured server never answered a reset";
 
   auto names = std::make_shared<const std::vector<std::string>>(std::vector<std::string>{"joint2", "joint4", "joint6", "joint7"});
   std::int64_t t_ns = 1'000'000'000;
