@@ -40,9 +40,10 @@ struct RunningServer {
   std::atomic<bool> stop{false};
   std::thread thread;
   int rc{-1};
-  explicit RunningServer(const std::string& record = "") {
+  explicit RunningServer(const std::string& record = "", int reorder_hold_ms = ServerOptions{}.reorder_hold_ms) {
     test::UseLoopbackDds();
     ServerOptions o;
+    o.reorder_hold_ms = reorder_hold_ms;
     o.config = CONTACTFUSION_SOURCE_DIR "/config/service.yaml";
     o.ns = kNs;
     o.domain = kDomain;
@@ -171,7 +172,10 @@ TEST(PredictionServerTest, AClientOnThePublishersParticipantHasTheFirstWrenchsCy
 // fusion's clock past the wrenches still on their way, whose cycles then carried its stamp
 // (the soak lost 38 cycles so). Each wrench's cycle must carry its own stamp, once.
 TEST(PredictionServerTest, EveryWrenchsCycleCarriesItsOwnStampWhenAnotherTopicRunsAhead) {
-  RunningServer s;
+  // The hold is what this test is not about: a stall of the publishing thread beyond 50 ms
+  // (CI's loaded cores under a sanitizer: 42 of 200 once) releases joint states past wrenches
+  // still to come, as it must in real time. Two seconds keep the order exact whatever the load.
+  RunningServer s("", 2000);
   Robot robot;
   std::mutex mutex;
   std::vector<std::int64_t> stamps;
