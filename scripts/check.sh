@@ -4,8 +4,10 @@
 #   scripts/check.sh ubsan   UndefinedBehaviorSanitizer alone
 #   scripts/check.sh tsan    ThreadSanitizer (the threaded parts: validation jobs, the server)
 #   scripts/check.sh KIND fast   the same without the multi-process scripts (serve + simrobot
-#                                pairs, Fast DDS interop): every GoogleTest case and the CLI
-#                                checks (54 min with the normal suite: fits CI's 90)
+#                                pairs, Fast DDS interop) and with the experiments' reduced runs
+#                                (grasp, surprise, validation runner: 13-18 min each here) in
+#                                place of one trial / one touch per case through their commands
+#                                (sanitizer.* in tests/CMakeLists.txt; validate's is cli.validate_*)
 #   scripts/check.sh tsan threads    only the binaries with threads of their own — the server
 #                                (fusion, depth and client threads), the validation's jobs, the
 #                                service's depth preparer — built and run directly
@@ -30,7 +32,10 @@ bash scripts/install_deps.sh
 dir=build-$kind
 jobs=$(nproc 2>/dev/null || echo 2)
 start=$(date +%s)
+# -O1 -g1: half the compile time of -O2 -g (a TU with Eigen and FCL: 35 s against 13), line
+# tables enough for the sanitizers' stack traces.
 cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCONTACTFUSION_BUILD_BENCHMARKS=OFF \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
   -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_C_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="$flags" \
   -DCMAKE_SHARED_LINKER_FLAGS="$flags" > "$dir.log" 2>&1 || { cat "$dir.log"; exit 1; }
 targets=""
@@ -55,8 +60,9 @@ if [ "$scope" = threads ]; then
 fi
 exclude="install.downstream"
 if [ "$scope" = fast ]; then
-  exclude="$exclude|^server\.|^interop\."
-  echo "check: $kind fast: the multi-process server and interop scripts are left out (each of their processes instrumented, they exceed their timeouts)"
+  exclude="$exclude|^server\.|^interop\.|^GraspExperimentTest\.|^SurpriseExperimentTest\.|^ValidationRunner\.ReducedScenario"
+  echo "check: $kind fast: the multi-process server and interop scripts are left out (each of their processes instrumented, they exceed their timeouts);"
+  echo "check: $kind fast: the experiments' reduced runs too, their commands run once on the smallest scenarios instead (sanitizer.*, cli.validate_*)"
 fi
 (cd "$dir" && ctest --output-on-failure -j "$jobs" -E "$exclude" --timeout 1200)
 end=$(date +%s)

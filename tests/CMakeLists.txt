@@ -218,11 +218,29 @@ if(CONTACTFUSION_BUILD_TESTS)
             ${PROJECT_SOURCE_DIR}/config/robots/builtin.yaml)
   set_tests_properties(cli.inspect_unknown_joint_exits_2 PROPERTIES PASS_REGULAR_EXPRESSION "unknown joint 'elbow'")
   # A progress bar only on a terminal: a redirected standard error gets no carriage returns.
+  # The run's own exit status counts too (a sanitizer's report sets it).
   add_test(NAME cli.validate_no_progress_when_redirected
-    COMMAND sh -c "\"$1\" validate --scenario \"$2\" --report \"$3\" 2>&1 >/dev/null | od -c | grep -c '\\\\r' | grep -qx 0 && echo no-progress-bar"
+    COMMAND sh -c "\"$1\" validate --scenario \"$2\" --report \"$3\" 2>\"$3.stderr\" >/dev/null && test $(tr -dc '\\r' < \"$3.stderr\" | wc -c) -eq 0 && echo no-progress-bar || cat \"$3.stderr\""
             sh ${cf} ${PROJECT_SOURCE_DIR}/tests/predictor/validation/data/validation_reduced.yaml
             ${CMAKE_CURRENT_BINARY_DIR}/validate_redirected)
-  set_tests_properties(cli.validate_no_progress_when_redirected PROPERTIES PASS_REGULAR_EXPRESSION "no-progress-bar")
+  set_tests_properties(cli.validate_no_progress_when_redirected PROPERTIES PASS_REGULAR_EXPRESSION "no-progress-bar" COST 300)
+
+  # Under a sanitizer the experiments' reduced runs (GraspExperimentTest, SurpriseExperimentTest,
+  # ValidationRunner.ReducedScenario...) take 13-18 min each, so scripts/check.sh leaves them
+  # out and the sanitizer build runs each experiment's command once, on its smallest scenario,
+  # in their place: the experiment's code end to end on a fraction of the touches. Passed by exit
+  # status alone, which a sanitizer's report sets. COST: the longest start first, so that a
+  # fresh build's run does not end on one of them.
+  if(CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+    add_test(NAME sanitizer.grasp_one_trial
+      COMMAND contactfusion grasp --scenario ${PROJECT_SOURCE_DIR}/tests/predictor/validation/data/grasp_reduced.yaml
+              --trials 1 --report ${CMAKE_CURRENT_BINARY_DIR}/grasp_one_trial --no-progress)
+    set_tests_properties(sanitizer.grasp_one_trial PROPERTIES TIMEOUT 1200 COST 600)
+    add_test(NAME sanitizer.surprise_one_touch_per_case
+      COMMAND contactfusion surprise --scenario ${PROJECT_SOURCE_DIR}/tests/predictor/validation/data/surprise_one_touch.yaml
+              --report ${CMAKE_CURRENT_BINARY_DIR}/surprise_one_touch --no-progress)
+    set_tests_properties(sanitizer.surprise_one_touch_per_case PROPERTIES TIMEOUT 1200 COST 900)
+  endif()
 
   # The server and the simulated robot as two processes over loopback DDS: the contacts
   # received equal, bit for bit, a replay of the server's own recording. Each DDS test has
