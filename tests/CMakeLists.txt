@@ -195,10 +195,12 @@ if(CONTACTFUSION_BUILD_TESTS)
     COMMAND contactfusion replay ${PROJECT_SOURCE_DIR}/config/examples/readings.jsonl)
   set_tests_properties(cli.replay_example PROPERTIES PASS_REGULAR_EXPRESSION "\"link\":\"finger1_distal\"")
   # replay streams: cycles come out of a pipe while its input is still open.
+  # (It waits for that cycle rather than killing replay after a fixed 7 s, which a sanitizer's
+  # slower start exceeded.)
   add_test(NAME cli.replay_streams_in_a_pipe
-    COMMAND sh -c "( head -n 30 \"$2\"; sleep 9 ) | timeout 7 \"$1\" replay - > \"$3\"; grep -q stamp_ns \"$3\" && echo streamed"
-            sh ${cf} ${PROJECT_SOURCE_DIR}/config/examples/readings.jsonl ${CMAKE_CURRENT_BINARY_DIR}/replay_pipe.json)
-  set_tests_properties(cli.replay_streams_in_a_pipe PROPERTIES PASS_REGULAR_EXPRESSION "streamed")
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/predictor/cli/replay_pipe_test.py ${cf}
+            ${PROJECT_SOURCE_DIR}/config/examples/readings.jsonl)
+  set_tests_properties(cli.replay_streams_in_a_pipe PROPERTIES PASS_REGULAR_EXPRESSION "streamed" TIMEOUT 600)
   # A corpus of bad and extreme inputs across the commands: each a clear error naming what is
   # wrong, in time, no signal, no file touched that was not to be written.
   add_test(NAME cli.hostile_inputs
