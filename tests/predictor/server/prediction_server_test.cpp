@@ -225,7 +225,7 @@ TEST(PredictionServerTest, EveryWrenchsCycleCarriesItsOwnStampWhenAnotherTopicRu
   const std::string what = "of " + std::to_string(kSteps) + " wrenches, " + std::to_string(missing) +
                            " had no cycle of their own stamp, " + std::to_string(several) + " several";
   // Real time: under a sanitizer the instrumented server falls behind and best-effort samples
-  // can be dropped (CI's ASan run, its cores shared: 3 of 200 with the 2 s hold), so there
+  // can be dropped (a fresh-clone ASan run beside a build: 3 of 200 wrong with the 2 s hold), so there
   // nine in ten must be exact; without one, every one.
   if (test::kSanitized) EXPECT_GE(kSteps - missing - several, kSteps * 9 / 10) << what;
   else EXPECT_EQ(missing + several, 0) << what;
