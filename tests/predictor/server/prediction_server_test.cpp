@@ -174,7 +174,7 @@ TEST(PredictionServerTest, AClientOnThePublishersParticipantHasTheFirstWrenchsCy
 TEST(PredictionServerTest, EveryWrenchsCycleCarriesItsOwnStampWhenAnotherTopicRunsAhead) {
   // The hold is what this test is not about: a stall of the publishing thread beyond 50 ms
   // (CI's loaded cores under a sanitizer: 42 of 200 once) releases joint states past wrenches
-  // still to come, as it must in real time. Two seconds keep the order exact whatever the load.
+  // still to come, as it must in real time. Two seconds keep such stalls from reordering them.
   RunningServer s("", 2000);
   Robot robot;
   std::mutex mutex;
