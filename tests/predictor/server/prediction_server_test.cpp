@@ -227,8 +227,8 @@ TEST(PredictionServerTest, EveryWrenchsCycleCarriesItsOwnStampWhenAnotherTopicRu
                            " had no cycle of their own stamp, " + std::to_string(several) + " several";
   // Real time, as the flood test: exact only without a sanitizer. Instrumented, the server
   // falls behind and best-effort samples are lost (measured under ASan: 3 of 200 wrong beside a
-  // build; alone, 37 missing and 1 doubled in one of three runs, 0 in the others — the doubled
-  // one not yet explained), so there the counts are printed, not asserted.
+  // build; alone, 10–37 missing and 1 doubled in each of four runs — the doubled one not yet
+  // explained), so there the counts are printed, not asserted.
   if (!test::kSanitized) EXPECT_EQ(missing + several, 0) << what;
   else std::printf("%s\n", what.c_str());
 }
