@@ -23,7 +23,7 @@ Eigen::Isometry3d Apply(const Eigen::Isometry3d& X0, const Eigen::Matrix<double,
 
 RefinedPose RefinePose(const scene::ObjectSdf& sdf, const scene::PoseEstimate& prior,
                        const std::vector<Eigen::Vector3d>& contacts_W, const RefinerConfig& config,
-                       const std::vector<double>& sigmas) {
+                       const std::vector<double>& sigmas, const std::vector<TouchPatch>& patches) {
   using Vector6d = Eigen::Matrix<double, 6, 1>;
   const scene::Matrix6d information =
       (prior.covariance + 1e-9 * scene::Matrix6d::Identity()).ldlt().solve(scene::Matrix6d::Identity());
@@ -39,13 +39,28 @@ RefinedPose RefinePose(const scene::ObjectSdf& sdf, const scene::PoseEstimate& p
       H = information;
       Vector6d g = information * delta;
       cost = delta.dot(information * delta);
-      for (std::size_t i = 0; i < contacts_W.size(); ++i) {
-        const Eigen::Vector3d& c = contacts_W[i];
-        const double w = sigmas.empty() ? w_default : 1.0 / (sigmas[i] * sigmas[i]);
-        if (!c.allFinite() || !std::isfinite(w)) continue;  // a point or σ that says nothing
+      // Point i < contacts_W.size() is a contact; beyond, patch i − size as its nearest point.
+      for (std::size_t i = 0; i < contacts_W.size() + patches.size(); ++i) {
+        Eigen::Vector3d c = Eigen::Vector3d::Zero();
+        double w, d = std::numeric_limits<double>::infinity();
+        Eigen::Vector3d grad_O = Eigen::Vector3d::Zero();
+        if (i < contacts_W.size()) {
+          c = contacts_W[i];
+          w = sigmas.empty() ? w_default : 1.0 / (sigmas[i] * sigmas[i]);
+          if (!c.allFinite() || !std::isfinite(w)) continue;  // a point or σ that says nothing
+          d = sdf.Distance(Rt * (c - X.translation()), &grad_O);
+        } else {
+          const TouchPatch& patch = patches[i - contacts_W.size()];
+          w = 1.0 / (patch.sigma * patch.sigma);
+          for (const Eigen::Vector3d& q : patch.points_W) {
+            if (!q.allFinite()) continue;
+            Eigen::Vector3d g;
+            const double dq = sdf.Distance(Rt * (q - X.translation()), &g);
+            if (dq < d) d = dq, c = q, grad_O = g;
+          }
+          if (!std::isfinite(d) || !std::isfinite(w)) continue;
+        }
         const Eigen::Vector3d v = c - X.translation();
-        Eigen::Vector3d grad_O;
-        const double d = sdf.Distance(Rt * v, &grad_O);
         // ∂q/∂δp = −Rᵀ, ∂q/∂δθ = Rᵀ [v]× for q = Rᵀ Exp(−δθ)(c − p − δp) at the current pose.
         Eigen::Matrix<double, 1, 6> J;
         J.head<3>() = -grad_O.transpose() * Rt;

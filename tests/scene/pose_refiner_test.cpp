@@ -110,5 +110,50 @@ TEST(SceneRefinerTest, ThreeContactsFixTheBoxPosition) {
   EXPECT_GE(good, static_cast<int>(0.5 * best * 50));  // and ours is not far from the bound
 }
 
+// A fingertip (a 1 cm sphere) touches three faces of a box; each touch is known only as a
+// place on the fingertip 50° around from where it really touched (a contact localised 8 mm
+// off), so the place lies 3.6 mm outside the face. As points, the places pull the box out by
+// that much; as the fingertip's surface around them (TouchPatch: touches somewhere, penetrates
+// nowhere) the touches are unbiased.
+TEST(SceneRefinerTest, ATouchAsTheRobotsSurfaceAroundItsPlaceIsUnbiasedWhereThePlaceIsNot) {
+  const std::vector<scene::PlacedGeometry> shapes{{scene::Geometry::Box({0.08, 0.12, 0.2}), Eigen::Isometry3d::Identity()}};
+  const scene::ObjectSdf sdf(shapes, 0.005, 0.05);
+  Eigen::Isometry3d truth = Eigen::Isometry3d::Identity();
+  truth.translation() = Eigen::Vector3d(0.6, 0.25, 0.75);
+  const double r = 0.01, off = 50 * M_PI / 180;
+  // Each face: its outward normal and a point on it (object frame).
+  const std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> faces{
+      {{1, 0, 0}, {0.04, 0.01, 0.02}}, {{0, -1, 0}, {-0.01, -0.06, 0.03}}, {{0, 0, 1}, {0.01, 0.02, 0.1}}};
+  std::vector<Eigen::Vector3d> places;
+  std::vector<TouchPatch> patches;
+  for (const auto& [n, on_face] : faces) {
+    const Eigen::Vector3d centre = truth * (on_face + r * n);
+    const Eigen::Vector3d t = n.unitOrthogonal();
+    places.push_back(centre + r * (-std::cos(off) * n + std::sin(off) * t));
+    TouchPatch patch;
+    for (int i = 0; i < 24; ++i)  // the fingertip's surface: a 15° latitude–longitude grid
+      for (int j = 0; j < 12; ++j) {
+        const double lon = i * M_PI / 12, lat = -M_PI / 2 + (j + 0.5) * M_PI / 12;
+        const Eigen::Vector3d q = centre + r * Eigen::Vector3d(std::cos(lat) * std::cos(lon), std::cos(lat) * std::sin(lon), std::sin(lat));
+        if ((q - places.back()).norm() <= 0.03) patch.points_W.push_back(q);
+      }
+    patches.push_back(patch);
+  }
+  for (const Eigen::Vector3d& place : places) EXPECT_NEAR(sdf.Distance(truth.inverse() * place), r * (1 - std::cos(off)), 5e-4);
+  scene::PoseEstimate prior;
+  prior.X_WO = truth;
+  prior.X_WO.translation() += Eigen::Vector3d(0.015, -0.01, 0.012);
+  prior.covariance.setZero();
+  prior.covariance.diagonal() << 4e-4, 4e-4, 4e-4, 1e-6, 1e-6, 1e-6;  // position free, rotation known
+  RefinerConfig config;
+  config.contact_sigma = 0.003;
+  const double as_points = (RefinePose(sdf, prior, places, config).estimate.X_WO.translation() - truth.translation()).norm();
+  const double as_patches = (RefinePose(sdf, prior, {}, config, {}, patches).estimate.X_WO.translation() - truth.translation()).norm();
+  std::printf("three touches 8 mm off their contacts: position error as points %.1f mm, as patches %.1f mm\n", as_points * 1e3,
+              as_patches * 1e3);
+  EXPECT_GT(as_points, 0.005) << "each place pulls its face out by 3.6 mm";
+  EXPECT_LT(as_patches, 0.0015) << "the fingertip's surface touches the face where it really did";
+}
+
 }  // namespace
 }  // namespace contactfusion::scene

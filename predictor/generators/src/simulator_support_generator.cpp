@@ -106,12 +106,21 @@ void SimulatorSupportGenerator::Observe(const std::vector<Eigen::Vector3d>& poin
   for (std::size_t e = 0; e < objects_.size(); ++e) UpdatePosterior(e);
 }
 
-void SimulatorSupportGenerator::SetTouches(int object, const std::vector<Eigen::Vector3d>& places, double sigma) {
+void SimulatorSupportGenerator::SetTouches(int object, const std::vector<Eigen::Vector3d>& places, double sigma,
+                                           const std::vector<scene::TouchPatch>& patches) {
   mirror_->Snapshot(&snapshot_);
   for (std::size_t e = 0; e < objects_.size(); ++e)
     if (objects_[e] == object) {
       touches_.resize(objects_.size());
-      touches_[e] = places;
+      patches_.resize(objects_.size());
+      // A place with a patch of points enters as the patch, any other as the point.
+      touches_[e].clear();
+      patches_[e].clear();
+      for (std::size_t i = 0; i < places.size(); ++i)
+        if (i < patches.size() && !patches[i].points_W.empty())
+          patches_[e].push_back(patches[i]);
+        else
+          touches_[e].push_back(places[i]);
       touch_sigma_ = sigma;
       UpdatePosterior(e);
     }
@@ -122,8 +131,9 @@ void SimulatorSupportGenerator::SetTouches(int object, const std::vector<Eigen::
 void SimulatorSupportGenerator::UpdatePosterior(std::size_t e) {
   Posterior& post = posterior_[e];
   const std::vector<Eigen::Vector3d>& touches = e < touches_.size() ? touches_[e] : no_points_;
+  const std::vector<scene::TouchPatch>& patches = e < patches_.size() ? patches_[e] : no_patches_;
   const bool depth = static_cast<int>(assigned_[e].size()) >= config_.depth_min_points;
-  post.valid = depth || !touches.empty();
+  post.valid = depth || !touches.empty() || !patches.empty();
   if (!post.valid) return;
   points_.clear();
   sigmas_.clear();
@@ -138,7 +148,7 @@ void SimulatorSupportGenerator::UpdatePosterior(std::size_t e) {
   refiner.multi_start = false;
   refiner.max_iterations = 15;
   post.prior = snapshot_.objects[objects_[e]];
-  post.posterior = scene::RefinePose(*sdf_[e], post.prior, points_, refiner, sigmas_).estimate;
+  post.posterior = scene::RefinePose(*sdf_[e], post.prior, points_, refiner, sigmas_, patches).estimate;
 }
 
 void SimulatorSupportGenerator::ObserveFreeSpace(const fusion::NullRegion& seen_through, const scene::SphereModel& robot) {

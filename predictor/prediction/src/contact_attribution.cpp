@@ -1,6 +1,7 @@
 #include "contactfusion/prediction/contact_attribution.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "contactfusion/common/keep_storage.hpp"
@@ -40,13 +41,7 @@ void ContactAttributor::Attribute(Timestamp stamp, const std::vector<fusion::Con
       a.link = scene::LinkIndex(nearest_link);
       a.p_L = data.X_WL[static_cast<std::size_t>(nearest_link)].inverse() * c.centroid_W;
       // The outward normal: the gradient of the robot's distance field at the contact.
-      const double h = 0.002;
-      Eigen::Vector3d g;
-      for (int i = 0; i < 3; ++i) {
-        Eigen::Vector3d d = Eigen::Vector3d::Zero();
-        d[i] = h;
-        g[i] = spheres_.SignedDistance(c.centroid_W + d, 0.1) - spheres_.SignedDistance(c.centroid_W - d, 0.1);
-      }
+      const Eigen::Vector3d g = Gradient(c.centroid_W);
       if (g.norm() > 0) {
         a.n_W = g.normalized();
         a.surface_W = c.centroid_W - distance * a.n_W;
@@ -96,6 +91,48 @@ void ContactAttributor::Attribute(Timestamp stamp, const std::vector<fusion::Con
   common::ResizeKeepingStorage(&previous_, out->size(), &spare_previous_);
   std::copy(out->begin(), out->end(), previous_.begin());  // element-wise: their storage is reused
   previous_objects_ = snapshot.objects;
+}
+
+Eigen::Vector3d ContactAttributor::Gradient(const Eigen::Vector3d& p_W) const {
+  const double h = 0.002;
+  Eigen::Vector3d g;
+  for (int i = 0; i < 3; ++i) {
+    Eigen::Vector3d d = Eigen::Vector3d::Zero();
+    d[i] = h;
+    g[i] = spheres_.SignedDistance(p_W + d, 0.1) - spheres_.SignedDistance(p_W - d, 0.1);
+  }
+  return g;
+}
+
+// The disc's points go onto the surface by three Newton steps along the distance gradient;
+// the patch is then moved by the place's own offset from that surface, so that it passes
+// through the place: the place was on the robot's surface when touched, and the robot may
+// have moved off since (a touch's episode ends a few cycles into the retreat).
+void ContactAttributor::SurfacePatch(const Eigen::Vector3d& center_W, double radius, double spacing,
+                                     std::vector<Eigen::Vector3d>* out) const {
+  out->clear();
+  const auto onto_surface = [&](Eigen::Vector3d q) {
+    for (int it = 0; it < 3; ++it) {
+      const Eigen::Vector3d gq = Gradient(q);
+      if (!(gq.norm() > 0)) break;
+      q -= spheres_.SignedDistance(q, 0.1) * gq.normalized();
+    }
+    return q;
+  };
+  const Eigen::Vector3d g = Gradient(center_W);
+  if (!(g.norm() > 0) || !(spacing > 0) || !center_W.allFinite()) return;
+  const Eigen::Vector3d on = onto_surface(center_W);
+  if (std::abs(spheres_.SignedDistance(on, 0.1)) >= 0.001) return;
+  const Eigen::Vector3d shift = center_W - on;
+  const Eigen::Vector3d n = g.normalized();
+  const Eigen::Vector3d t1 = n.unitOrthogonal(), t2 = n.cross(t1);
+  const int k = static_cast<int>(radius / spacing);
+  for (int i = -k; i <= k; ++i)
+    for (int j = -k; j <= k; ++j) {
+      if (i * i + j * j > k * k) continue;
+      const Eigen::Vector3d q = onto_surface(on + spacing * (i * t1 + j * t2));
+      if (std::abs(spheres_.SignedDistance(q, 0.1)) < 0.001) out->push_back(q + shift);
+    }
 }
 
 }  // namespace contactfusion::predictor

@@ -204,14 +204,21 @@ void PredictionService::OnCycle(Timestamp stamp) {
 
 // Scene refinement from earlier touches (TouchEpisodes): each place where an object was
 // touched joins the camera's points in the simulator's posterior of that object (one MAP
-// estimate from the mirror's estimate, the depth points and the touches, each point with its
-// σ), so a touch is weighed against what the camera sees rather than replacing it.
-// The rule where they disagree: a place is kept when its distance to the surface of the
-// current belief is within 3σ of what both allow, √(σ_touch² + σ_belief²); beyond, it is not
-// where this object was touched (a felt contact on a neighbouring finger, another object) and
-// is left out rather than bending the pose towards it.
+// estimate from the mirror's estimate, the depth points and the touches, each with its σ), so
+// a touch is weighed against what the camera sees rather than replacing it.
+// A touch enters as the robot's surface around its place (scene::TouchPatch), not as the
+// place: the place is the contact's estimate, good to kTouchSigma, and every robot surface
+// point but the true one lies outside the object, so a place taken as on the object's surface
+// pushes that surface out (by 5–11 mm, measured). The patch says what is known — the object
+// touched the robot somewhere within 3σ of the place and penetrates it nowhere — and is built
+// when the place is, at that cycle's pose of the robot.
+// The rule where touch and camera disagree: a place is kept when its distance to the surface
+// of the current belief is within 3σ of what both allow, √(σ_touch² + σ_belief²); beyond, it
+// is not where this object was touched (a felt contact on a neighbouring finger, another
+// object) and is left out rather than bending the pose towards it.
 void PredictionService::RefineFromTouches(CycleOutput* cycle) {
-  constexpr double kTouchSigma = 0.01;  // m: a condensed contact's place is good to about a centimetre
+  constexpr double kTouchSigma = 0.01;     // m: a condensed contact's place is good to about a centimetre
+  constexpr double kPatchSpacing = 0.003;  // m: finer than the object field's grid
   CycleOutput& out = *cycle;
   touches_->Observe(out.contacts, 0.01, [&](int object, const Eigen::Vector3d& place) {
     const scene::ObjectSdf* sdf = simulator_->Sdf(object);
@@ -222,7 +229,12 @@ void PredictionService::RefineFromTouches(CycleOutput* cycle) {
   });
   for (const auto& [object, points] : touches_->places()) {
     if (simulator_->Sdf(object) == nullptr || refined_with_[object] == points.size()) continue;
-    simulator_->SetTouches(object, points, kTouchSigma);
+    std::vector<scene::TouchPatch>& patches = patches_[object];
+    while (patches.size() < points.size()) {  // the new places, at this cycle's pose of the robot
+      patches.emplace_back();
+      attributor_->SurfacePatch(points[patches.size() - 1], 3 * kTouchSigma, kPatchSpacing, &patches.back().points_W);
+    }
+    simulator_->SetTouches(object, points, kTouchSigma, patches);
     out.refined.emplace_back(object, simulator_->SamplingEstimate(object));
     refined_with_[object] = points.size();
   }

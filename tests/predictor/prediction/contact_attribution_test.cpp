@@ -63,5 +63,34 @@ TEST_F(ContactAttributionTest, SurfacePointIsTheCentroidMovedOntoTheRobot) {
   EXPECT_EQ(far.surface_W, far.contact.centroid_W);
 }
 
+// The touch model of refinement: the robot's surface around a place, passing through it. At a
+// place 4 mm off the fingertip (the robot has since moved away) the patch is the fingertip's
+// surface moved out by those 4 mm: every point on the moved surface, within the radius, the
+// place among them; where no robot surface is near there is no patch.
+TEST_F(ContactAttributionTest, SurfacePatchIsTheRobotsSurfaceAroundThePlaceThroughIt) {
+  ContactAttributor attributor(&mirror_);
+  std::vector<AttributedContact> out;
+  std::vector<ContactEvent> events;
+  attributor.Attribute(Timestamp(10), {At(tip_)}, mirror_.kinematics(), &out, &events);
+  ASSERT_EQ(out.size(), 1u);
+  scene::SphereModel spheres(mirror_.model());
+  spheres.Update(mirror_.kinematics());
+  const Eigen::Vector3d shift = 0.004 * out[0].n_W;
+  const Eigen::Vector3d place = out[0].surface_W + shift;
+  std::vector<Eigen::Vector3d> patch;
+  attributor.SurfacePatch(place, 0.03, 0.003, &patch);
+  ASSERT_GT(patch.size(), 100u) << "a 3 cm disc at 3 mm spacing has about 300 points";
+  EXPECT_LE(patch.size(), 320u);
+  double nearest = 1.0;
+  for (const Eigen::Vector3d& q : patch) {
+    nearest = std::min(nearest, (q - place).norm());
+    EXPECT_LT((q - place).norm(), 0.045) << "a point far beyond the radius";
+    EXPECT_NEAR(spheres.SignedDistance(q - shift), 0.0, 1e-3) << "a point off the robot's (moved) surface";
+  }
+  EXPECT_LT(nearest, 1e-3) << "the patch passes through the place";
+  attributor.SurfacePatch(tip_ + Eigen::Vector3d(0, 0, 0.5), 0.03, 0.003, &patch);
+  EXPECT_TRUE(patch.empty()) << "no robot surface within reach";
+}
+
 }  // namespace
 }  // namespace contactfusion::predictor

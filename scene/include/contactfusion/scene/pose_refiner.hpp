@@ -25,6 +25,16 @@ struct RefinerConfig {
   bool multi_start{true};
 };
 
+/// A touch given as the robot's surface around where it was felt (world points) rather than as
+/// one point: the object touched that surface somewhere and penetrates it nowhere, so the
+/// minimum of its signed distance over the patch is 0. Unbiased where a single robot surface
+/// point is not — every robot surface point but the true contact lies outside the object, so a
+/// point off the contact says "the surface is further out" (measured: 5–11 mm mean).
+struct TouchPatch {
+  std::vector<Eigen::Vector3d> points_W;
+  double sigma{0.003};  ///< of the minimum's zero (m): the simulator's penetration, the field's grid
+};
+
 struct RefinedPose {
   scene::PoseEstimate estimate;  ///< MAP pose and the covariance H⁻¹ (same δ convention as the mirror)
   int iterations{0};
@@ -35,8 +45,9 @@ struct RefinedPose {
 ///      prior is regularised with 1e-9 m² / rad²).
 /// `sigmas`, when not empty, gives each point its own σ (m) instead of config.contact_sigma
 /// (depth points and touches in one estimate). @pre sigmas empty or one per point, each > 0.
+/// `patches`: touches, each a residual min over its points (TouchPatch), beside the points.
 RefinedPose RefinePose(const scene::ObjectSdf& sdf, const scene::PoseEstimate& prior,
                        const std::vector<Eigen::Vector3d>& contacts_W, const RefinerConfig& config = {},
-                       const std::vector<double>& sigmas = {});
+                       const std::vector<double>& sigmas = {}, const std::vector<TouchPatch>& patches = {});
 
 }  // namespace contactfusion::scene

@@ -22,6 +22,7 @@
 #include "contactfusion/fusion/voxel_key.hpp"
 #include "contactfusion/scene/indices.hpp"
 #include "contactfusion/scene/object_sdf.hpp"
+#include "contactfusion/scene/pose_refiner.hpp"
 #include "contactfusion/scene/scene_mirror.hpp"
 #include "contactfusion/scene/sphere_model.hpp"
 #include "contactfusion/scene/surface_samples.hpp"
@@ -77,7 +78,11 @@ class SimulatorSupportGenerator {
   /// Places where the robot touched object `object` (its surface passes through each, to
   /// about `sigma`): from now on its posterior is given its depth points and these together
   /// (scene refinement), recomputed at once; an empty list drops them.
-  void SetTouches(int object, const std::vector<Eigen::Vector3d>& places, double sigma);
+  /// `patches`, when given, one per place: the touch as the robot's surface around the place
+  /// (scene::TouchPatch), which then stands for it; a place without one (or with an empty
+  /// one) enters as the point.
+  void SetTouches(int object, const std::vector<Eigen::Vector3d>& places, double sigma,
+                  const std::vector<scene::TouchPatch>& patches = {});
   bool Absent(int object) const;
   /// The distribution the sampled mode draws object `object` from (prior or posterior).
   const scene::PoseEstimate& SamplingEstimate(int object) const;
@@ -133,6 +138,8 @@ class SimulatorSupportGenerator {
   std::vector<Eigen::Matrix4d> core_pose_;                // per entry: the estimate they were seen at
   std::vector<std::vector<Eigen::Vector3d>> touches_;     // per entry (SetTouches)
   double touch_sigma_{0.01};
+  std::vector<std::vector<scene::TouchPatch>> patches_;  // per entry (SetTouches)
+  const std::vector<scene::TouchPatch> no_patches_;
   std::vector<Eigen::Vector3d> points_, no_points_;      // UpdatePosterior's, reused
   std::vector<double> sigmas_;
   void UpdatePosterior(std::size_t entry);

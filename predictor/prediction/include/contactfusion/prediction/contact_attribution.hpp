@@ -60,7 +60,16 @@ class ContactAttributor {
   void Attribute(Timestamp stamp, const std::vector<fusion::Contact>& contacts, const scene::KinematicsData& data,
                  std::vector<AttributedContact>* out, std::vector<ContactEvent>* events);
 
+  /// Points of the robot's surface (as of the last Attribute) within about `radius` of
+  /// `center_W`, `spacing` apart: a disc in the tangent plane there, each point moved along
+  /// the robot's distance gradient onto its surface, the whole then moved to pass through
+  /// `center_W` (a place on the robot's surface when it was touched). The touch model of
+  /// scene refinement (scene::TouchPatch). Empty where no robot surface is near.
+  void SurfacePatch(const Eigen::Vector3d& center_W, double radius, double spacing, std::vector<Eigen::Vector3d>* out) const;
+
  private:
+  Eigen::Vector3d Gradient(const Eigen::Vector3d& p_W) const;  // of the robot's distance, unnormalised
+
   const scene::SceneMirror* mirror_;
   double match_radius_;
   scene::SphereModel spheres_;

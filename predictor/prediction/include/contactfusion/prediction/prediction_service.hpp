@@ -257,6 +257,7 @@ class PredictionService {
   // Places touched per object (refinement input), and how many were used last.
   std::unique_ptr<TouchEpisodes> touches_;
   std::map<int, std::size_t> refined_with_;
+  std::map<int, std::vector<scene::TouchPatch>> patches_;  // per object, one per place of touches_
 
   std::map<std::string, fusion::SourceSettings> built_settings_;
   StageTimes times_;
