@@ -14,6 +14,8 @@
 #include "contactfusion/io/scene_config_yaml.hpp"
 #include "contactfusion/scene/collision_world.hpp"
 #include "contactfusion/scene/kinematics.hpp"
+#include "contactfusion/scene/object_sdf.hpp"
+#include "contactfusion/scene/pose_refiner.hpp"
 #include "contactfusion/scene/ray_caster.hpp"
 #include "contactfusion/scene/sphere_model.hpp"
 
@@ -135,11 +137,64 @@ void BM_SphereModelDistances(benchmark::State& state) {
       benchmark::Counter(1000.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
+// The depth posterior with touches, as the simulator recomputes it on each depth image: a box
+// seen by 300 depth points (σ 1 cm, Cauchy 1 cm) and touched 5 times, each touch as its place
+// (the baseline) or as the robot's surface around it (TouchPatch: a 3 cm disc at 3 mm,
+// ~300 points, each a distance per iteration). 15 iterations, one start, as the simulator's.
+struct RefineInput {
+  ObjectSdf sdf{{{Geometry::Box({0.08, 0.12, 0.2}), Eigen::Isometry3d::Identity()}}, 0.005, 0.05};
+  PoseEstimate prior;
+  std::vector<Eigen::Vector3d> depth, places;
+  std::vector<TouchPatch> patches;
+  RefineInput() {
+    prior.X_WO.translation() = Eigen::Vector3d(0.6, 0.25, 0.75);
+    prior.covariance.setZero();
+    prior.covariance.diagonal() << 4e-4, 4e-4, 4e-4, 1.2e-3, 1.2e-3, 1.2e-3;
+    const Eigen::Vector3d half(0.04, 0.06, 0.1);
+    for (int k = 0; k < 300; ++k) {  // on the faces seen from +x, −y and +z
+      const int face = k % 3;
+      Eigen::Vector3d p(half.x() * std::sin(1.3 * k), half.y() * std::cos(0.7 * k), half.z() * std::sin(0.31 * k));
+      p[face] = face == 1 ? -half[face] : half[face];
+      depth.push_back(prior.X_WO * p + Eigen::Vector3d(0.01, -0.005, 0.008));
+    }
+    for (int t = 0; t < 5; ++t) {
+      const Eigen::Vector3d n = Eigen::Vector3d::Unit(t % 3) * (t % 3 == 1 ? -1.0 : 1.0);
+      const Eigen::Vector3d place = prior.X_WO * (half.cwiseProduct(n) + Eigen::Vector3d(0.01 * t, 0.005, -0.01 * t).cwiseProduct(Eigen::Vector3d::Ones() - n.cwiseAbs()));
+      places.push_back(place);
+      TouchPatch patch;
+      const Eigen::Vector3d t1 = n.unitOrthogonal(), t2 = n.cross(t1);
+      for (int i = -10; i <= 10; ++i)
+        for (int j = -10; j <= 10; ++j)
+          if (i * i + j * j <= 100) patch.points_W.push_back(place + 0.003 * (i * t1 + j * t2));
+      patches.push_back(patch);
+    }
+  }
+};
+
+void RefineWithTouches(benchmark::State& state, bool as_patches) {
+  static const RefineInput in;
+  RefinerConfig config;
+  config.robust_scale = 0.01;
+  config.multi_start = false;
+  config.max_iterations = 15;
+  std::vector<Eigen::Vector3d> points = in.depth;
+  if (!as_patches) points.insert(points.end(), in.places.begin(), in.places.end());
+  const std::vector<double> sigmas(points.size(), 0.01);
+  for (auto _ : state) {
+    const RefinedPose r = RefinePose(in.sdf, in.prior, points, config, sigmas, as_patches ? in.patches : std::vector<TouchPatch>{});
+    benchmark::DoNotOptimize(r.estimate.X_WO.data());
+  }
+}
+void BM_RefineTouchesAsPlaces(benchmark::State& s) { RefineWithTouches(s, false); }
+void BM_RefineTouchesAsPatches(benchmark::State& s) { RefineWithTouches(s, true); }
+
 BENCHMARK(BM_KinematicsAndWorldUpdate)->Unit(benchmark::kMicrosecond)->MinTime(0.5);
 BENCHMARK(BM_KinematicsFiniteDifferenceJacobian)->Unit(benchmark::kMicrosecond)->MinTime(0.5);
 BENCHMARK(BM_SceneUpdateAndContacts)->Unit(benchmark::kMicrosecond)->MinTime(0.5);
 BENCHMARK(BM_SceneUpdateAllPairDistances)->Unit(benchmark::kMicrosecond)->MinTime(0.5);
 BENCHMARK(BM_SphereModelDistances)->Unit(benchmark::kMicrosecond)->MinTime(0.5);
+BENCHMARK(BM_RefineTouchesAsPlaces)->Unit(benchmark::kMicrosecond)->MinTime(0.5);
+BENCHMARK(BM_RefineTouchesAsPatches)->Unit(benchmark::kMicrosecond)->MinTime(0.5);
 
 }  // namespace
 }  // namespace contactfusion::scene
@@ -157,6 +212,9 @@ int main(int argc, char** argv) {
   if (us.count("BM_SceneUpdateAndContacts") && us.count("BM_SceneUpdateAllPairDistances"))
     std::printf("  ratio all-pair distances / broadphase contacts = %.1fx\n",
                 us["BM_SceneUpdateAllPairDistances"] / us["BM_SceneUpdateAndContacts"]);
+  if (us.count("BM_RefineTouchesAsPlaces") && us.count("BM_RefineTouchesAsPatches"))
+    std::printf("  ratio 5 touches as patches / as places (depth posterior, 300 points) = %.1fx\n",
+                us["BM_RefineTouchesAsPatches"] / us["BM_RefineTouchesAsPlaces"]);
   benchmark::Shutdown();
   return 0;
 }

@@ -217,18 +217,25 @@ TEST(PredictionServerTest, EveryWrenchsCycleCarriesItsOwnStampWhenAnotherTopicRu
   std::lock_guard<std::mutex> lock(mutex);
   std::map<std::int64_t, int> per_stamp;
   for (std::int64_t st : stamps) ++per_stamp[st];
-  int missing = 0, several = 0;
+  // A silence: 4 or more stamps in a row without a cycle — wrenches lost for the F/T's
+  // silence_timeout (5 ms), after which it no longer gates.
+  int missing = 0, several = 0, silences = 0, run = 0;
   for (int ms = 1; ms <= kSteps; ++ms) {
     const int n = per_stamp[t0 + ms * 1'000'000LL];
     missing += n == 0;
     several += n > 1;
+    run = n == 0 ? run + 1 : 0;
+    silences += run == 4;
   }
   const std::string what = "of " + std::to_string(kSteps) + " wrenches, " + std::to_string(missing) +
-                           " had no cycle of their own stamp, " + std::to_string(several) + " several";
+                           " had no cycle of their own stamp, " + std::to_string(several) + " several; " +
+                           std::to_string(silences) + " silences of the F/T";
   // Real time, as the flood test: exact only without a sanitizer. Instrumented, the server
-  // falls behind and best-effort samples are lost (measured under ASan: 3 of 200 wrong beside a
-  // build; alone, 10–37 missing and 1 doubled in each of four runs — the doubled one not yet
-  // explained), so there the counts are printed, not asserted.
+  // falls behind and best-effort samples are lost (measured under ASan alone: 10–37 missing of
+  // 200 in four runs, and 1 stamp with several cycles in each), so there the counts are printed,
+  // not asserted. A stamp with several cycles is the silence rule's: 5 ms without a wrench and
+  // the F/T no longer gates, so the joint state and then the simulator's batch of the first
+  // wrench after the silence each fire a cycle of that stamp before the wrench's own.
   if (!test::kSanitized) EXPECT_EQ(missing + several, 0) << what;
   else std::printf("%s\n", what.c_str());
 }
