@@ -32,6 +32,10 @@ robot:
     fy: 262.5
     cx: 159.5
     cy: 119.5
+    # m per axis: how far the kinematics may put the hand from where this camera sees things.
+    # The validation's mirror has every joint origin off by U(±2 mm) per axis: the palm is 10
+    # joints from the torso, the camera 1, so their difference has σ = 2 mm · √(11/3) = 3.8 mm.
+    hand_eye_sigma: 0.004
   compliant_joints:               # passive joints and their stiffness (N·m/rad)
     - {joint: finger1_distal_joint, stiffness: 0.5}
     - {joint: finger2_distal_joint, stiffness: 0.5}

@@ -9,9 +9,10 @@
 namespace contactfusion::scene {
 namespace {
 
+using Vector6d = Eigen::Matrix<double, 6, 1>;
 
 // The pose for a deviation δ = [δp, δθ] from the prior mean: (p0 + δp, Exp(δθ) R0).
-Eigen::Isometry3d Apply(const Eigen::Isometry3d& X0, const Eigen::Matrix<double, 6, 1>& d) {
+Eigen::Isometry3d Apply(const Eigen::Isometry3d& X0, const Vector6d& d) {
   Eigen::Isometry3d X = X0;
   X.translation() += d.head<3>();
   const Eigen::Vector3d w = d.tail<3>();
@@ -19,86 +20,116 @@ Eigen::Isometry3d Apply(const Eigen::Isometry3d& X0, const Eigen::Matrix<double,
   return X;
 }
 
-}  // namespace
+struct Problem {
+  const scene::ObjectSdf& sdf;
+  const scene::PoseEstimate& prior;
+  const std::vector<Eigen::Vector3d>& contacts_W;
+  const RefinerConfig& config;
+  const std::vector<double>& sigmas;
+  const std::vector<TouchPatch>& patches;
+};
 
-RefinedPose RefinePose(const scene::ObjectSdf& sdf, const scene::PoseEstimate& prior,
-                       const std::vector<Eigen::Vector3d>& contacts_W, const RefinerConfig& config,
-                       const std::vector<double>& sigmas, const std::vector<TouchPatch>& patches) {
-  using Vector6d = Eigen::Matrix<double, 6, 1>;
-  const scene::Matrix6d information =
-      (prior.covariance + 1e-9 * scene::Matrix6d::Identity()).ldlt().solve(scene::Matrix6d::Identity());
-  const double w_default = 1.0 / (config.contact_sigma * config.contact_sigma);
+// The prior's information on the N unknowns (a singular prior regularised with 1e-9).
+template <int N>
+Eigen::Matrix<double, N, N> Information(const Problem& p) {
+  Eigen::Matrix<double, N, N> information = Eigen::Matrix<double, N, N>::Zero();
+  information.template topLeftCorner<6, 6>() =
+      (p.prior.covariance + 1e-9 * scene::Matrix6d::Identity()).ldlt().solve(scene::Matrix6d::Identity());
+  if constexpr (N == 9)
+    information.template bottomRightCorner<3, 3>() =
+        Eigen::Matrix3d::Identity() / (p.config.touch_offset_sigma * p.config.touch_offset_sigma);
+  return information;
+}
 
-  // Gauss–Newton from `delta`; returns the final cost and leaves H at the solution.
-  auto solve = [&](Vector6d delta, scene::Matrix6d* H_out, int* iterations) {
-    scene::Matrix6d H = information;
-    double cost = 0;
-    for (int it = 0; it < config.max_iterations; ++it) {
-      const Eigen::Isometry3d X = Apply(prior.X_WO, delta);
-      const Eigen::Matrix3d Rt = X.linear().transpose();
-      H = information;
-      Vector6d g = information * delta;
-      cost = delta.dot(information * delta);
-      // Point i < contacts_W.size() is a contact; beyond, patch i − size as its nearest point.
-      for (std::size_t i = 0; i < contacts_W.size() + patches.size(); ++i) {
-        Eigen::Vector3d c = Eigen::Vector3d::Zero();
-        double w, d = std::numeric_limits<double>::infinity();
-        Eigen::Vector3d grad_O = Eigen::Vector3d::Zero();
-        if (i < contacts_W.size()) {
-          c = contacts_W[i];
-          w = sigmas.empty() ? w_default : 1.0 / (sigmas[i] * sigmas[i]);
-          if (!c.allFinite() || !std::isfinite(w)) continue;  // a point or σ that says nothing
-          d = sdf.Distance(Rt * (c - X.translation()), &grad_O);
-        } else {
-          const TouchPatch& patch = patches[i - contacts_W.size()];
-          w = 1.0 / (patch.sigma * patch.sigma);
-          for (const Eigen::Vector3d& q : patch.points_W) {
-            if (!q.allFinite()) continue;
-            Eigen::Vector3d g;
-            const double dq = sdf.Distance(Rt * (q - X.translation()), &g);
-            if (dq < d) d = dq, c = q, grad_O = g;
-          }
-          if (!std::isfinite(d) || !std::isfinite(w)) continue;
+// Gauss–Newton on N = 6 (the pose) or 9 unknowns (the pose and the touches' offset b, which
+// moves every patch point q to q + b) from `delta`; returns the final cost and the solution,
+// and leaves H at it.
+template <int N>
+std::pair<double, Eigen::Matrix<double, N, 1>> Solve(const Problem& p, Eigen::Matrix<double, N, 1> delta,
+                                                    Eigen::Matrix<double, N, N>* H_out, int* iterations) {
+  using Vector = Eigen::Matrix<double, N, 1>;
+  using Matrix = Eigen::Matrix<double, N, N>;
+  const Matrix information = Information<N>(p);
+  const double w_default = 1.0 / (p.config.contact_sigma * p.config.contact_sigma);
+  Matrix H = information;
+  double cost = 0;
+  for (int it = 0; it < p.config.max_iterations; ++it) {
+    const Eigen::Isometry3d X = Apply(p.prior.X_WO, delta.template head<6>());
+    const Eigen::Matrix3d Rt = X.linear().transpose();
+    Eigen::Vector3d b = Eigen::Vector3d::Zero();
+    if constexpr (N == 9) b = delta.template tail<3>();
+    H = information;
+    Vector g = information * delta;
+    cost = delta.dot(information * delta);
+    // Point i < contacts_W.size() is a contact; beyond, patch i − size as its nearest point.
+    for (std::size_t i = 0; i < p.contacts_W.size() + p.patches.size(); ++i) {
+      Eigen::Vector3d c = Eigen::Vector3d::Zero();
+      double w, d = std::numeric_limits<double>::infinity();
+      Eigen::Vector3d grad_O = Eigen::Vector3d::Zero();
+      const bool patch = i >= p.contacts_W.size();
+      if (!patch) {
+        c = p.contacts_W[i];
+        w = p.sigmas.empty() ? w_default : 1.0 / (p.sigmas[i] * p.sigmas[i]);
+        if (!c.allFinite() || !std::isfinite(w)) continue;  // a point or σ that says nothing
+        d = p.sdf.Distance(Rt * (c - X.translation()), &grad_O);
+      } else {
+        const TouchPatch& touch = p.patches[i - p.contacts_W.size()];
+        w = 1.0 / (touch.sigma * touch.sigma);
+        for (const Eigen::Vector3d& q : touch.points_W) {
+          if (!q.allFinite()) continue;
+          Eigen::Vector3d gq;
+          const double dq = p.sdf.Distance(Rt * (q + b - X.translation()), &gq);
+          if (dq < d) d = dq, c = q + b, grad_O = gq;
         }
-        const Eigen::Vector3d v = c - X.translation();
-        // ∂q/∂δp = −Rᵀ, ∂q/∂δθ = Rᵀ [v]× for q = Rᵀ Exp(−δθ)(c − p − δp) at the current pose.
-        Eigen::Matrix<double, 1, 6> J;
-        J.head<3>() = -grad_O.transpose() * Rt;
-        J.tail<3>() = grad_O.transpose() * Rt * Skew(v);
-        // Cauchy: ρ(d) = c² log(1 + d²/c²), weight ρ'/(2d) = 1 / (1 + d²/c²) (IRLS).
-        const double c2 = config.robust_scale * config.robust_scale;
-        const double wi = c2 > 0 ? w / (1.0 + d * d / c2) : w;
-        H += wi * J.transpose() * J;
-        g += wi * J.transpose() * d;
-        cost += c2 > 0 ? w * c2 * std::log1p(d * d / c2) : w * d * d;
+        if (!std::isfinite(d) || !std::isfinite(w)) continue;
       }
-      const Vector6d step = -H.ldlt().solve(g);
-      if (!step.allFinite()) break;  // keep the last finite pose
-      delta += step;
-      *iterations = it + 1;
-      if (step.norm() < 1e-7) break;
+      const Eigen::Vector3d v = c - X.translation();
+      // ∂q/∂δp = −Rᵀ, ∂q/∂δθ = Rᵀ [v]× for q = Rᵀ Exp(−δθ)(c − p − δp) at the current pose;
+      // a patch point also moves with b: ∂q/∂b = Rᵀ.
+      Eigen::Matrix<double, 1, N> J = Eigen::Matrix<double, 1, N>::Zero();
+      J.template head<3>() = -grad_O.transpose() * Rt;
+      J.template segment<3>(3) = grad_O.transpose() * Rt * Skew(v);
+      if constexpr (N == 9)
+        if (patch) J.template tail<3>() = grad_O.transpose() * Rt;
+      // Cauchy: ρ(d) = c² log(1 + d²/c²), weight ρ'/(2d) = 1 / (1 + d²/c²) (IRLS).
+      const double c2 = p.config.robust_scale * p.config.robust_scale;
+      const double wi = c2 > 0 ? w / (1.0 + d * d / c2) : w;
+      H += wi * J.transpose() * J;
+      g += wi * J.transpose() * d;
+      cost += c2 > 0 ? w * c2 * std::log1p(d * d / c2) : w * d * d;
     }
-    *H_out = H;
-    return std::make_pair(cost, delta);
-  };
+    const Vector step = -H.ldlt().solve(g);
+    if (!step.allFinite()) break;  // keep the last finite pose
+    delta += step;
+    *iterations = it + 1;
+    if (step.norm() < 1e-7) break;
+  }
+  *H_out = H;
+  return std::make_pair(cost, delta);
+}
 
-  // Contacts near an edge of the prior pose can be pulled onto the wrong face: start from the
-  // prior mean and from ±1σ along each translation axis, keep the lowest posterior cost.
-  std::vector<Vector6d> starts{Vector6d::Zero()};
-  for (int a = 0; a < 3 && config.multi_start; ++a)
+// Contacts near an edge of the prior pose can be pulled onto the wrong face: start from the
+// prior mean and from ±1σ along each translation axis, keep the lowest posterior cost. The
+// estimate's covariance is that of the pose's unknowns (the first six) of H⁻¹.
+template <int N>
+RefinedPose Refine(const Problem& p) {
+  using Vector = Eigen::Matrix<double, N, 1>;
+  using Matrix = Eigen::Matrix<double, N, N>;
+  std::vector<Vector> starts{Vector::Zero()};
+  for (int a = 0; a < 3 && p.config.multi_start; ++a)
     for (double sign : {-1.0, 1.0}) {
-      Vector6d s = Vector6d::Zero();
-      s[a] = sign * std::sqrt(std::max(prior.covariance(a, a), 0.0));
+      Vector s = Vector::Zero();
+      s[a] = sign * std::sqrt(std::max(p.prior.covariance(a, a), 0.0));
       if (s[a] != 0) starts.push_back(s);
     }
   RefinedPose out;
   double best = std::numeric_limits<double>::infinity();
-  scene::Matrix6d best_H = information;
-  Vector6d best_delta = Vector6d::Zero();
-  for (const Vector6d& start : starts) {
-    scene::Matrix6d H;
+  Matrix best_H = Information<N>(p);
+  Vector best_delta = Vector::Zero();
+  for (const Vector& start : starts) {
+    Matrix H;
     int iterations = 0;
-    const auto [cost, delta] = solve(start, &H, &iterations);
+    const auto [cost, delta] = Solve<N>(p, start, &H, &iterations);
     out.iterations += iterations;
     if (cost < best && delta.allFinite() && H.allFinite()) {
       best = cost;
@@ -106,22 +137,48 @@ RefinedPose RefinePose(const scene::ObjectSdf& sdf, const scene::PoseEstimate& p
       best_delta = delta;
     }
   }
-  out.estimate.X_WO = Apply(prior.X_WO, best_delta);
-  out.estimate.covariance = best_H.ldlt().solve(scene::Matrix6d::Identity());
+  const Matrix covariance = best_H.ldlt().solve(Matrix::Identity());
+  out.estimate.X_WO = Apply(p.prior.X_WO, best_delta.template head<6>());
+  out.estimate.covariance = covariance.template topLeftCorner<6, 6>();
   out.estimate.covariance = 0.5 * (out.estimate.covariance + out.estimate.covariance.transpose());
-  out.estimate.stamp = prior.stamp;
-  double sum = 0;
-  if (!out.estimate.X_WO.matrix().allFinite() || !out.estimate.covariance.allFinite()) {
-    out.estimate = prior;  // nothing finite came of it: the prior stands
+  out.estimate.stamp = p.prior.stamp;
+  out.as_touched = out.estimate;
+  if constexpr (N == 9) {
+    out.touch_offset = best_delta.template tail<3>();
+    // (δp − b, δθ): A = [I 0 −I; 0 I 0].
+    Eigen::Matrix<double, 6, 9> A = Eigen::Matrix<double, 6, 9>::Zero();
+    A.template leftCols<6>().setIdentity();
+    A.template rightCols<3>().template topRows<3>() = -Eigen::Matrix3d::Identity();
+    out.as_touched.X_WO.translation() -= out.touch_offset;
+    out.as_touched.covariance = A * covariance * A.transpose();
+    out.as_touched.covariance = 0.5 * (out.as_touched.covariance + out.as_touched.covariance.transpose());
   }
+  if (!out.estimate.X_WO.matrix().allFinite() || !out.estimate.covariance.allFinite() ||
+      !out.as_touched.X_WO.matrix().allFinite() || !out.as_touched.covariance.allFinite()) {
+    out.estimate = p.prior;  // nothing finite came of it: the prior stands
+    out.as_touched = p.prior;
+    out.touch_offset.setZero();
+  }
+  double sum = 0;
   std::size_t used = 0;
-  for (const auto& c : contacts_W)
+  for (const auto& c : p.contacts_W)
     if (c.allFinite()) {
-      sum += std::pow(sdf.Distance(out.estimate.X_WO.inverse() * c), 2);
+      sum += std::pow(p.sdf.Distance(out.estimate.X_WO.inverse() * c), 2);
       ++used;
     }
   out.rms_distance = used == 0 ? 0.0 : std::sqrt(sum / static_cast<double>(used));
   return out;
+}
+
+}  // namespace
+
+RefinedPose RefinePose(const scene::ObjectSdf& sdf, const scene::PoseEstimate& prior,
+                       const std::vector<Eigen::Vector3d>& contacts_W, const RefinerConfig& config,
+                       const std::vector<double>& sigmas, const std::vector<TouchPatch>& patches) {
+  const Problem problem{sdf, prior, contacts_W, config, sigmas, patches};
+  // The offset is only estimated where there are touches to move and a σ that lets it.
+  const bool offset = config.touch_offset_sigma > 0 && std::isfinite(config.touch_offset_sigma) && !patches.empty();
+  return offset ? Refine<9>(problem) : Refine<6>(problem);
 }
 
 }  // namespace contactfusion::scene

@@ -79,6 +79,8 @@ ConfigProblems Validate(const RobotConfig& c) {
     need("fy", d.fy, d.fy > 0, "the focal length in pixels (> 0)");
     need("cx", d.cx, d.cx >= 0 && (d.width < 1 || d.cx <= d.width), "the principal point in pixels, within the width");
     need("cy", d.cy, d.cy >= 0 && (d.height < 1 || d.cy <= d.height), "the principal point in pixels, within the height");
+    if (!(d.hand_eye_sigma >= 0 && d.hand_eye_sigma < 1))
+      p.push_back({"depth_camera.hand_eye_sigma", Text(d.hand_eye_sigma), "a σ in m, >= 0 and < 1"});
   }
   for (std::size_t i = 0; i < c.compliant_joints.size(); ++i)
     if (!(c.compliant_joints[i].stiffness > 0))
@@ -160,6 +162,7 @@ Robot BuildRobot(const RobotConfig& config, const std::string& config_dir, const
     cam.fy = d.fy;
     cam.cx = d.cx;
     cam.cy = d.cy;
+    cam.hand_eye_sigma = d.hand_eye_sigma;
     robot.depth_camera = cam;
   }
   for (std::size_t i = 0; i < config.compliant_joints.size(); ++i) {

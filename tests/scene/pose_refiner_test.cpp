@@ -155,5 +155,61 @@ TEST(SceneRefinerTest, ATouchAsTheRobotsSurfaceAroundItsPlaceIsUnbiasedWhereTheP
   EXPECT_LT(as_patches, 0.0015) << "the fingertip's surface touches the face where it really did";
 }
 
+// The hand–eye offset: a camera sees three faces of a box where it is; a hand whose kinematics
+// is 6 mm off touches the same faces (each touch the hand's surface there, a disc tangent to
+// the face, in the hand's frame). Taken in one frame the touches drag the box toward the hand;
+// with their common offset estimated (σ 4 mm per axis) most of the disagreement is the
+// offset's: one touch per face at σ 3 mm gives it σ_b² / (σ_b² + σ²) = 64 % of it, and the box,
+// seen by the camera, moves far less. As touched, the box is near where the hand finds it.
+TEST(SceneRefinerTest, TheHandsOffsetFromTheCameraIsTheRobotsNotTheObjects) {
+  const std::vector<scene::PlacedGeometry> shapes{{scene::Geometry::Box({0.08, 0.12, 0.2}), Eigen::Isometry3d::Identity()}};
+  const scene::ObjectSdf sdf(shapes, 0.005, 0.05);
+  Eigen::Isometry3d truth = Eigen::Isometry3d::Identity();
+  truth.translation() = Eigen::Vector3d(0.6, 0.25, 0.75);
+  const Eigen::Vector3d hand_error(0.004, -0.003, 0.0035);  // the hand's kinematics, against the camera
+  const std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> faces{  // outward normal, a point on it (O)
+      {{1, 0, 0}, {0.04, 0.01, 0.02}}, {{0, -1, 0}, {-0.01, -0.06, 0.03}}, {{0, 0, 1}, {0.01, 0.02, 0.1}}};
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> across(-0.03, 0.03);
+  std::normal_distribution<double> depth_noise(0.0, 0.002);
+  std::vector<Eigen::Vector3d> seen;
+  std::vector<TouchPatch> touches;
+  for (const auto& [n, on_face] : faces) {
+    const Eigen::Vector3d t = n.unitOrthogonal(), s = n.cross(t);
+    for (int i = 0; i < 20; ++i)  // the camera: points on the face, off it by its noise
+      seen.push_back(truth * (on_face + across(rng) * t + across(rng) * s + depth_noise(rng) * n));
+    TouchPatch patch;
+    for (int i = -4; i <= 4; ++i)
+      for (int j = -4; j <= 4; ++j) patch.points_W.push_back(truth * (on_face + 0.003 * (i * t + j * s)) + hand_error);
+    touches.push_back(patch);
+  }
+  scene::PoseEstimate prior;
+  prior.X_WO = truth;
+  prior.X_WO.translation() += Eigen::Vector3d(0.015, -0.01, 0.012);
+  prior.covariance.setZero();
+  prior.covariance.diagonal() << 4e-4, 4e-4, 4e-4, 1e-6, 1e-6, 1e-6;
+  RefinerConfig config;
+  config.multi_start = false;
+  const std::vector<double> sigmas(seen.size(), 0.01);
+  const RefinedPose one_frame = RefinePose(sdf, prior, seen, config, sigmas, touches);
+  config.touch_offset_sigma = 0.004;
+  const RefinedPose offset = RefinePose(sdf, prior, seen, config, sigmas, touches);
+  const double camera_alone = (RefinePose(sdf, prior, seen, config, sigmas).estimate.X_WO.translation() - truth.translation()).norm();
+  const double dragged = (one_frame.estimate.X_WO.translation() - truth.translation()).norm();
+  const double kept = (offset.estimate.X_WO.translation() - truth.translation()).norm();
+  const double as_touched = (offset.as_touched.X_WO.translation() - (truth.translation() + hand_error)).norm();
+  std::printf("hand 6.2 mm off: box error camera alone %.1f mm, touches in one frame %.1f mm, with the offset %.1f mm; "
+              "as touched %.1f mm from where the hand finds it, offset (%.1f, %.1f, %.1f) mm\n",
+              camera_alone * 1e3, dragged * 1e3, kept * 1e3, as_touched * 1e3, offset.touch_offset.x() * 1e3,
+              offset.touch_offset.y() * 1e3, offset.touch_offset.z() * 1e3);
+  EXPECT_GT(dragged, 0.0015) << "in one frame the touches pull the box toward the hand";
+  EXPECT_LT(kept, 0.5 * dragged) << "the offset takes the disagreement";
+  EXPECT_NEAR(-offset.touch_offset.dot(hand_error) / hand_error.squaredNorm(), 0.64, 0.15);
+  EXPECT_LT(as_touched, (offset.estimate.X_WO.translation() - (truth.translation() + hand_error)).norm());
+  // Without touches there is nothing to offset: the estimate is the one-frame one.
+  EXPECT_TRUE(RefinePose(sdf, prior, seen, config, sigmas).as_touched.X_WO.isApprox(
+      RefinePose(sdf, prior, seen, config, sigmas).estimate.X_WO, 1e-12));
+}
+
 }  // namespace
 }  // namespace contactfusion::scene

@@ -147,8 +147,11 @@ void SimulatorSupportGenerator::UpdatePosterior(std::size_t e) {
   refiner.robust_scale = config_.depth_robust_scale;
   refiner.multi_start = false;
   refiner.max_iterations = 15;
+  refiner.touch_offset_sigma = config_.hand_eye_sigma;  // the prior is perception's, the camera's frame too
   post.prior = snapshot_.objects[objects_[e]];
-  post.posterior = scene::RefinePose(*sdf_[e], post.prior, points_, refiner, sigmas_, patches).estimate;
+  const scene::RefinedPose refined = scene::RefinePose(*sdf_[e], post.prior, points_, refiner, sigmas_, patches);
+  post.posterior = refined.estimate;
+  post.as_touched = refined.as_touched;
 }
 
 void SimulatorSupportGenerator::ObserveFreeSpace(const fusion::NullRegion& seen_through, const scene::SphereModel& robot) {
@@ -195,13 +198,21 @@ const scene::PoseEstimate& SimulatorSupportGenerator::SamplingEstimate(int objec
   return snapshot_.objects.at(static_cast<std::size_t>(object));
 }
 
-const scene::PoseEstimate& SimulatorSupportGenerator::FromSnapshot(std::size_t entry) const {
+const scene::PoseEstimate& SimulatorSupportGenerator::WorldEstimate(int object) const {
+  mirror_->Snapshot(&snapshot_);
+  for (std::size_t e = 0; e < objects_.size(); ++e)
+    if (objects_[e] == object) return FromSnapshot(e, false);
+  return snapshot_.objects.at(static_cast<std::size_t>(object));
+}
+
+const scene::PoseEstimate& SimulatorSupportGenerator::FromSnapshot(std::size_t entry, bool as_touched) const {
   const Posterior& post = posterior_[entry];
   const scene::PoseEstimate& prior = snapshot_.objects[static_cast<std::size_t>(objects_[entry])];
   // A posterior of an estimate since replaced (refinement, a new pose message) is stale.
   const bool current =
       post.valid && post.prior.X_WO.matrix() == prior.X_WO.matrix() && post.prior.covariance == prior.covariance;
-  return current && config_.condition_on_depth ? post.posterior : prior;
+  if (!current || !config_.condition_on_depth) return prior;
+  return as_touched ? post.as_touched : post.posterior;
 }
 
 const scene::ObjectSdf* SimulatorSupportGenerator::Sdf(int object) const {

@@ -102,6 +102,7 @@ void PredictionService::Build(ServiceSetup setup) {
     generators::SimulatorSupportConfig sim;
     sim.mode = config_.simulator == "mean_pose" ? generators::SimulatorSupportConfig::Mode::kMeanPose
                                                : generators::SimulatorSupportConfig::Mode::kSampled;
+    if (robot.depth_camera) sim.hand_eye_sigma = robot.depth_camera->hand_eye_sigma;
     simulator_ = std::make_unique<generators::SimulatorSupportGenerator>(mirror_.get(), sim, grid);
     // Its Support lives until the next prediction is due (and a half period more).
     plug("simulator", Source(support, std::max(0.01, 1.5 / config_.simulator_rate), 0.05 + 1.0 / config_.simulator_rate, false, false));
@@ -235,7 +236,7 @@ void PredictionService::RefineFromTouches(CycleOutput* cycle) {
       attributor_->SurfacePatch(points[patches.size() - 1], 3 * kTouchSigma, kPatchSpacing, &patches.back().points_W);
     }
     simulator_->SetTouches(object, points, kTouchSigma, patches);
-    out.refined.emplace_back(object, simulator_->SamplingEstimate(object));
+    out.refined.emplace_back(object, simulator_->WorldEstimate(object));  // the object's, not the hand's offset
     refined_with_[object] = points.size();
   }
 }
@@ -317,6 +318,11 @@ std::optional<Refusal> PredictionService::OnDepth(const generators::DepthImage& 
 
 scene::PoseEstimate PredictionService::ObjectBelief(scene::ObjectIndex object) const {
   if (simulator_ && simulator_->Sdf(object.value()) != nullptr) return simulator_->SamplingEstimate(object.value());
+  return mirror_->Snapshot().objects.at(object.value());
+}
+
+scene::PoseEstimate PredictionService::ObjectPose(scene::ObjectIndex object) const {
+  if (simulator_ && simulator_->Sdf(object.value()) != nullptr) return simulator_->WorldEstimate(object.value());
   return mirror_->Snapshot().objects.at(object.value());
 }
 

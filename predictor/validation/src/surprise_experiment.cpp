@@ -35,7 +35,7 @@ struct TouchTrace {
   bool contacts{false};                    // a contact was reported during the move
   std::optional<double> first_contact;     // s: the first cycle with a reported contact at or after the true contact
   TouchRowResult measured;                 // the measuring cycle's contacts, scored
-  std::optional<scene::PoseEstimate> belief;  // the target's belief after the touch (ObjectBelief)
+  std::optional<scene::PoseEstimate> belief;  // the target's pose after the touch (ObjectPose)
 };
 
 // One row replays every touch of the case in order; `target` names each touch's object.
@@ -100,7 +100,7 @@ std::vector<TouchTrace> Replay(const Setup& s, const RowConfig& row, const std::
       }
     }
     if (target) {
-      trace.belief = svc.ObjectBelief(*target);
+      trace.belief = svc.ObjectPose(*target);  // in the world: the hand–eye offset is the robot's
     }
   }
   return traces;

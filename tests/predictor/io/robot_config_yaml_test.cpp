@@ -85,6 +85,19 @@ TEST(RobotConfigYamlTest, CameraIntrinsicsAreRequiredAndACameraMayBeFixedInTheWo
   ASSERT_TRUE(robot.depth_camera);
   EXPECT_EQ(robot.depth_camera->link, -1);  // fixed in the world: X_LC is its world pose
   EXPECT_NEAR(robot.depth_camera->X_LC.translation().x(), 1.5, 1e-12);
+  EXPECT_EQ(robot.depth_camera->hand_eye_sigma, 0.0);  // left out: the kinematics and the camera agree
+}
+
+// The hand–eye σ is a length: a negative one, or one of a metre and more, is named.
+TEST(RobotConfigYamlTest, TheHandEyeSigmaIsReadAndABadOneNamed) {
+  const std::string arm = std::string(CONTACTFUSION_SOURCE_DIR) + "/config/robots/builtin/arm.urdf";
+  const std::string camera = "  depth_camera: {link: head_camera, width: 64, height: 48, fx: 50, fy: 50, cx: 31.5, cy: 23.5, hand_eye_sigma: ";
+  const scene::Robot robot = LoadRobot(test::WriteTempFile("he.yaml", "robot:\n  urdfs: [{file: " + arm + "}]\n" + camera + "0.004}\n"));
+  ASSERT_TRUE(robot.depth_camera);
+  EXPECT_EQ(robot.depth_camera->hand_eye_sigma, 0.004);
+  for (const char* bad : {"-0.001", "2"})
+    EXPECT_THROWS_MESSAGE(LoadRobot(test::WriteTempFile("he_bad.yaml", "robot:\n  urdfs: [{file: " + arm + "}]\n" + camera + bad + "}\n")),
+                          LoadError, std::string("depth_camera.hand_eye_sigma: got ") + bad);
 }
 
 }  // namespace

@@ -23,6 +23,12 @@ struct RefinerConfig {
   /// Also start from ±1σ along each translation axis and keep the best (few points near an
   /// edge can fall onto the wrong face); false: from the prior mean only.
   bool multi_start{true};
+  /// > 0: the patches were felt by a robot whose kinematics may put its hand off from the frame
+  /// of the other points (the camera's) by one translation, σ per axis (m) — the hand–eye
+  /// calibration. That translation is estimated beside the pose (RefinedPose::touch_offset), so
+  /// where touches and camera disagree by about that much the offset takes it, not the object.
+  /// 0: touches and points in one frame.
+  double touch_offset_sigma{0.0};
 };
 
 /// A touch given as the robot's surface around where it was felt (world points) rather than as
@@ -37,6 +43,12 @@ struct TouchPatch {
 
 struct RefinedPose {
   scene::PoseEstimate estimate;  ///< MAP pose and the covariance H⁻¹ (same δ convention as the mirror)
+  /// Where a patch point q lies in the other points' frame: q + touch_offset (0 unless
+  /// RefinerConfig::touch_offset_sigma > 0).
+  Eigen::Vector3d touch_offset{Eigen::Vector3d::Zero()};
+  /// The pose in the touching robot's frame — translated by −touch_offset, its covariance that
+  /// of the difference — what that robot's kinematics must aim at (= estimate when no offset).
+  scene::PoseEstimate as_touched;
   int iterations{0};
   double rms_distance{0.0};  ///< of the contacts to the refined surface (m)
 };

@@ -114,11 +114,16 @@ struct DepthCameraConfig {
   int height{0};
   double fx{0}, fy{0};
   double cx{-1}, cy{-1};
+  /// m per axis: how far the robot's kinematics may put its hand from where this camera sees
+  /// things (the hand–eye calibration); touches and camera disagreeing by about this much is
+  /// the robot's error, not the object's. 0: exact.
+  double hand_eye_sigma{0.0};
 
   template <class Archive>
   void Serialize(Archive* a) {
     a->Visit("link", &link);
     a->Visit("pose", &pose);
+    a->Visit("hand_eye_sigma", &hand_eye_sigma);
     a->Visit("width", &width);
     a->Visit("height", &height);
     a->Visit("fx", &fx);
@@ -193,6 +198,7 @@ struct DepthCamera {
   Eigen::Isometry3d X_LC{Eigen::Isometry3d::Identity()};
   int width{0}, height{0};
   double fx{0}, fy{0}, cx{0}, cy{0};
+  double hand_eye_sigma{0};  ///< m per axis (DepthCameraConfig::hand_eye_sigma)
 };
 
 /// The robot ready to use: model, base pose and resolved sensors.

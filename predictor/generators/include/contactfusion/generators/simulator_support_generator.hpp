@@ -46,6 +46,11 @@ struct SimulatorSupportConfig {
   double depth_robust_scale{0.01};  ///< m, Cauchy scale: points of other things lose their pull
   int depth_max_points{60};       ///< per object, evenly subsampled (bounds cost and overconfidence)
   int depth_min_points{10};       ///< fewer constrain too little: the prior is used
+  /// m per axis: how far the robot's kinematics may put its hand from where the camera sees
+  /// things (the hand–eye calibration). With touches, their common offset is estimated within
+  /// it (scene::RefinerConfig::touch_offset_sigma): the object's pose stays where the camera
+  /// puts it and the prediction takes it where the hand felt it. 0: one frame.
+  double hand_eye_sigma{0.0};
 };
 
 class SimulatorSupportGenerator {
@@ -84,8 +89,12 @@ class SimulatorSupportGenerator {
   void SetTouches(int object, const std::vector<Eigen::Vector3d>& places, double sigma,
                   const std::vector<scene::TouchPatch>& patches = {});
   bool Absent(int object) const;
-  /// The distribution the sampled mode draws object `object` from (prior or posterior).
+  /// The distribution the sampled mode draws object `object` from (prior or posterior): where
+  /// the robot's own kinematics finds it, its touches' offset from the camera taken out.
   const scene::PoseEstimate& SamplingEstimate(int object) const;
+  /// The object's pose in the world as the camera sees it (prior or posterior): = the
+  /// SamplingEstimate but for the touches' offset (SimulatorSupportConfig::hand_eye_sigma).
+  const scene::PoseEstimate& WorldEstimate(int object) const;
 
   /// A robot surface point that the mirror puts inside an object (at its mean pose).
   struct Penetration {
@@ -103,7 +112,8 @@ class SimulatorSupportGenerator {
 
  private:
   void Accumulate(const scene::KinematicsData& data, int object, int sample, const Eigen::Isometry3d& X_WO);
-  const scene::PoseEstimate& FromSnapshot(std::size_t entry) const;  // SamplingEstimate on snapshot_
+  // SamplingEstimate (as touched) or WorldEstimate on snapshot_.
+  const scene::PoseEstimate& FromSnapshot(std::size_t entry, bool as_touched = true) const;
 
   const scene::SceneMirror* mirror_;
   SimulatorSupportConfig config_;
@@ -127,7 +137,8 @@ class SimulatorSupportGenerator {
   struct Posterior {
     bool valid{false};
     scene::PoseEstimate prior;  // the estimate it was computed from
-    scene::PoseEstimate posterior;
+    scene::PoseEstimate posterior;   // in the world (the camera's frame)
+    scene::PoseEstimate as_touched;  // in the robot's kinematics (= posterior without touches)
   };
   std::vector<Posterior> posterior_;                     // per entry of objects_
   std::vector<std::vector<Eigen::Vector3d>> assigned_;    // per entry: its observed points

@@ -107,7 +107,8 @@ struct CycleOutput {
   fusion::RejectionCounts rejected;  ///< since the previous cycle
   /// Objects whose belief this cycle refined from their touches: the simulator's posterior
   /// given the mirror's estimate, the camera's points and the touches (the mirror's estimate
-  /// itself stays what perception sent: counting the touches and the camera once each).
+  /// itself stays what perception sent: counting the touches and the camera once each), in
+  /// the world (ObjectPose).
   std::vector<std::pair<scene::ObjectIndex, scene::PoseEstimate>> refined;
 };
 
@@ -191,7 +192,13 @@ class PredictionService {
   const scene::SceneMirror& mirror() const { return *mirror_; }
   /// What the simulator predicts object `object` from: the depth posterior once the camera
   /// has seen it, else the mirror's estimate. @pre a mirror object.
+  /// In the robot's kinematics: where its hand would touch the object, so what a controller
+  /// reaching with those kinematics aims at.
   scene::PoseEstimate ObjectBelief(scene::ObjectIndex object) const;
+  /// The object's pose in the world, as the camera sees it, refined by the touches with the
+  /// hand–eye offset between the two taken out (what CycleOutput::refined carries): = the
+  /// ObjectBelief where the robot's depth camera has hand_eye_sigma 0. @pre a mirror object.
+  scene::PoseEstimate ObjectPose(scene::ObjectIndex object) const;
   /// The latest cycle's robot surface points that the mirror puts inside an object (at its
   /// estimate), however shallow; the surprise detector applies its margin. Empty without the
   /// simulator.
