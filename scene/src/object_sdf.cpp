@@ -79,6 +79,18 @@ ObjectSdf::ObjectSdf(const std::vector<PlacedGeometry>& shapes, double resolutio
         }
         values_[static_cast<std::size_t>((x * n_.y() + y) * n_.z() + z)] = static_cast<float>(d);
       }
+  // The field's steepest step along each axis bounds that axis's derivative of the trilinear
+  // interpolant, so their norm bounds its slope; beyond the grid the distance to it adds 1.
+  Eigen::Vector3d steepest = Eigen::Vector3d::Zero();
+  for (int x = 0; x < n_.x(); ++x)
+    for (int y = 0; y < n_.y(); ++y)
+      for (int z = 0; z < n_.z(); ++z) {
+        const double v = At(x, y, z);
+        if (x + 1 < n_.x()) steepest.x() = std::max(steepest.x(), std::abs(At(x + 1, y, z) - v));
+        if (y + 1 < n_.y()) steepest.y() = std::max(steepest.y(), std::abs(At(x, y + 1, z) - v));
+        if (z + 1 < n_.z()) steepest.z() = std::max(steepest.z(), std::abs(At(x, y, z + 1) - v));
+      }
+  lipschitz_ = steepest.norm() / h_ + 1.0;
 }
 
 double ObjectSdf::Distance(const Eigen::Vector3d& p_O, Eigen::Vector3d* gradient) const {

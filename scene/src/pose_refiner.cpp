@@ -29,6 +29,51 @@ struct Problem {
   const std::vector<TouchPatch>& patches;
 };
 
+// The minimum of the distance over each patch's points, with what the previous iterations
+// learnt of every point (see Solve).
+class PatchSearch {
+ public:
+  explicit PatchSearch(const std::vector<TouchPatch>& patches) : patches_(patches), argmin_(patches.size(), kNone) {
+    std::size_t n = 0;
+    for (const TouchPatch& patch : patches) first_.push_back(n), n += patch.points_W.size();
+    u_last_.resize(n);
+    d_last_.assign(n, std::numeric_limits<double>::quiet_NaN());  // NaN: never evaluated
+  }
+
+  // min over q of d(Rt (q + b − t)); its point q into *point, its gradient into *gradient.
+  double Minimum(const scene::ObjectSdf& sdf, std::size_t k, const Eigen::Matrix3d& Rt, const Eigen::Vector3d& b,
+                 const Eigen::Vector3d& t, bool bounded, Eigen::Vector3d* point, Eigen::Vector3d* gradient) {
+    const std::vector<Eigen::Vector3d>& q = patches_[k].points_W;
+    const double L = sdf.lipschitz();
+    double best = std::numeric_limits<double>::infinity();
+    std::size_t best_j = kNone;
+    auto evaluate = [&](std::size_t j, const Eigen::Vector3d& u) {
+      Eigen::Vector3d g;
+      const double d = sdf.Distance(u, &g);
+      u_last_[first_[k] + j] = u;
+      d_last_[first_[k] + j] = d;
+      if (d < best || (d == best && j < best_j)) best = d, best_j = j, *point = q[j], *gradient = g;
+    };
+    if (argmin_[k] != kNone) evaluate(argmin_[k], Rt * (q[argmin_[k]] + b - t));  // likely the minimum again
+    for (std::size_t j = 0; j < q.size(); ++j) {
+      if (j == argmin_[k] || !q[j].allFinite()) continue;
+      const Eigen::Vector3d u = Rt * (q[j] + b - t);
+      const double last = d_last_[first_[k] + j];
+      if (bounded && std::isfinite(last) && last - L * (u - u_last_[first_[k] + j]).norm() > best) continue;
+      evaluate(j, u);
+    }
+    argmin_[k] = best_j;
+    return best_j == kNone ? std::numeric_limits<double>::infinity() : best;
+  }
+
+ private:
+  static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+  const std::vector<TouchPatch>& patches_;
+  std::vector<std::size_t> argmin_, first_;
+  std::vector<Eigen::Vector3d> u_last_;
+  std::vector<double> d_last_;
+};
+
 // The prior's information on the N unknowns (a singular prior regularised with 1e-9).
 template <int N>
 Eigen::Matrix<double, N, N> Information(const Problem& p) {
@@ -53,6 +98,12 @@ std::pair<double, Eigen::Matrix<double, N, 1>> Solve(const Problem& p, Eigen::Ma
   const double w_default = 1.0 / (p.config.contact_sigma * p.config.contact_sigma);
   Matrix H = information;
   double cost = 0;
+  // Each patch's minimum, found without evaluating every point each iteration: a point last
+  // evaluated at u_last (object frame) with distance d_last is at least d_last − L |u − u_last|
+  // now (L = the field's Lipschitz bound), so where that exceeds the best found it cannot be
+  // the minimum and is skipped. The minimum, its point and gradient are exactly those of the
+  // full search (the earliest point among equal distances, as in order).
+  PatchSearch search(p.patches);
   for (int it = 0; it < p.config.max_iterations; ++it) {
     const Eigen::Isometry3d X = Apply(p.prior.X_WO, delta.template head<6>());
     const Eigen::Matrix3d Rt = X.linear().transpose();
@@ -73,14 +124,10 @@ std::pair<double, Eigen::Matrix<double, N, 1>> Solve(const Problem& p, Eigen::Ma
         if (!c.allFinite() || !std::isfinite(w)) continue;  // a point or σ that says nothing
         d = p.sdf.Distance(Rt * (c - X.translation()), &grad_O);
       } else {
-        const TouchPatch& touch = p.patches[i - p.contacts_W.size()];
-        w = 1.0 / (touch.sigma * touch.sigma);
-        for (const Eigen::Vector3d& q : touch.points_W) {
-          if (!q.allFinite()) continue;
-          Eigen::Vector3d gq;
-          const double dq = p.sdf.Distance(Rt * (q + b - X.translation()), &gq);
-          if (dq < d) d = dq, c = q + b, grad_O = gq;
-        }
+        const std::size_t k = i - p.contacts_W.size();
+        w = 1.0 / (p.patches[k].sigma * p.patches[k].sigma);
+        d = search.Minimum(p.sdf, k, Rt, b, X.translation(), p.config.bound_patch_search, &c, &grad_O);
+        c += b;
         if (!std::isfinite(d) || !std::isfinite(w)) continue;
       }
       const Eigen::Vector3d v = c - X.translation();

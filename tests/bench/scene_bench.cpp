@@ -138,9 +138,10 @@ void BM_SphereModelDistances(benchmark::State& state) {
 }
 
 // The depth posterior with touches, as the simulator recomputes it on each depth image: a box
-// seen by 300 depth points (σ 1 cm, Cauchy 1 cm) and touched 5 times, each touch as its place
-// (the baseline) or as the robot's surface around it (TouchPatch: a 3 cm disc at 3 mm,
-// ~300 points, each a distance per iteration). 15 iterations, one start, as the simulator's.
+// seen by 300 depth points (σ 1 cm, Cauchy 1 cm) and touched 5 times by a fingertip, each touch
+// as its place (the baseline) or as the robot's surface around it (TouchPatch: the fingertip's
+// surface, 288 points, each a distance per iteration unless bounded). 15 iterations, one start,
+// as the simulator's.
 struct RefineInput {
   ObjectSdf sdf{{{Geometry::Box({0.08, 0.12, 0.2}), Eigen::Isometry3d::Identity()}}, 0.005, 0.05};
   PoseEstimate prior;
@@ -161,19 +162,23 @@ struct RefineInput {
       const Eigen::Vector3d n = Eigen::Vector3d::Unit(t % 3) * (t % 3 == 1 ? -1.0 : 1.0);
       const Eigen::Vector3d place = prior.X_WO * (half.cwiseProduct(n) + Eigen::Vector3d(0.01 * t, 0.005, -0.01 * t).cwiseProduct(Eigen::Vector3d::Ones() - n.cwiseAbs()));
       places.push_back(place);
-      TouchPatch patch;
-      const Eigen::Vector3d t1 = n.unitOrthogonal(), t2 = n.cross(t1);
-      for (int i = -10; i <= 10; ++i)
-        for (int j = -10; j <= 10; ++j)
-          if (i * i + j * j <= 100) patch.points_W.push_back(place + 0.003 * (i * t1 + j * t2));
+      TouchPatch patch;  // a 1 cm fingertip touching the face there: its surface, 288 points
+      const Eigen::Vector3d centre = place + prior.X_WO.linear() * (0.01 * n);
+      for (int i = 0; i < 24; ++i)
+        for (int j = 0; j < 12; ++j) {
+          const double lon = i * M_PI / 12, lat = -M_PI / 2 + (j + 0.5) * M_PI / 12;
+          patch.points_W.push_back(centre + 0.01 * Eigen::Vector3d(std::cos(lat) * std::cos(lon), std::cos(lat) * std::sin(lon), std::sin(lat)));
+        }
       patches.push_back(patch);
     }
   }
 };
 
-void RefineWithTouches(benchmark::State& state, bool as_patches) {
+void RefineWithTouches(benchmark::State& state, bool as_patches, double hand_eye_sigma = 0.0, bool bounded = true) {
   static const RefineInput in;
   RefinerConfig config;
+  config.bound_patch_search = bounded;  // false: every patch point every iteration
+  config.touch_offset_sigma = hand_eye_sigma;  // > 0: nine unknowns, the touches' offset too
   config.robust_scale = 0.01;
   config.multi_start = false;
   config.max_iterations = 15;
@@ -187,6 +192,8 @@ void RefineWithTouches(benchmark::State& state, bool as_patches) {
 }
 void BM_RefineTouchesAsPlaces(benchmark::State& s) { RefineWithTouches(s, false); }
 void BM_RefineTouchesAsPatches(benchmark::State& s) { RefineWithTouches(s, true); }
+void BM_RefineTouchesAsPatchesWithHandEyeOffset(benchmark::State& s) { RefineWithTouches(s, true, 0.004); }
+void BM_RefineTouchesAsPatchesFullSearch(benchmark::State& s) { RefineWithTouches(s, true, 0.0, false); }
 
 BENCHMARK(BM_KinematicsAndWorldUpdate)->Unit(benchmark::kMicrosecond)->MinTime(0.5);
 BENCHMARK(BM_KinematicsFiniteDifferenceJacobian)->Unit(benchmark::kMicrosecond)->MinTime(0.5);
@@ -195,6 +202,8 @@ BENCHMARK(BM_SceneUpdateAllPairDistances)->Unit(benchmark::kMicrosecond)->MinTim
 BENCHMARK(BM_SphereModelDistances)->Unit(benchmark::kMicrosecond)->MinTime(0.5);
 BENCHMARK(BM_RefineTouchesAsPlaces)->Unit(benchmark::kMicrosecond)->MinTime(0.5);
 BENCHMARK(BM_RefineTouchesAsPatches)->Unit(benchmark::kMicrosecond)->MinTime(0.5);
+BENCHMARK(BM_RefineTouchesAsPatchesWithHandEyeOffset)->Unit(benchmark::kMicrosecond)->MinTime(0.5);
+BENCHMARK(BM_RefineTouchesAsPatchesFullSearch)->Unit(benchmark::kMicrosecond)->MinTime(0.5);
 
 }  // namespace
 }  // namespace contactfusion::scene
@@ -215,6 +224,12 @@ int main(int argc, char** argv) {
   if (us.count("BM_RefineTouchesAsPlaces") && us.count("BM_RefineTouchesAsPatches"))
     std::printf("  ratio 5 touches as patches / as places (depth posterior, 300 points) = %.1fx\n",
                 us["BM_RefineTouchesAsPatches"] / us["BM_RefineTouchesAsPlaces"]);
+  if (us.count("BM_RefineTouchesAsPatches") && us.count("BM_RefineTouchesAsPatchesFullSearch"))
+    std::printf("  ratio every patch point / the bounded search (the same result) = %.1fx\n",
+                us["BM_RefineTouchesAsPatchesFullSearch"] / us["BM_RefineTouchesAsPatches"]);
+  if (us.count("BM_RefineTouchesAsPatches") && us.count("BM_RefineTouchesAsPatchesWithHandEyeOffset"))
+    std::printf("  ratio with the hand-eye offset estimated / without = %.2fx\n",
+                us["BM_RefineTouchesAsPatchesWithHandEyeOffset"] / us["BM_RefineTouchesAsPatches"]);
   benchmark::Shutdown();
   return 0;
 }

@@ -211,5 +211,49 @@ TEST(SceneRefinerTest, TheHandsOffsetFromTheCameraIsTheRobotsNotTheObjects) {
       RefinePose(sdf, prior, seen, config, sigmas).estimate.X_WO, 1e-12));
 }
 
+// The bounded search for a patch's minimum skips points, never the result: on the offset
+// test's box and touches, from a prior 2 cm off, every pose and covariance is that of the
+// search over every point, to the bit.
+TEST(SceneRefinerTest, TheBoundedPatchSearchGivesTheFullSearchsResultExactly) {
+  const std::vector<scene::PlacedGeometry> shapes{{scene::Geometry::Box({0.08, 0.12, 0.2}), Eigen::Isometry3d::Identity()}};
+  const scene::ObjectSdf sdf(shapes, 0.005, 0.05);
+  EXPECT_GT(sdf.lipschitz(), 1.9);  // a distance field: slope 1 along each axis, +1 beyond the grid
+  EXPECT_LT(sdf.lipschitz(), 2.8);
+  std::mt19937 rng(11);
+  std::normal_distribution<double> n(0.0, 1.0);
+  for (int trial = 0; trial < 20; ++trial) {
+    Eigen::Isometry3d truth = Eigen::Isometry3d::Identity();
+    truth.linear() = Eigen::AngleAxisd(0.2 * n(rng), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    truth.translation() = Eigen::Vector3d(0.6, 0.25, 0.75);
+    std::vector<TouchPatch> touches;
+    for (const Eigen::Vector3d& centre : {Eigen::Vector3d(0.05, 0.0, 0.02), Eigen::Vector3d(0.0, -0.07, 0.0), Eigen::Vector3d(0.0, 0.0, 0.11)}) {
+      TouchPatch patch;  // a 1 cm fingertip near each face, its surface within 3 cm
+      for (int i = 0; i < 24; ++i)
+        for (int j = 0; j < 12; ++j) {
+          const double lon = i * M_PI / 12, lat = -M_PI / 2 + (j + 0.5) * M_PI / 12;
+          patch.points_W.push_back(truth * (centre + 0.01 * Eigen::Vector3d(std::cos(lat) * std::cos(lon), std::cos(lat) * std::sin(lon), std::sin(lat))));
+        }
+      touches.push_back(patch);
+    }
+    scene::PoseEstimate prior;
+    prior.X_WO = truth;
+    prior.X_WO.translation() += 0.02 * Eigen::Vector3d(n(rng), n(rng), n(rng));
+    prior.covariance.setZero();
+    prior.covariance.diagonal() << 4e-4, 4e-4, 4e-4, 1e-3, 1e-3, 1e-3;
+    for (double offset_sigma : {0.0, 0.004}) {
+      RefinerConfig config;
+      config.touch_offset_sigma = offset_sigma;
+      config.robust_scale = 0.01;
+      const RefinedPose bounded = RefinePose(sdf, prior, {}, config, {}, touches);
+      config.bound_patch_search = false;
+      const RefinedPose full = RefinePose(sdf, prior, {}, config, {}, touches);
+      EXPECT_EQ(bounded.estimate.X_WO.matrix(), full.estimate.X_WO.matrix()) << "trial " << trial;
+      EXPECT_EQ(bounded.estimate.covariance, full.estimate.covariance) << "trial " << trial;
+      EXPECT_EQ(bounded.touch_offset, full.touch_offset) << "trial " << trial;
+      EXPECT_EQ(bounded.iterations, full.iterations);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace contactfusion::scene

@@ -26,12 +26,16 @@ class ObjectSdf {
   double Distance(const Eigen::Vector3d& p_O, Eigen::Vector3d* gradient = nullptr) const;
 
   double resolution() const { return h_; }
+  /// A bound on |Distance(p) − Distance(q)| / |p − q| over all space (about √3 + 1 for a true
+  /// distance field): a point that far from another changes its distance by at most that.
+  double lipschitz() const { return lipschitz_; }
 
  private:
   double At(int x, int y, int z) const { return values_[static_cast<std::size_t>((x * n_.y() + y) * n_.z() + z)]; }
   Eigen::Vector3d origin_;
   Eigen::Vector3i n_;
   double h_;
+  double lipschitz_{0};
   std::vector<float> values_;
 };
 

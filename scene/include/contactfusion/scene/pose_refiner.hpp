@@ -29,6 +29,10 @@ struct RefinerConfig {
   /// where touches and camera disagree by about that much the offset takes it, not the object.
   /// 0: touches and points in one frame.
   double touch_offset_sigma{0.0};
+  /// A patch's minimum skips the points that provably cannot hold it (a Lipschitz bound from
+  /// where each was last evaluated): the same result, fewer distance evaluations. false: every
+  /// point every iteration (the baseline the benchmark and the test compare with).
+  bool bound_patch_search{true};
 };
 
 /// A touch given as the robot's surface around where it was felt (world points) rather than as
