@@ -89,7 +89,7 @@ Table CasesTable(const SurpriseResults& r) {
 
 Table PoseTable(const SurpriseResults& r, const SurpriseCaseResult& c) {
   Table t;
-  t.title = c.name + ": the belief's pose error, median over " + std::to_string(c.objects.size()) + " objects";
+  t.title = c.name + ": the object's pose error in the world, median over " + std::to_string(c.objects.size()) + " objects";
   t.header = {"After", "Refined: position [cm]", "rotation [°]", "Depth posterior alone: position [cm]", "rotation [°]", "Objects"};
   std::vector<double> bp, br;
   for (const ObjectPoseTrack& o : c.objects) bp.push_back(o.before.position_m), br.push_back(o.before.rotation_rad);
