@@ -90,11 +90,11 @@ Eigen::Matrix<double, N, N> Information(const Problem& p) {
 // moves every patch point q to q + b) from `delta`; returns the final cost and the solution,
 // and leaves H at it.
 template <int N>
-std::pair<double, Eigen::Matrix<double, N, 1>> Solve(const Problem& p, Eigen::Matrix<double, N, 1> delta,
-                                                    Eigen::Matrix<double, N, N>* H_out, int* iterations) {
+std::pair<double, Eigen::Matrix<double, N, 1>> Solve(const Problem& p, const Eigen::Matrix<double, N, N>& information,
+                                                    Eigen::Matrix<double, N, 1> delta, Eigen::Matrix<double, N, N>* H_out,
+                                                    int* iterations) {
   using Vector = Eigen::Matrix<double, N, 1>;
   using Matrix = Eigen::Matrix<double, N, N>;
-  const Matrix information = Information<N>(p);
   const double w_default = 1.0 / (p.config.contact_sigma * p.config.contact_sigma);
   Matrix H = information;
   double cost = 0;
@@ -171,12 +171,13 @@ RefinedPose Refine(const Problem& p) {
     }
   RefinedPose out;
   double best = std::numeric_limits<double>::infinity();
-  Matrix best_H = Information<N>(p);
+  const Matrix information = Information<N>(p);  // once: every start shares the prior
+  Matrix best_H = information;
   Vector best_delta = Vector::Zero();
   for (const Vector& start : starts) {
     Matrix H;
     int iterations = 0;
-    const auto [cost, delta] = Solve<N>(p, start, &H, &iterations);
+    const auto [cost, delta] = Solve<N>(p, information, start, &H, &iterations);
     out.iterations += iterations;
     if (cost < best && delta.allFinite() && H.allFinite()) {
       best = cost;

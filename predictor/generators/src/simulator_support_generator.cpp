@@ -191,17 +191,14 @@ bool SimulatorSupportGenerator::Absent(int object) const {
   return false;
 }
 
-const scene::PoseEstimate& SimulatorSupportGenerator::SamplingEstimate(int object) const {
-  mirror_->Snapshot(&snapshot_);
-  for (std::size_t e = 0; e < objects_.size(); ++e)
-    if (objects_[e] == object) return FromSnapshot(e);
-  return snapshot_.objects.at(static_cast<std::size_t>(object));
-}
+const scene::PoseEstimate& SimulatorSupportGenerator::SamplingEstimate(int object) const { return Estimate(object, true); }
 
-const scene::PoseEstimate& SimulatorSupportGenerator::WorldEstimate(int object) const {
+const scene::PoseEstimate& SimulatorSupportGenerator::WorldEstimate(int object) const { return Estimate(object, false); }
+
+const scene::PoseEstimate& SimulatorSupportGenerator::Estimate(int object, bool as_touched) const {
   mirror_->Snapshot(&snapshot_);
   for (std::size_t e = 0; e < objects_.size(); ++e)
-    if (objects_[e] == object) return FromSnapshot(e, false);
+    if (objects_[e] == object) return FromSnapshot(e, as_touched);
   return snapshot_.objects.at(static_cast<std::size_t>(object));
 }
 

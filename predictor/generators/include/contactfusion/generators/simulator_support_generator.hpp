@@ -112,6 +112,7 @@ class SimulatorSupportGenerator {
 
  private:
   void Accumulate(const scene::KinematicsData& data, int object, int sample, const Eigen::Isometry3d& X_WO);
+  const scene::PoseEstimate& Estimate(int object, bool as_touched) const;  // SamplingEstimate or WorldEstimate
   // SamplingEstimate (as touched) or WorldEstimate on snapshot_.
   const scene::PoseEstimate& FromSnapshot(std::size_t entry, bool as_touched = true) const;
 
