@@ -27,6 +27,7 @@ SimulatorSupportGenerator::SimulatorSupportGenerator(const scene::SceneMirror* m
   }
   posterior_.resize(objects_.size());
   assigned_.resize(objects_.size());
+  held_.resize(objects_.size());
   const scene::RobotModel& m = mirror->model();
   samples_.resize(m.links().size());
   link_bounds_L_.resize(m.links().size());
@@ -102,6 +103,14 @@ void SimulatorSupportGenerator::Observe(const std::vector<Eigen::Vector3d>& poin
       for (int i = 0; i < config_.depth_max_points; ++i) pts[static_cast<std::size_t>(i)] = pts[static_cast<std::size_t>(i * step)];
       pts.resize(static_cast<std::size_t>(config_.depth_max_points));
     }
+    // What the hand hides now, earlier images saw: this image's points first, then the
+    // latest of those held, up to depth_max_points (a fully seen object is this image's
+    // alone). Held points this image sees through go in ObserveFreeSpace: gone from there.
+    std::vector<Eigen::Vector3d>& held = held_[e];
+    const std::size_t room = static_cast<std::size_t>(config_.depth_max_points) - std::min(pts.size(), static_cast<std::size_t>(config_.depth_max_points));
+    merged_.assign(pts.begin(), pts.end());
+    merged_.insert(merged_.end(), held.begin(), held.begin() + static_cast<std::ptrdiff_t>(std::min(room, held.size())));
+    held.swap(merged_);
   }
   for (std::size_t e = 0; e < objects_.size(); ++e) UpdatePosterior(e);
 }
@@ -127,18 +136,18 @@ void SimulatorSupportGenerator::SetTouches(int object, const std::vector<Eigen::
 }
 
 // The posterior of entry e from the mirror's estimate (snapshot_), its depth points of the
-// latest Observe (when enough) and its touches, each point with its own σ.
+// latest image that found enough of them and its touches, each point with its own σ.
 void SimulatorSupportGenerator::UpdatePosterior(std::size_t e) {
   Posterior& post = posterior_[e];
   const std::vector<Eigen::Vector3d>& touches = e < touches_.size() ? touches_[e] : no_points_;
   const std::vector<scene::TouchPatch>& patches = e < patches_.size() ? patches_[e] : no_patches_;
-  const bool depth = static_cast<int>(assigned_[e].size()) >= config_.depth_min_points;
+  const bool depth = static_cast<int>(held_[e].size()) >= config_.depth_min_points;
   post.valid = depth || !touches.empty() || !patches.empty();
   if (!post.valid) return;
   points_.clear();
   sigmas_.clear();
   if (depth) {
-    points_ = assigned_[e];
+    points_ = held_[e];
     sigmas_.assign(points_.size(), config_.depth_sigma);
   }
   points_.insert(points_.end(), touches.begin(), touches.end());
@@ -166,6 +175,11 @@ void SimulatorSupportGenerator::ObserveFreeSpace(const fusion::NullRegion& seen_
     int found = 0;
     for (const Eigen::Vector3d& p : assigned_[e]) found += robot.SignedDistance(p, kRobotClearance + 0.01) > kRobotClearance;
     const bool seen = found >= config_.depth_min_points;
+    // Held points of earlier images that this one sees through: the object is not there now.
+    const std::size_t held = held_[e].size();
+    held_[e].erase(std::remove_if(held_[e].begin(), held_[e].end(), [&](const Eigen::Vector3d& p) { return seen_through.Contains(p); }),
+                   held_[e].end());
+    if (held_[e].size() != held) UpdatePosterior(e);
     if (seen || core_pose_[e] != X_WO.matrix()) {  // found, or a new estimate: start again
       core_seen_[e] = 0;
       core_pose_[e] = X_WO.matrix();

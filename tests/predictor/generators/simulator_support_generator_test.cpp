@@ -152,9 +152,31 @@ TEST_F(SimulatorSupportGeneratorTest, SampledDrawsFromThePosteriorGivenDepthPoin
   predictor.Predict(Timestamp(2), mirror_.kinematics(), Eigen::VectorXd::Zero(mirror_.model().num_positions()), &batch);
   EXPECT_FALSE(batch.hypotheses.empty());
 
-  predictor.Observe(std::vector<Eigen::Vector3d>(seen.begin(), seen.begin() + 5));  // too few
+  // An image with few or none of its points (the hand in front of it) keeps what earlier ones
+  // saw, until an image sees through where the points were.
+  const Eigen::Matrix4d seen_pose = post.X_WO.matrix();
+  struct Everywhere final : fusion::NullRegion {
+    bool Contains(const Eigen::Vector3d&) const override { return true; }
+    std::uint64_t version() const override { return 0; }
+  } seen_through;
+  struct Nowhere final : fusion::NullRegion {
+    bool Contains(const Eigen::Vector3d&) const override { return false; }
+    std::uint64_t version() const override { return 0; }
+  } occluded;
+  scene::SphereModel robot(mirror_.model());
+  robot.Update(mirror_.kinematics());
+  predictor.Observe(std::vector<Eigen::Vector3d>(seen.begin(), seen.begin() + 5));  // too few alone
+  predictor.ObserveFreeSpace(occluded, robot);
+  const Eigen::Matrix4d partly = predictor.SamplingEstimate(cylinder_).X_WO.matrix();
+  EXPECT_NEAR(partly(2, 3) + 0.18, true_top.z(), 0.003);  // still on the seen top, not the prior's
+  predictor.Observe({});  // all of it hidden: the same points, the same pose
+  predictor.ObserveFreeSpace(occluded, robot);
+  EXPECT_EQ(predictor.SamplingEstimate(cylinder_).X_WO.matrix(), partly);
+  predictor.Observe({});
+  predictor.ObserveFreeSpace(seen_through, robot);
   EXPECT_EQ(predictor.SamplingEstimate(cylinder_).X_WO.matrix(), prior.X_WO.matrix());
   predictor.Observe(seen);
+  EXPECT_EQ(predictor.SamplingEstimate(cylinder_).X_WO.matrix(), seen_pose);
   PlaceCylinder(believed_top + Eigen::Vector3d(0, 0, 0.001), 0.02);  // a new estimate: the posterior is stale
   EXPECT_EQ(predictor.SamplingEstimate(cylinder_).X_WO.matrix(), mirror_.Snapshot().objects[cylinder_].X_WO.matrix());
 }

@@ -69,8 +69,11 @@ class SimulatorSupportGenerator {
   /// whose surface at its estimate lies nearest (within 3σ of its position + 1 cm; points on
   /// environment objects such as the table are left out), and each object with enough points
   /// gets the posterior pose: MAP by
-  /// RefinePose with a Cauchy loss, covariance H⁻¹. Kept until the next call; an object whose
-  /// estimate changes meanwhile falls back to its prior. Sampled mode with condition_on_depth.
+  /// RefinePose with a Cauchy loss, covariance H⁻¹. What the hand hides, earlier images saw
+  /// (the scene holds still unless seen otherwise): an object's points are this image's,
+  /// completed up to depth_max_points by the latest of earlier images', less those a later
+  /// image sees through (ObserveFreeSpace). An object whose estimate changes falls back to
+  /// its prior until the next call. Sampled mode with condition_on_depth.
   void Observe(const std::vector<Eigen::Vector3d>& points_W);
   /// After Observe, what the depth images say of objects they found nothing of: an object
   /// whose core at its estimate — its bounds' centre and the corners of its bounds shrunk by
@@ -142,7 +145,9 @@ class SimulatorSupportGenerator {
     scene::PoseEstimate as_touched;  // in the robot's kinematics (= posterior without touches)
   };
   std::vector<Posterior> posterior_;                     // per entry of objects_
-  std::vector<std::vector<Eigen::Vector3d>> assigned_;    // per entry: its observed points
+  std::vector<std::vector<Eigen::Vector3d>> assigned_;    // per entry: its points in the latest image
+  std::vector<std::vector<Eigen::Vector3d>> held_;        // per entry: the posterior's, newest first
+  std::vector<Eigen::Vector3d> merged_;                   // Observe's, reused
   std::vector<double> association_radius_;                // per entry, of the latest Observe (m)
   std::vector<Eigen::Isometry3d> X_OW_;                   // per entry, of the latest Observe
   std::vector<bool> absent_;                              // per entry (ObserveFreeSpace)
