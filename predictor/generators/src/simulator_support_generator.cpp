@@ -135,8 +135,8 @@ void SimulatorSupportGenerator::SetTouches(int object, const std::vector<Eigen::
     }
 }
 
-// The posterior of entry e from the mirror's estimate (snapshot_), its depth points of the
-// latest image that found enough of them and its touches, each point with its own σ.
+// The posterior of entry e from the mirror's estimate (snapshot_), its held depth points
+// (when enough) and its touches, each point with its own σ.
 void SimulatorSupportGenerator::UpdatePosterior(std::size_t e) {
   Posterior& post = posterior_[e];
   const std::vector<Eigen::Vector3d>& touches = e < touches_.size() ? touches_[e] : no_points_;
