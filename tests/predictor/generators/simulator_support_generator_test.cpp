@@ -12,6 +12,16 @@ namespace {
 
 const std::string kSource = CONTACTFUSION_SOURCE_DIR;
 
+// The depth camera's free space: all of it seen through, or none (the hand in front).
+struct SeenThroughEverywhere final : fusion::NullRegion {
+  bool Contains(const Eigen::Vector3d&) const override { return true; }
+  std::uint64_t version() const override { return 0; }
+};
+struct SeenThroughNowhere final : fusion::NullRegion {
+  bool Contains(const Eigen::Vector3d&) const override { return false; }
+  std::uint64_t version() const override { return 0; }
+};
+
 class SimulatorSupportGeneratorTest : public ::testing::Test {
  protected:
   SimulatorSupportGeneratorTest()
@@ -155,14 +165,8 @@ TEST_F(SimulatorSupportGeneratorTest, SampledDrawsFromThePosteriorGivenDepthPoin
   // An image with few or none of its points (the hand in front of it) keeps what earlier ones
   // saw, until an image sees through where the points were.
   const Eigen::Matrix4d seen_pose = post.X_WO.matrix();
-  struct Everywhere final : fusion::NullRegion {
-    bool Contains(const Eigen::Vector3d&) const override { return true; }
-    std::uint64_t version() const override { return 0; }
-  } seen_through;
-  struct Nowhere final : fusion::NullRegion {
-    bool Contains(const Eigen::Vector3d&) const override { return false; }
-    std::uint64_t version() const override { return 0; }
-  } occluded;
+  const SeenThroughEverywhere seen_through{};
+  const SeenThroughNowhere occluded{};
   scene::SphereModel robot(mirror_.model());
   robot.Update(mirror_.kinematics());
   predictor.Observe(std::vector<Eigen::Vector3d>(seen.begin(), seen.begin() + 5));  // too few alone
@@ -209,14 +213,8 @@ TEST_F(SimulatorSupportGeneratorTest, TouchesMoveTheBeliefOfAnEstimate5cmOffTowa
 // The camera seeing through where an object's centre should be, with none of its points
 // found, makes it absent where believed; found, it is present; out of view, it stays.
 TEST_F(SimulatorSupportGeneratorTest, AnObjectSeenThroughWhereBelievedIsAbsent) {
-  struct Everywhere final : fusion::NullRegion {
-    bool Contains(const Eigen::Vector3d&) const override { return true; }
-    std::uint64_t version() const override { return 0; }
-  } seen_through;
-  struct Nowhere final : fusion::NullRegion {
-    bool Contains(const Eigen::Vector3d&) const override { return false; }
-    std::uint64_t version() const override { return 0; }
-  } occluded;
+  const SeenThroughEverywhere seen_through{};
+  const SeenThroughNowhere occluded{};
   SimulatorSupportGenerator predictor(&mirror_, {}, grid_);
   scene::SphereModel robot(mirror_.model());
   robot.Update(mirror_.kinematics());
