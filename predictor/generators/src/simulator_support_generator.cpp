@@ -69,7 +69,7 @@ void SimulatorSupportGenerator::Accumulate(const scene::KinematicsData& data, in
   }
 }
 
-void SimulatorSupportGenerator::Observe(const std::vector<Eigen::Vector3d>& points_W) {
+void SimulatorSupportGenerator::Observe(const std::vector<Eigen::Vector3d>& points_W, const fusion::NullRegion* seen_through) {
   if (config_.mode != SimulatorSupportConfig::Mode::kSampled || !config_.condition_on_depth) return;
   mirror_->Snapshot(&snapshot_);
   for (auto& a : assigned_) a.clear();
@@ -105,14 +105,16 @@ void SimulatorSupportGenerator::Observe(const std::vector<Eigen::Vector3d>& poin
     }
     // What the hand hides now, earlier images saw: this image's points first, then the
     // latest of those held, up to depth_max_points (a fully seen object is this image's
-    // alone). Held points this image sees through go in ObserveFreeSpace: gone from there.
+    // alone), less those the camera now sees through: gone from there.
     std::vector<Eigen::Vector3d>& held = held_[e];
     const std::size_t room = static_cast<std::size_t>(config_.depth_max_points) - std::min(pts.size(), static_cast<std::size_t>(config_.depth_max_points));
     merged_.assign(pts.begin(), pts.end());
     merged_.insert(merged_.end(), held.begin(), held.begin() + static_cast<std::ptrdiff_t>(std::min(room, held.size())));
     held.swap(merged_);
+    if (seen_through != nullptr)
+      held.erase(std::remove_if(held.begin(), held.end(), [&](const Eigen::Vector3d& p) { return seen_through->Contains(p); }), held.end());
   }
-  for (std::size_t e = 0; e < objects_.size(); ++e) UpdatePosterior(e);
+  for (std::size_t e = 0; e < objects_.size(); ++e) UpdatePosterior(e);  // once per image
 }
 
 void SimulatorSupportGenerator::SetTouches(int object, const std::vector<Eigen::Vector3d>& places, double sigma,
@@ -175,11 +177,6 @@ void SimulatorSupportGenerator::ObserveFreeSpace(const fusion::NullRegion& seen_
     int found = 0;
     for (const Eigen::Vector3d& p : assigned_[e]) found += robot.SignedDistance(p, kRobotClearance + 0.01) > kRobotClearance;
     const bool seen = found >= config_.depth_min_points;
-    // Held points of earlier images that this one sees through: the object is not there now.
-    const std::size_t held = held_[e].size();
-    held_[e].erase(std::remove_if(held_[e].begin(), held_[e].end(), [&](const Eigen::Vector3d& p) { return seen_through.Contains(p); }),
-                   held_[e].end());
-    if (held_[e].size() != held) UpdatePosterior(e);
     if (seen || core_pose_[e] != X_WO.matrix()) {  // found, or a new estimate: start again
       core_seen_[e] = 0;
       core_pose_[e] = X_WO.matrix();

@@ -335,11 +335,11 @@ std::optional<Refusal> PredictionService::CommitDepth(const generators::DepthIma
   if (seen_through_) seen_through_->Update(image, prepared->X_WC);
   if (simulator_) {  // what the camera sees of the objects narrows the prediction
     if (!prepared->scene_points.empty()) {
-      simulator_->Observe(prepared->scene_points);
+      simulator_->Observe(prepared->scene_points, seen_through_.get());
     } else {  // scene points off: the object points near the robot
       observed_.clear();
       for (const fusion::Hypothesis& h : prepared->batch.hypotheses) observed_.push_back(h.p_W);
-      simulator_->Observe(observed_);
+      simulator_->Observe(observed_, seen_through_.get());
     }
     if (seen_through_) simulator_->ObserveFreeSpace(*seen_through_, *robot_spheres_);
   }

@@ -167,17 +167,12 @@ TEST_F(SimulatorSupportGeneratorTest, SampledDrawsFromThePosteriorGivenDepthPoin
   const Eigen::Matrix4d seen_pose = post.X_WO.matrix();
   const SeenThroughEverywhere seen_through{};
   const SeenThroughNowhere occluded{};
-  scene::SphereModel robot(mirror_.model());
-  robot.Update(mirror_.kinematics());
-  predictor.Observe(std::vector<Eigen::Vector3d>(seen.begin(), seen.begin() + 5));  // too few alone
-  predictor.ObserveFreeSpace(occluded, robot);
+  predictor.Observe(std::vector<Eigen::Vector3d>(seen.begin(), seen.begin() + 5), &occluded);  // too few alone
   const Eigen::Matrix4d partly = predictor.SamplingEstimate(cylinder_).X_WO.matrix();
   EXPECT_NEAR(partly(2, 3) + 0.18, true_top.z(), 0.003);  // still on the seen top, not the prior's
-  predictor.Observe({});  // all of it hidden: the same points, the same pose
-  predictor.ObserveFreeSpace(occluded, robot);
+  predictor.Observe({}, &occluded);  // all of it hidden: the same points, the same pose
   EXPECT_EQ(predictor.SamplingEstimate(cylinder_).X_WO.matrix(), partly);
-  predictor.Observe({});
-  predictor.ObserveFreeSpace(seen_through, robot);
+  predictor.Observe({}, &seen_through);
   EXPECT_EQ(predictor.SamplingEstimate(cylinder_).X_WO.matrix(), prior.X_WO.matrix());
   predictor.Observe(seen);
   EXPECT_EQ(predictor.SamplingEstimate(cylinder_).X_WO.matrix(), seen_pose);

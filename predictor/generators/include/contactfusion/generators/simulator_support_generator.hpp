@@ -71,10 +71,11 @@ class SimulatorSupportGenerator {
   /// gets the posterior pose: MAP by
   /// RefinePose with a Cauchy loss, covariance H⁻¹. What the hand hides, earlier images saw
   /// (the scene holds still unless seen otherwise): an object's points are this image's,
-  /// completed up to depth_max_points by the latest of earlier images', less those a later
-  /// image sees through (ObserveFreeSpace). An object whose estimate changes falls back to
-  /// its prior until the next call. Sampled mode with condition_on_depth.
-  void Observe(const std::vector<Eigen::Vector3d>& points_W);
+  /// completed up to depth_max_points by the latest of earlier images', less those
+  /// `seen_through` (the camera's free space with this image in it, when given) contains. An
+  /// object whose estimate changes falls back to its prior until the next call. Sampled mode
+  /// with condition_on_depth.
+  void Observe(const std::vector<Eigen::Vector3d>& points_W, const fusion::NullRegion* seen_through = nullptr);
   /// After Observe, what the depth images say of objects they found nothing of: an object
   /// whose core at its estimate — its bounds' centre and the corners of its bounds shrunk by
   /// half — has been seen through point by point (by this image or earlier ones since the
