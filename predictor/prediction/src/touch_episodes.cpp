@@ -21,11 +21,10 @@ bool TouchEpisodes::Observe(const std::vector<AttributedContact>& contacts, doub
       if (!a.object || !Felt(a) || a.contact.total_likelihood < 0.5 * strongest) continue;
       auto it = std::find_if(episode_.begin(), episode_.end(), [&](const EpisodeContact& e) { return e.id == a.id; });
       if (it == episode_.end()) {
-        episode_.push_back({a.id, a.object->value(), Eigen::Vector3d::Zero(), 0, 0.0});
+        episode_.push_back({a.id, a.object->value(), Eigen::Vector3d::Zero(), 0});
         it = episode_.end() - 1;
       }
       it->sum += a.surface_W;
-      it->confidence_sum += a.confidence;
       ++it->cycles;
     }
     return false;
@@ -34,9 +33,6 @@ bool TouchEpisodes::Observe(const std::vector<AttributedContact>& contacts, doub
   bool added = false;
   for (const EpisodeContact& e : episode_) {
     if (2 * e.cycles < episode_cycles_) continue;  // a passing contact, not a place touched
-    // A contact more likely false than real is no place: refining from it would pull the
-    // object toward where the fusion erred (measured: such places lie 2-4 cm off the surface).
-    if (2 * e.confidence_sum < e.cycles) continue;
     const Eigen::Vector3d point = e.sum / e.cycles;
     if (accept && !accept(e.object, point)) continue;
     auto& points = places_[e.object];

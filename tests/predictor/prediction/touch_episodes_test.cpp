@@ -39,8 +39,8 @@ TEST(TouchEpisodesTest, TwoFeltContactsAreTwoPlacesEachItsOwnMean) {
 }
 
 // What is not a place: range-only contacts, contacts on no object, weak felt contacts (under
-// half the strongest), contacts present in under half the cycles, contacts more likely false
-// than real (confidence under 1/2 in the mean), and a place within 1 cm of one already known.
+// half the strongest), contacts present in under half the cycles, and a place within 1 cm
+// of one already known.
 TEST(TouchEpisodesTest, OnlyFeltStrongLastingContactsOnAnObjectArePlaces) {
   TouchEpisodes episodes({kFt});
   for (int i = 0; i < 10; ++i) {
@@ -49,18 +49,12 @@ TEST(TouchEpisodesTest, OnlyFeltStrongLastingContactsOnAnObjectArePlaces) {
                                          Contact(3, -1, Eigen::Vector3d(0.2, 0, 0), 2.0, {kFt}),     // on no object
                                          Contact(4, 1, Eigen::Vector3d(0.3, 0, 0), 0.9, {kFt})};     // < 0.5 × 2.0
     if (i < 4) cycle.push_back(Contact(5, 1, Eigen::Vector3d(0.4, 0, 0), 2.0, {kFt}));          // 4 of 10 cycles
-    cycle.push_back(Contact(6, 2, Eigen::Vector3d(0.5, 0, 0), 2.0, {kFt}));
-    cycle.back().confidence = i % 2 ? 0.625 : 0.25;  // more likely false than real: 0.4375 in the mean
-    cycle.push_back(Contact(8, 3, Eigen::Vector3d(0.6, 0, 0), 2.0, {kFt}));
-    cycle.back().confidence = i % 2 ? 0.75 : 0.25;  // 0.5 in the mean: kept
     episodes.Observe(cycle);
   }
   EXPECT_TRUE(episodes.Observe({Contact(2, 0, Eigen::Vector3d(0.1, 0, 0), 5.0, {kRange})})) << "no felt contact: over";
-  ASSERT_EQ(episodes.places().size(), 2u);
+  ASSERT_EQ(episodes.places().size(), 1u);
   ASSERT_EQ(episodes.places().at(0).size(), 1u);
   EXPECT_EQ(episodes.places().at(0)[0], Eigen::Vector3d(0, 0, 0));
-  ASSERT_EQ(episodes.places().count(3), 1u);
-  EXPECT_TRUE(episodes.places().at(3)[0].isApprox(Eigen::Vector3d(0.6, 0, 0), 1e-12));
   // The same place again (5 mm away) adds nothing; 2 cm away it is a new place.
   episodes.Observe({Contact(11, 0, Eigen::Vector3d(0.005, 0, 0), 1.0, {kFt})});
   EXPECT_FALSE(episodes.Observe({}));

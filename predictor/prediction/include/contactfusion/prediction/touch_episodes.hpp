@@ -27,10 +27,9 @@ class TouchEpisodes {
   /// F/T evidence is not a touch) adds its robot surface point (AttributedContact::surface_W:
   /// the object touched the robot there, so its surface passes through it) under its id, so
   /// two fingers are two places. The first cycle without a felt contact ends it: each id
-  /// present in at least half of its cycles and more likely real than not (its confidence,
-  /// AttributedContact::confidence, ≥ 1/2 in the mean over those cycles) becomes a place, the
-  /// mean of its surface points, unless a place of that object lies within `distinct` already.
-  /// Returns whether places were added.
+  /// present in at least half of its cycles becomes a place, the mean of its surface points,
+  /// unless a place of that object lies within `distinct` already. Returns whether places
+  /// were added.
   /// `accept(object, place)`, when given, vets each new place (e.g. against what the camera
   /// says of the object's pose); a rejected place is dropped.
   bool Observe(const std::vector<AttributedContact>& contacts, double distinct = 0.01,
@@ -47,7 +46,6 @@ class TouchEpisodes {
     int object;
     Eigen::Vector3d sum;
     int cycles;
-    double confidence_sum;
   };
   std::vector<fusion::SourceId> touch_sources_;
   std::vector<EpisodeContact> episode_;  // cleared (storage kept) when the episode ends
