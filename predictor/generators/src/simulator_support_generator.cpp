@@ -107,14 +107,20 @@ void SimulatorSupportGenerator::Observe(const std::vector<Eigen::Vector3d>& poin
     // latest of those held, up to depth_max_points (a fully seen object is this image's
     // alone), less those the camera now sees through: gone from there.
     std::vector<Eigen::Vector3d>& held = held_[e];
+    const std::size_t held_before = held.size();
     const std::size_t room = static_cast<std::size_t>(config_.depth_max_points) - std::min(pts.size(), static_cast<std::size_t>(config_.depth_max_points));
     merged_.assign(pts.begin(), pts.end());
     merged_.insert(merged_.end(), held.begin(), held.begin() + static_cast<std::ptrdiff_t>(std::min(room, held.size())));
     held.swap(merged_);
     if (seen_through != nullptr)
       held.erase(std::remove_if(held.begin(), held.end(), [&](const Eigen::Vector3d& p) { return seen_through->Contains(p); }), held.end());
+    // Hidden, nothing seen through, the same estimate: the same inputs give the same posterior.
+    const scene::PoseEstimate& estimate = snapshot_.objects[objects_[e]];
+    const Posterior& post = posterior_[e];
+    const bool unchanged = pts.empty() && held.size() == held_before && post.valid && post.prior.stamp == estimate.stamp &&
+                           post.prior.X_WO.matrix() == estimate.X_WO.matrix() && post.prior.covariance == estimate.covariance;
+    if (!unchanged) UpdatePosterior(e);
   }
-  for (std::size_t e = 0; e < objects_.size(); ++e) UpdatePosterior(e);  // once per image
 }
 
 void SimulatorSupportGenerator::SetTouches(int object, const std::vector<Eigen::Vector3d>& places, double sigma,
