@@ -163,6 +163,14 @@ RefinedPose Refine(const Problem& p) {
   using Vector = Eigen::Matrix<double, N, 1>;
   using Matrix = Eigen::Matrix<double, N, N>;
   std::vector<Vector> starts{Vector::Zero()};
+  if (p.config.warm_start) {  // δ of the given start: (p − p0, Log(R R0ᵀ)) as Apply reads it
+    Vector s = Vector::Zero();
+    s.template head<3>() = p.config.start_X_WO.translation() - p.prior.X_WO.translation();
+    const Eigen::AngleAxisd w(p.config.start_X_WO.linear() * p.prior.X_WO.linear().transpose());
+    s.template segment<3>(3) = w.angle() * w.axis();
+    if constexpr (N == 9) s.template tail<3>() = p.config.start_touch_offset;
+    if (s.allFinite()) starts.front() = s;
+  }
   for (int a = 0; a < 3 && p.config.multi_start; ++a)
     for (double sign : {-1.0, 1.0}) {
       Vector s = Vector::Zero();

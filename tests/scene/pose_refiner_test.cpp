@@ -155,6 +155,58 @@ TEST(SceneRefinerTest, ATouchAsTheRobotsSurfaceAroundItsPlaceIsUnbiasedWhereTheP
   EXPECT_LT(as_patches, 0.0015) << "the fingertip's surface touches the face where it really did";
 }
 
+// A warm start (RefinerConfig::warm_start) from a solve's own result is that result: one
+// iteration from it moves nothing — its pose, its rotation (the start is read back as
+// Log(R R0ᵀ)) and the touches' offset (nine unknowns) are carried exactly — and a solve from
+// the prior that stopped early goes on from where it stopped.
+TEST(SceneRefinerTest, AWarmStartGoesOnFromWhereTheLastSolveEnded) {
+  const std::vector<scene::PlacedGeometry> shapes{{scene::Geometry::Box({0.08, 0.12, 0.2}), Eigen::Isometry3d::Identity()}};
+  const scene::ObjectSdf sdf(shapes, 0.005, 0.05);
+  Eigen::Isometry3d truth = Eigen::Isometry3d::Identity();
+  truth.translation() = Eigen::Vector3d(0.6, 0.25, 0.75);
+  std::vector<Eigen::Vector3d> points;  // the −x face and the top, seen
+  for (double y = -0.05; y <= 0.05; y += 0.02)
+    for (double z = -0.08; z <= 0.08; z += 0.04) points.push_back(truth * Eigen::Vector3d(-0.04, y, z));
+  for (double x = -0.03; x <= 0.03; x += 0.02)
+    for (double y = -0.05; y <= 0.05; y += 0.02) points.push_back(truth * Eigen::Vector3d(x, y, 0.1));
+  std::vector<TouchPatch> patches(1);  // a touch on the top, felt by a hand 3 mm above it
+  for (double x = -0.02; x <= 0.02; x += 0.004)
+    for (double y = -0.02; y <= 0.02; y += 0.004) patches[0].points_W.push_back(truth * Eigen::Vector3d(x, y, 0.103));
+  scene::PoseEstimate prior;
+  prior.X_WO = truth;
+  prior.X_WO.translation() += Eigen::Vector3d(0.02, -0.015, 0.01);
+  prior.X_WO.linear() = Eigen::AngleAxisd(0.05, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  prior.covariance.diagonal() << 4e-4, 4e-4, 4e-4, 1e-3, 1e-3, 1e-3;
+  RefinerConfig config;
+  config.contact_sigma = 0.005;
+  config.multi_start = false;
+  config.touch_offset_sigma = 0.004;
+  const RefinedPose full = RefinePose(sdf, prior, points, config, {}, patches);
+  ASSERT_LT((full.estimate.X_WO.translation() - truth.translation()).norm(), 0.5 * (prior.X_WO.translation() - truth.translation()).norm());
+  ASSERT_GT(full.touch_offset.norm(), 0.001);
+  RefinerConfig warm = config;
+  warm.warm_start = true;
+  warm.start_X_WO = full.estimate.X_WO;
+  warm.start_touch_offset = full.touch_offset;
+  warm.max_iterations = 1;
+  const RefinedPose again = RefinePose(sdf, prior, points, warm, {}, patches);
+  EXPECT_LT((again.estimate.X_WO.translation() - full.estimate.X_WO.translation()).norm(), 1e-6);
+  EXPECT_LT(Eigen::AngleAxisd(again.estimate.X_WO.linear() * full.estimate.X_WO.linear().transpose()).angle(), 1e-6);
+  EXPECT_LT((again.touch_offset - full.touch_offset).norm(), 1e-6);
+  RefinerConfig cold = config;  // two iterations, then two more from there
+  cold.max_iterations = 2;
+  const RefinedPose early = RefinePose(sdf, prior, points, cold, {}, patches);
+  ASSERT_GT((early.estimate.X_WO.translation() - full.estimate.X_WO.translation()).norm(), 1e-4) << "not converged yet";
+  RefinerConfig on = cold;
+  on.warm_start = true;
+  on.start_X_WO = early.estimate.X_WO;
+  on.start_touch_offset = early.touch_offset;
+  cold.max_iterations = 4;
+  const RefinedPose four = RefinePose(sdf, prior, points, cold, {}, patches), two_more = RefinePose(sdf, prior, points, on, {}, patches);
+  EXPECT_LT((two_more.estimate.X_WO.translation() - four.estimate.X_WO.translation()).norm(), 1e-9);
+  EXPECT_LT((two_more.touch_offset - four.touch_offset).norm(), 1e-9);
+}
+
 // The hand–eye offset: a camera sees three faces of a box where it is; a hand whose kinematics
 // is 6 mm off touches the same faces (each touch the hand's surface there, a disc tangent to
 // the face, in the hand's frame). Taken in one frame the touches drag the box toward the hand;

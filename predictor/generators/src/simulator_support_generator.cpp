@@ -150,6 +150,7 @@ void SimulatorSupportGenerator::UpdatePosterior(std::size_t e) {
   const std::vector<Eigen::Vector3d>& touches = e < touches_.size() ? touches_[e] : no_points_;
   const std::vector<scene::TouchPatch>& patches = e < patches_.size() ? patches_[e] : no_patches_;
   const bool depth = static_cast<int>(held_[e].size()) >= config_.depth_min_points;
+  const bool solved_before = post.valid;
   post.valid = depth || !touches.empty() || !patches.empty();
   if (!post.valid) return;
   points_.clear();
@@ -165,7 +166,17 @@ void SimulatorSupportGenerator::UpdatePosterior(std::size_t e) {
   refiner.multi_start = false;
   refiner.max_iterations = 15;
   refiner.touch_offset_sigma = config_.hand_eye_sigma;  // the prior is perception's, the camera's frame too
-  post.prior = snapshot_.objects[objects_[e]];
+  // Tracked: from where the last solve for this very estimate ended. From the estimate each
+  // time, an object seen on one face only came out 1–2 cm apart from image to image — the
+  // solve ended in whichever of nearby minima the image's points favoured.
+  const scene::PoseEstimate& estimate = snapshot_.objects[objects_[e]];
+  if (config_.track_posterior && solved_before && post.prior.stamp == estimate.stamp &&
+      post.prior.X_WO.matrix() == estimate.X_WO.matrix() && post.prior.covariance == estimate.covariance) {
+    refiner.warm_start = true;
+    refiner.start_X_WO = post.posterior.X_WO;
+    refiner.start_touch_offset = post.posterior.X_WO.translation() - post.as_touched.X_WO.translation();
+  }
+  post.prior = estimate;
   const scene::RefinedPose refined = scene::RefinePose(*sdf_[e], post.prior, points_, refiner, sigmas_, patches);
   post.posterior = refined.estimate;
   post.as_touched = refined.as_touched;

@@ -3,6 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <optional>
+#include <random>
 
 #include "contactfusion/io/robot_config_yaml.hpp"
 #include "contactfusion/io/scene_config_yaml.hpp"
@@ -178,6 +182,68 @@ TEST_F(SimulatorSupportGeneratorTest, SampledDrawsFromThePosteriorGivenDepthPoin
   EXPECT_EQ(predictor.SamplingEstimate(cylinder_).X_WO.matrix(), seen_pose);
   PlaceCylinder(believed_top + Eigen::Vector3d(0, 0, 0.001), 0.02);  // a new estimate: the posterior is stale
   EXPECT_EQ(predictor.SamplingEstimate(cylinder_).X_WO.matrix(), mirror_.Snapshot().objects[cylinder_].X_WO.matrix());
+}
+
+// Tracking (each solve from where the last for the same estimate ended) changes where a
+// solve starts, not what it solves: a box seen on two faces (its −x side and its top, 60
+// points an image, each image its own N(0, 5 mm) noise), its estimate 6.4 cm and 3° off,
+// touched from above four times, ends each image within millimetres of where solving from
+// the estimate does, no further from the truth and moving no more between images. (The case
+// where they differ — solves from the estimate 1–2 cm apart from image to image, seen in the
+// surprise experiment on a box seen from one side — no small case here reproduced.)
+TEST_F(SimulatorSupportGeneratorTest, ATrackedPosteriorSolvesWhatAnUntrackedOneDoes) {
+  const int box = *mirror_.FindObject("box");
+  const Eigen::Isometry3d truth = mirror_.Snapshot().objects[box].X_WO;
+  scene::PoseEstimate e;
+  e.X_WO = truth;
+  e.X_WO.translation() += truth.linear() * Eigen::Vector3d(0.04, 0.05, 0);
+  e.X_WO.linear() = Eigen::AngleAxisd(3 * M_PI / 180, Eigen::Vector3d::UnitZ()).toRotationMatrix() * truth.linear();
+  e.covariance.diagonal() << 4e-4, 4e-4, 4e-4, std::pow(2 * M_PI / 180, 2), std::pow(2 * M_PI / 180, 2), std::pow(2 * M_PI / 180, 2);
+  ASSERT_FALSE(mirror_.SetObjectEstimate(box, e));
+  SimulatorSupportConfig config, untracked_config;
+  config.hand_eye_sigma = untracked_config.hand_eye_sigma = 0.004;  // the touches' offset is tracked too
+  untracked_config.track_posterior = false;
+  SimulatorSupportGenerator tracked(&mirror_, config, grid_), untracked(&mirror_, untracked_config, grid_);
+  std::vector<Eigen::Vector3d> places;  // a fingertip's pad from above: a disc of 3 cm radius
+  std::vector<scene::TouchPatch> patches;
+  for (const Eigen::Vector3d& c : {Eigen::Vector3d(0.02, 0.03, 0.2), Eigen::Vector3d(-0.02, -0.03, 0.2), Eigen::Vector3d(0.02, -0.04, 0.2),
+                                   Eigen::Vector3d(-0.01, 0.02, 0.2)}) {
+    places.push_back(truth * c);
+    patches.emplace_back();
+    for (double x = -0.03; x <= 0.03; x += 0.003)
+      for (double y = -0.03; y <= 0.03; y += 0.003)
+        if (std::hypot(x, y) <= 0.03) patches.back().points_W.push_back(truth * (c + Eigen::Vector3d(x, y, 0.001)));
+  }
+  tracked.SetTouches(box, places, 0.01, patches);
+  untracked.SetTouches(box, places, 0.01, patches);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::normal_distribution<double> noise(0.0, 0.005);
+  double worst = 0, worst_angle = 0, moved = 0, moved_u = 0, err_t = 0, err_u = 0;
+  std::optional<Eigen::Vector3d> last, last_u;
+  for (int i = 0; i < 30; ++i) {
+    std::vector<Eigen::Vector3d> points;  // box frame: 8 × 12 × 20 cm, origin at the base centre
+    for (int j = 0; j < 30; ++j) points.push_back(Eigen::Vector3d(-0.04, 0.06 * u(rng), 0.1 + 0.1 * u(rng)));
+    for (int j = 0; j < 30; ++j) points.push_back(Eigen::Vector3d(0.04 * u(rng), 0.06 * u(rng), 0.2));
+    for (Eigen::Vector3d& p : points) p = truth * p + Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
+    tracked.Observe(points);
+    untracked.Observe(points);
+    const scene::PoseEstimate &a = tracked.SamplingEstimate(box), &b = untracked.SamplingEstimate(box);
+    worst = std::max(worst, (a.X_WO.translation() - b.X_WO.translation()).norm());
+    worst_angle = std::max(worst_angle, Eigen::AngleAxisd(a.X_WO.linear() * b.X_WO.linear().transpose()).angle());
+    if (last) moved += (a.X_WO.translation() - *last).norm(), moved_u += (b.X_WO.translation() - *last_u).norm();
+    last = a.X_WO.translation();
+    last_u = b.X_WO.translation();
+    err_t += (a.X_WO.translation() - truth.translation()).norm();
+    err_u += (b.X_WO.translation() - truth.translation()).norm();
+  }
+  std::printf("30 images: tracked vs from the estimate at most %.2f mm, %.3f deg apart; change between images %.2f vs %.2f mm; "
+              "error %.2f vs %.2f mm (means)\n",
+              1e3 * worst, worst_angle * 180 / M_PI, 1e3 * moved / 29, 1e3 * moved_u / 29, 1e3 * err_t / 30, 1e3 * err_u / 30);
+  EXPECT_LT(worst, 0.005);  // measured 2.9 mm: the solves stop after 15 iterations, from different starts
+  EXPECT_LT(worst_angle, 0.5 * M_PI / 180);
+  EXPECT_LT(err_t, err_u + 30 * 0.0005) << "tracked, no further from the truth";
+  EXPECT_LT(moved, moved_u + 29 * 0.0005) << "nor jumping more from image to image";
 }
 
 // Scene refinement: places touched on the true cylinder's side pull the belief of an estimate

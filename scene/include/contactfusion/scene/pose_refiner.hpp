@@ -33,6 +33,11 @@ struct RefinerConfig {
   /// where each was last evaluated): the same result, fewer distance evaluations. false: every
   /// point every iteration (the baseline the benchmark and the test compare with).
   bool bound_patch_search{true};
+  /// Where Gauss–Newton starts instead of the prior's mean (the prior still weighs as the
+  /// prior): the pose (and the touches' offset) an earlier solve of the same object reached.
+  bool warm_start{false};
+  Eigen::Isometry3d start_X_WO{Eigen::Isometry3d::Identity()};
+  Eigen::Vector3d start_touch_offset{Eigen::Vector3d::Zero()};
 };
 
 /// A touch given as the robot's surface around where it was felt (world points) rather than as

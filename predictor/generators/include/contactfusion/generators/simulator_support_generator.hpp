@@ -51,6 +51,10 @@ struct SimulatorSupportConfig {
   /// it (scene::RefinerConfig::touch_offset_sigma): the object's pose stays where the camera
   /// puts it and the prediction takes it where the hand felt it. 0: one frame.
   double hand_eye_sigma{0.0};
+  /// The posterior is tracked: each solve for the same estimate of an object starts where the
+  /// last one ended (the object has not moved between images; each image is a new sample of
+  /// its surface), not from the estimate. false: every solve from the estimate.
+  bool track_posterior{true};
 };
 
 class SimulatorSupportGenerator {
