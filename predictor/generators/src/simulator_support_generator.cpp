@@ -9,6 +9,15 @@
 #include "contactfusion/scene/pose_refiner.hpp"
 
 namespace contactfusion::generators {
+namespace {
+
+// Whether a posterior solved from `solved_from` is still one of `estimate` (the same message).
+bool SameEstimate(const scene::PoseEstimate& solved_from, const scene::PoseEstimate& estimate) {
+  return solved_from.stamp == estimate.stamp && solved_from.X_WO.matrix() == estimate.X_WO.matrix() &&
+         solved_from.covariance == estimate.covariance;
+}
+
+}  // namespace
 
 SimulatorSupportGenerator::SimulatorSupportGenerator(const scene::SceneMirror* mirror, const SimulatorSupportConfig& config,
                                          const fusion::VoxelGrid& grid)
@@ -117,8 +126,7 @@ void SimulatorSupportGenerator::Observe(const std::vector<Eigen::Vector3d>& poin
     // Hidden, nothing seen through, the same estimate: the same inputs give the same posterior.
     const scene::PoseEstimate& estimate = snapshot_.objects[objects_[e]];
     const Posterior& post = posterior_[e];
-    const bool unchanged = pts.empty() && held.size() == held_before && post.valid && post.prior.stamp == estimate.stamp &&
-                           post.prior.X_WO.matrix() == estimate.X_WO.matrix() && post.prior.covariance == estimate.covariance;
+    const bool unchanged = pts.empty() && held.size() == held_before && post.valid && SameEstimate(post.prior, estimate);
     if (!unchanged) UpdatePosterior(e);
   }
 }
@@ -170,8 +178,7 @@ void SimulatorSupportGenerator::UpdatePosterior(std::size_t e) {
   // time, an object seen on one face only came out 1–2 cm apart from image to image — the
   // solve ended in whichever of nearby minima the image's points favoured.
   const scene::PoseEstimate& estimate = snapshot_.objects[objects_[e]];
-  if (config_.track_posterior && solved_before && post.prior.stamp == estimate.stamp &&
-      post.prior.X_WO.matrix() == estimate.X_WO.matrix() && post.prior.covariance == estimate.covariance) {
+  if (config_.track_posterior && solved_before && SameEstimate(post.prior, estimate)) {
     refiner.warm_start = true;
     refiner.start_X_WO = post.posterior.X_WO;
     refiner.start_touch_offset = post.posterior.X_WO.translation() - post.as_touched.X_WO.translation();
