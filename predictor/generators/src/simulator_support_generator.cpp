@@ -193,6 +193,7 @@ void SimulatorSupportGenerator::ObserveFreeSpace(const fusion::NullRegion& seen_
   absent_.resize(objects_.size(), false);
   core_seen_.resize(objects_.size(), 0);
   core_pose_.resize(objects_.size(), Eigen::Matrix4d::Zero());
+  found_since_estimate_.resize(objects_.size(), false);
   mirror_->Snapshot(&snapshot_);
   for (std::size_t e = 0; e < objects_.size(); ++e) {
     const Eigen::Isometry3d& X_WO = snapshot_.objects[objects_[e]].X_WO;
@@ -201,6 +202,8 @@ void SimulatorSupportGenerator::ObserveFreeSpace(const fusion::NullRegion& seen_
     int found = 0;
     for (const Eigen::Vector3d& p : assigned_[e]) found += robot.SignedDistance(p, kRobotClearance + 0.01) > kRobotClearance;
     const bool seen = found >= config_.depth_min_points;
+    if (core_pose_[e] != X_WO.matrix()) found_since_estimate_[e] = false;
+    found_since_estimate_[e] = found_since_estimate_[e] || seen;
     if (seen || core_pose_[e] != X_WO.matrix()) {  // found, or a new estimate: start again
       core_seen_[e] = 0;
       core_pose_[e] = X_WO.matrix();
@@ -220,10 +223,20 @@ void SimulatorSupportGenerator::ObserveFreeSpace(const fusion::NullRegion& seen_
   }
 }
 
-bool SimulatorSupportGenerator::Absent(int object) const {
+std::optional<std::size_t> SimulatorSupportGenerator::FreeSpaceEntry(int object) const {
   for (std::size_t e = 0; e < objects_.size() && e < absent_.size(); ++e)
-    if (objects_[e] == object) return absent_[e];
-  return false;
+    if (objects_[e] == object) return e;
+  return std::nullopt;
+}
+
+bool SimulatorSupportGenerator::Absent(int object) const {
+  const std::optional<std::size_t> e = FreeSpaceEntry(object);
+  return e && absent_[*e];
+}
+
+bool SimulatorSupportGenerator::AbsentNeverFound(int object) const {
+  const std::optional<std::size_t> e = FreeSpaceEntry(object);
+  return e && absent_[*e] && !found_since_estimate_[*e];
 }
 
 const scene::PoseEstimate& SimulatorSupportGenerator::SamplingEstimate(int object) const { return Estimate(object, true); }

@@ -187,6 +187,7 @@ void PredictionService::OnCycle(Timestamp stamp) {
     const std::size_t objects = mirror_->objects().size();
     beliefs_.sigma.assign(objects, 0.0);
     beliefs_.absent.assign(objects, false);
+    beliefs_.absent_never_found.assign(objects, false);
     mirror_->Snapshot(&snapshot_);
     for (std::size_t o = 0; o < objects; ++o) {
       if (simulator_->Sdf(static_cast<int>(o)) == nullptr) continue;  // environment: never a surprise
@@ -196,6 +197,7 @@ void PredictionService::OnCycle(Timestamp stamp) {
       beliefs_.sigma[o] = std::max(scene::PositionSigma(simulator_->SamplingEstimate(static_cast<int>(o))),
                                    scene::PositionSigma(snapshot_.objects[o]));
       beliefs_.absent[o] = simulator_->Absent(static_cast<int>(o));
+      beliefs_.absent_never_found[o] = simulator_->AbsentNeverFound(static_cast<int>(o));
     }
     surprise_.Detect(stamp, out.contacts, last_support_, penetrations_, beliefs_, &out.surprises);
   }

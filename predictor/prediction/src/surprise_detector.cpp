@@ -12,8 +12,13 @@ void SurpriseDetector::Detect(Timestamp stamp, const std::vector<AttributedConta
   auto sigma = [&](int object) {
     return object >= 0 && static_cast<std::size_t>(object) < beliefs.sigma.size() ? beliefs.sigma[object] : 0.0;
   };
-  auto absent = [&](int object) {
-    return object >= 0 && static_cast<std::size_t>(object) < beliefs.absent.size() && beliefs.absent[object];
+  auto flag = [](const std::vector<bool>& flags, int object) {
+    return object >= 0 && static_cast<std::size_t>(object) < flags.size() && flags[object];
+  };
+  // How deep the robot must be inside object o's belief before its missing contact is a surprise.
+  auto deeper_than = [&](int o) {
+    if (flag(beliefs.absent_never_found, o)) return 0.0;
+    return flag(beliefs.absent, o) ? margin_ : margin_ + 3 * sigma(o);
   };
   const double largest = beliefs.sigma.empty() ? 0.0 : *std::max_element(beliefs.sigma.begin(), beliefs.sigma.end());
   const double unexpected_radius = radius_ + 3 * largest;
@@ -32,8 +37,8 @@ void SurpriseDetector::Detect(Timestamp stamp, const std::vector<AttributedConta
   std::vector<const generators::SimulatorSupportGenerator::Penetration*> deepest;
   for (const auto& p : penetrations) {
     const int o = p.object.value();
-    const double s = absent(o) ? 0.0 : sigma(o);
-    if (p.depth <= margin_ + 3 * s) continue;
+    const double s = flag(beliefs.absent, o) ? 0.0 : sigma(o);
+    if (p.depth <= deeper_than(o)) continue;
     bool sensed_here = false;
     for (const AttributedContact& a : sensed)
       if ((a.contact.centroid_W - p.p_W).norm() <= radius_ + 3 * s) {

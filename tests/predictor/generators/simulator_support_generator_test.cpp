@@ -287,8 +287,10 @@ TEST_F(SimulatorSupportGeneratorTest, AnObjectSeenThroughWhereBelievedIsAbsent) 
   EXPECT_FALSE(predictor.Absent(cylinder_));  // not in view: unknown, as before
   predictor.ObserveFreeSpace(seen_through, robot);
   EXPECT_TRUE(predictor.Absent(cylinder_));
+  EXPECT_TRUE(predictor.AbsentNeverFound(cylinder_));  // no image found it since its estimate
   predictor.ObserveFreeSpace(occluded, robot);
   EXPECT_TRUE(predictor.Absent(cylinder_));  // the hand in front of it now: still absent
+  EXPECT_TRUE(predictor.AbsentNeverFound(cylinder_));
   std::vector<Eigen::Vector3d> seen;
   for (double x = -0.03; x <= 0.03; x += 0.005)
     for (double y = -0.03; y <= 0.03; y += 0.005)
@@ -296,11 +298,19 @@ TEST_F(SimulatorSupportGeneratorTest, AnObjectSeenThroughWhereBelievedIsAbsent) 
   predictor.Observe(seen);
   predictor.ObserveFreeSpace(seen_through, robot);
   EXPECT_FALSE(predictor.Absent(cylinder_));  // its points were found
+  EXPECT_FALSE(predictor.AbsentNeverFound(cylinder_));
+  // Taken away once found: absent where believed, but found since its estimate (its belief
+  // is where it was found, not the estimate the camera now sees through).
+  predictor.Observe({});
+  predictor.ObserveFreeSpace(seen_through, robot);
+  EXPECT_TRUE(predictor.Absent(cylinder_));
+  EXPECT_FALSE(predictor.AbsentNeverFound(cylinder_));
   // Points by the hand do not find an object: the hand inside the believed volume is seen there.
   PlaceCylinder(tip_ - Eigen::Vector3d(0, 0, 0.005), 0.02);
   predictor.Observe({});
   predictor.ObserveFreeSpace(seen_through, robot);
   ASSERT_TRUE(predictor.Absent(cylinder_));
+  EXPECT_TRUE(predictor.AbsentNeverFound(cylinder_));  // a new estimate: not found since it came
   std::vector<Eigen::Vector3d> by_the_hand;
   for (const Eigen::Vector3d& p : seen) by_the_hand.push_back(p - top + tip_ - Eigen::Vector3d(0, 0, 0.005));
   predictor.Observe(by_the_hand);

@@ -41,7 +41,12 @@ TEST(SurpriseExperimentTest, EachCaseRaisesTheSurpriseItMustAndRefinementMovesTh
     EXPECT_EQ(c.detected, 2);
     EXPECT_EQ(c.touches_with_contacts, 0);
     EXPECT_EQ(c.false_onsets, 0);
-    for (double d : c.delays_s) EXPECT_GT(d, 0.0);  // after passing the predicted contact
+    // At or after passing the predicted contact; within 50 ms here, where the camera has seen
+    // through the believed volume before the hand enters it (missing at any depth).
+    for (double d : c.delays_s) {
+      EXPECT_GE(d, 0.0);
+      EXPECT_LE(d, 0.05);
+    }
   }
   {
     SCOPED_TRACE("normal touches: no surprise");

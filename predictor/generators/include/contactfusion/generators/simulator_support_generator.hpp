@@ -13,6 +13,7 @@
 #include <Eigen/Core>
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "contactfusion/common/timestamp.hpp"
@@ -97,6 +98,10 @@ class SimulatorSupportGenerator {
   void SetTouches(int object, const std::vector<Eigen::Vector3d>& places, double sigma,
                   const std::vector<scene::TouchPatch>& patches = {});
   bool Absent(int object) const;
+  /// Absent where believed and not found by any image since its estimate came: then the
+  /// belief is that estimate itself, so the camera's verdict is about the very volume the
+  /// robot is predicted to touch (an object found earlier is believed where it was found).
+  bool AbsentNeverFound(int object) const;
   /// The distribution the sampled mode draws object `object` from (prior or posterior): where
   /// the robot's own kinematics finds it, its touches' offset from the camera taken out.
   const scene::PoseEstimate& SamplingEstimate(int object) const;
@@ -158,6 +163,8 @@ class SimulatorSupportGenerator {
   std::vector<bool> absent_;                              // per entry (ObserveFreeSpace)
   std::vector<unsigned> core_seen_;                       // per entry: core points seen through so far (bits)
   std::vector<Eigen::Matrix4d> core_pose_;                // per entry: the estimate they were seen at
+  std::optional<std::size_t> FreeSpaceEntry(int object) const;  // the entry ObserveFreeSpace keeps for it
+  std::vector<bool> found_since_estimate_;                // per entry: an image found it since core_pose_ came
   std::vector<std::vector<Eigen::Vector3d>> touches_;     // per entry (SetTouches)
   double touch_sigma_{0.01};
   std::vector<std::vector<scene::TouchPatch>> patches_;  // per entry (SetTouches)

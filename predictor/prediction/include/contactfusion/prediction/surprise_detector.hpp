@@ -34,7 +34,10 @@ struct SurpriseEvent {
 /// - `missing`: the mirror has a robot surface point inside object o (at its belief's mean)
 ///   deeper than `margin` + 3σ_o, and no sensed contact within `radius` + 3σ_o of it; for an
 ///   object the camera found absent where believed (SimulatorSupportGenerator::Absent), deeper
-///   than `margin` alone. `margin` is how deep the hand goes before its sensors feel a contact.
+///   than `margin` alone; for one it found absent and has not found since its estimate came
+///   (the belief is that estimate, the very volume the camera saw through), at any depth.
+///   `margin` is how deep the hand goes before its sensors feel a contact: what a present
+///   object may take to be felt, which the camera's verdict on the same volume rules out.
 class SurpriseDetector {
  public:
   SurpriseDetector(double radius = 0.03, double margin = 0.005) : radius_(radius), margin_(margin) {}
@@ -43,6 +46,7 @@ class SurpriseDetector {
   struct Beliefs {
     std::vector<double> sigma;   ///< m, the belief's position σ (PositionSigma)
     std::vector<bool> absent;    ///< the camera found it absent where believed
+    std::vector<bool> absent_never_found;  ///< ... and no image has found it since its estimate came
   };
 
   void Detect(Timestamp stamp, const std::vector<AttributedContact>& sensed, const fusion::HypothesisBatch& predicted_support,
