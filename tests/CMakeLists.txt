@@ -81,6 +81,7 @@ if(CONTACTFUSION_BUILD_TESTS)
     predictor/prediction/null_regions_test.cpp
     predictor/prediction/contact_attribution_test.cpp
     predictor/prediction/surprise_detector_test.cpp
+    predictor/prediction/surprise_hold_test.cpp
     predictor/prediction/force_apportioning_test.cpp
     predictor/prediction/touch_episodes_test.cpp
     predictor/prediction/contact_confidence_test.cpp

@@ -5,6 +5,7 @@ contactfusion_library(contactfusion_prediction prediction
   src/contact_attribution.cpp
   src/contact_confidence.cpp
   src/surprise_detector.cpp
+  src/surprise_hold.cpp
   src/force_apportioning.cpp
   src/touch_episodes.cpp
   src/depth_preparer.cpp

@@ -49,6 +49,8 @@ void ValidateServiceConfig(const ServiceConfig& config, const std::string& name)
                   name, ": simulator: got '", config.simulator, "', expected sampled, mean_pose or off");
   CF_THROW_UNLESS(config.min_confidence >= 0 && config.min_confidence <= 1, name,
                   ": min_confidence: expected a probability in [0, 1], got ", config.min_confidence);
+  CF_THROW_UNLESS(config.surprise_hold >= 0 && config.surprise_hold <= 60, name,
+                  ": surprise_hold: expected a duration in [0, 60] s, got ", config.surprise_hold);
 }
 
 PredictionService::PredictionService(ServiceSetup setup) { Build(std::move(setup)); }
@@ -60,6 +62,7 @@ bool PredictionService::Fused(const std::string& source) const {
 void PredictionService::Build(ServiceSetup setup) {
   ValidateServiceConfig(setup.config, setup.name);
   config_ = std::move(setup.config);
+  surprise_hold_ = SurpriseHold(config_.surprise_hold);
   condenser_ = setup.condenser;
   confidence_ = setup.confidence;
   generators_config_ = std::move(setup.generators);
@@ -200,6 +203,7 @@ void PredictionService::OnCycle(Timestamp stamp) {
       beliefs_.absent_never_found[o] = simulator_->AbsentNeverFound(static_cast<int>(o));
     }
     surprise_.Detect(stamp, out.contacts, last_support_, penetrations_, beliefs_, &out.surprises);
+    surprise_hold_.Filter(stamp, &out.surprises);
   }
   times_.attribution_us = Since(start);
   if (simulator_ && config_.refine) RefineFromTouches(&out);

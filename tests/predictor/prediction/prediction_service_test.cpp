@@ -156,6 +156,8 @@ TEST(PredictionServiceTest, BadInputIsRefusedWithAReason) {
   for (const char* key : {"simulator_rate", "motion_rate", "null_refresh_rate"})
     EXPECT_THROWS_MESSAGE(PredictionService(LoadServiceSetup(ServiceYaml(std::string(key) + ": 0\n"))), LoadError,
                           std::string(key) + ": expected a rate > 0 Hz, got 0");
+  EXPECT_THROWS_MESSAGE(PredictionService(LoadServiceSetup(ServiceYaml("surprise_hold: -0.01\n"))), LoadError,
+                        "surprise_hold: expected a duration in \\[0, 60\\] s, got -0.01");
 }
 
 // A refused wrench has no effect: it ran the simulator at its stamp before it was checked, so

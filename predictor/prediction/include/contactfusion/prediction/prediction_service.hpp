@@ -30,6 +30,7 @@
 #include "contactfusion/prediction/force_apportioning.hpp"
 #include "contactfusion/prediction/null_regions.hpp"
 #include "contactfusion/prediction/surprise_detector.hpp"
+#include "contactfusion/prediction/surprise_hold.hpp"
 #include "contactfusion/prediction/touch_episodes.hpp"
 #include "contactfusion/scene/object_config.hpp"
 #include "contactfusion/scene/pose_refiner.hpp"
@@ -60,6 +61,10 @@ struct ServiceConfig {
   /// rest still read their sensors, and the F/T still paces the cycles with empty batches.
   std::vector<std::string> sources{"ft", "tactile", "range", "finger", "motion"};
   bool refine{true};  ///< refine an object's pose from its touches (needs the sampled simulator)
+  /// s: a disagreement is reported as a surprise once it has held this long, cycle after
+  /// cycle (surprise_hold.hpp): one reading period of the slowest felt sensor (the tactile
+  /// arrays' 10 ms at 100 Hz), over which the fusion's contacts may still change; 0: at once.
+  double surprise_hold{0.01};
   /// Hz: how often the simulator predicts (at most the F/T rate). Its Support looks 50 ms
   /// ahead, so 100 Hz loses little and costs a tenth of predicting every F/T reading.
   double simulator_rate{100};
@@ -85,6 +90,7 @@ struct ServiceConfig {
     a->Visit("null_seen_through", &null_seen_through);
     a->Visit("sources", &sources);
     a->Visit("refine", &refine);
+    a->Visit("surprise_hold", &surprise_hold);
     a->Visit("simulator_rate", &simulator_rate);
     a->Visit("motion_rate", &motion_rate);
     a->Visit("null_refresh_rate", &null_refresh_rate);
@@ -246,6 +252,7 @@ class PredictionService {
   std::vector<Eigen::Vector3d> observed_;  // the latest range hypotheses' points, for the simulator
   std::unique_ptr<ContactAttributor> attributor_;
   SurpriseDetector surprise_;
+  SurpriseHold surprise_hold_;
   SurpriseDetector::Beliefs beliefs_;  // reused each cycle
   scene::MirrorSnapshot snapshot_;     // reused each cycle
   fusion::CondenseScratch scratch_;
