@@ -5,21 +5,13 @@
 namespace contactfusion::predictor {
 
 void SurpriseHold::Filter(Timestamp stamp, std::vector<SurpriseEvent>* events) {
-  auto run_of = [](std::vector<Run>& runs, const SurpriseEvent& e) {
-    return std::find_if(runs.begin(), runs.end(), [&](const Run& r) { return r.kind == e.kind && r.object == e.object; });
-  };
-  next_.clear();
-  for (const SurpriseEvent& e : *events) {
-    if (run_of(next_, e) != next_.end()) continue;  // a second event of the same run
-    const auto it = run_of(runs_, e);
-    // Continued from the last cycle, or begun now (also when time went back: a replay).
-    const bool continued = it != runs_.end() && it->since <= stamp;
-    next_.push_back({e.kind, e.object, continued ? it->since : stamp});
+  auto unexpected = [](const SurpriseEvent& e) { return e.kind == SurpriseEvent::Kind::kUnexpected; };
+  if (std::none_of(events->begin(), events->end(), unexpected)) {
+    since_.reset();
+    return;
   }
-  runs_.swap(next_);
-  events->erase(std::remove_if(events->begin(), events->end(),
-                               [&](const SurpriseEvent& e) { return !Elapsed(run_of(runs_, e)->since, stamp, hold_); }),
-                events->end());
+  if (!since_ || *since_ > stamp) since_ = stamp;  // begun now (also when time went back: a replay)
+  if (!Elapsed(*since_, stamp, hold_)) events->erase(std::remove_if(events->begin(), events->end(), unexpected), events->end());
 }
 
 }  // namespace contactfusion::predictor

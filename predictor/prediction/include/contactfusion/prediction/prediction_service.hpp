@@ -61,9 +61,10 @@ struct ServiceConfig {
   /// rest still read their sensors, and the F/T still paces the cycles with empty batches.
   std::vector<std::string> sources{"ft", "tactile", "range", "finger", "motion"};
   bool refine{true};  ///< refine an object's pose from its touches (needs the sampled simulator)
-  /// s: a disagreement is reported as a surprise once it has held this long, cycle after
-  /// cycle (surprise_hold.hpp): one reading period of the slowest felt sensor (the tactile
-  /// arrays' 10 ms at 100 Hz), over which the fusion's contacts may still change; 0: at once.
+  /// s: an unexpected contact is reported as a surprise once it has held this long, cycle
+  /// after cycle (surprise_hold.hpp): one reading period of the slowest felt sensor (the
+  /// tactile arrays' 10 ms at 100 Hz), over which the fusion's contacts may still change;
+  /// 0: at once. Missing contacts are reported at once.
   double surprise_hold{0.01};
   /// Hz: how often the simulator predicts (at most the F/T rate). Its Support looks 50 ms
   /// ahead, so 100 Hz loses little and costs a tenth of predicting every F/T reading.
