@@ -128,6 +128,7 @@ class SimulatorSupportGenerator {
   const scene::PoseEstimate& Estimate(int object, bool as_touched) const;  // SamplingEstimate or WorldEstimate
   // SamplingEstimate (as touched) or WorldEstimate on snapshot_.
   const scene::PoseEstimate& FromSnapshot(std::size_t entry, bool as_touched = true) const;
+  std::optional<std::size_t> FreeSpaceEntry(int object) const;  // the entry ObserveFreeSpace keeps for it
 
   const scene::SceneMirror* mirror_;
   SimulatorSupportConfig config_;
@@ -163,7 +164,6 @@ class SimulatorSupportGenerator {
   std::vector<bool> absent_;                              // per entry (ObserveFreeSpace)
   std::vector<unsigned> core_seen_;                       // per entry: core points seen through so far (bits)
   std::vector<Eigen::Matrix4d> core_pose_;                // per entry: the estimate they were seen at
-  std::optional<std::size_t> FreeSpaceEntry(int object) const;  // the entry ObserveFreeSpace keeps for it
   std::vector<bool> found_since_estimate_;                // per entry: an image found it since core_pose_ came
   std::vector<std::vector<Eigen::Vector3d>> touches_;     // per entry (SetTouches)
   double touch_sigma_{0.01};
