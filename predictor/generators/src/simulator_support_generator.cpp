@@ -223,20 +223,20 @@ void SimulatorSupportGenerator::ObserveFreeSpace(const fusion::NullRegion& seen_
   }
 }
 
-std::optional<std::size_t> SimulatorSupportGenerator::FreeSpaceEntry(int object) const {
-  for (std::size_t e = 0; e < objects_.size() && e < absent_.size(); ++e)
+std::optional<std::size_t> SimulatorSupportGenerator::EntryOf(int object) const {
+  for (std::size_t e = 0; e < objects_.size(); ++e)
     if (objects_[e] == object) return e;
   return std::nullopt;
 }
 
 bool SimulatorSupportGenerator::Absent(int object) const {
-  const std::optional<std::size_t> e = FreeSpaceEntry(object);
-  return e && absent_[*e];
+  const std::optional<std::size_t> e = EntryOf(object);
+  return e && *e < absent_.size() && absent_[*e];  // absent_ is sized by ObserveFreeSpace
 }
 
 bool SimulatorSupportGenerator::AbsentNeverFound(int object) const {
-  const std::optional<std::size_t> e = FreeSpaceEntry(object);
-  return e && absent_[*e] && !found_since_estimate_[*e];
+  const std::optional<std::size_t> e = EntryOf(object);
+  return Absent(object) && !found_since_estimate_[*e];
 }
 
 const scene::PoseEstimate& SimulatorSupportGenerator::SamplingEstimate(int object) const { return Estimate(object, true); }
@@ -245,8 +245,7 @@ const scene::PoseEstimate& SimulatorSupportGenerator::WorldEstimate(int object) 
 
 const scene::PoseEstimate& SimulatorSupportGenerator::Estimate(int object, bool as_touched) const {
   mirror_->Snapshot(&snapshot_);
-  for (std::size_t e = 0; e < objects_.size(); ++e)
-    if (objects_[e] == object) return FromSnapshot(e, as_touched);
+  if (const std::optional<std::size_t> e = EntryOf(object)) return FromSnapshot(*e, as_touched);
   return snapshot_.objects.at(static_cast<std::size_t>(object));
 }
 
@@ -261,9 +260,8 @@ const scene::PoseEstimate& SimulatorSupportGenerator::FromSnapshot(std::size_t e
 }
 
 const scene::ObjectSdf* SimulatorSupportGenerator::Sdf(int object) const {
-  for (std::size_t e = 0; e < objects_.size(); ++e)
-    if (objects_[e] == object) return sdf_[e].get();
-  return nullptr;
+  const std::optional<std::size_t> e = EntryOf(object);
+  return e ? sdf_[*e].get() : nullptr;
 }
 
 void SimulatorSupportGenerator::Penetrations(const scene::KinematicsData& data, double margin,

@@ -128,7 +128,7 @@ class SimulatorSupportGenerator {
   const scene::PoseEstimate& Estimate(int object, bool as_touched) const;  // SamplingEstimate or WorldEstimate
   // SamplingEstimate (as touched) or WorldEstimate on snapshot_.
   const scene::PoseEstimate& FromSnapshot(std::size_t entry, bool as_touched = true) const;
-  std::optional<std::size_t> FreeSpaceEntry(int object) const;  // the entry ObserveFreeSpace keeps for it
+  std::optional<std::size_t> EntryOf(int object) const;  // its entry of objects_, if it has one
 
   const scene::SceneMirror* mirror_;
   SimulatorSupportConfig config_;
