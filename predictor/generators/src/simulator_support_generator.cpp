@@ -26,7 +26,10 @@ SimulatorSupportGenerator::SimulatorSupportGenerator(const scene::SceneMirror* m
                   ", expected 1 to 64");
   for (std::size_t o = 0; o < mirror->objects().size(); ++o) {
     const scene::SceneObject& obj = mirror->objects()[o];
-    if (obj.environment) continue;
+    if (obj.environment) {
+      environment_.push_back({static_cast<int>(o), scene::Bounds(obj.shapes)});
+      continue;
+    }
     objects_.push_back(static_cast<int>(o));
     // The field reaches past the near-contact band to where observed points of a 2 cm-off
     // estimate still find the surface (beyond it, Distance is a lower bound).
@@ -214,13 +217,80 @@ void SimulatorSupportGenerator::ObserveFreeSpace(const fusion::NullRegion& seen_
     // seen through point by point, by this image or an earlier one (the hand hides different
     // parts as it moves): once all of it, the object is absent where believed. A present
     // object hides its own core, even moved by less than half its size.
-    const Eigen::Vector3d c = object_bounds_O_[e].center(), h = 0.25 * object_bounds_O_[e].sizes();
-    for (int k = 0; k < 9; ++k) {
-      const Eigen::Vector3d q = k == 8 ? c : Eigen::Vector3d(c + Eigen::Vector3d(k & 1 ? h.x() : -h.x(), k & 2 ? h.y() : -h.y(), k & 4 ? h.z() : -h.z()));
-      if (seen_through.Contains(X_WO * q)) core_seen_[e] |= 1u << k;
-    }
-    absent_[e] = core_seen_[e] == 0x1FFu;
+    for (int k = 0; k < 9; ++k)
+      if (seen_through.Contains(X_WO * CorePoint(e, k))) core_seen_[e] |= 1u << k;
+    absent_[e] = (core_seen_[e] | RuledOutOnItsSupport(e, snapshot_.objects[objects_[e]])) == 0x1FFu;
   }
+}
+
+unsigned SimulatorSupportGenerator::RuledOutOnItsSupport(std::size_t e, const scene::PoseEstimate& estimate) const {
+  const Eigen::Isometry3d& X_WO = estimate.X_WO;
+  const Eigen::AlignedBox3d& bounds = object_bounds_O_[e];
+  // The object's up axis: the one of its frame nearest the world's vertical, within 5°
+  // (the estimate's tilt is its rotation noise, 2°; an object lying at a slant has no column).
+  int up = 0;
+  X_WO.linear().row(2).cwiseAbs().maxCoeff(&up);
+  if (std::abs(X_WO.linear()(2, up)) < std::cos(5 * M_PI / 180)) return 0;
+  double bottom = std::numeric_limits<double>::infinity();
+  for (int c = 0; c < 8; ++c) bottom = std::min(bottom, (X_WO * bounds.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c))).z());
+  const Eigen::Vector3d centre = X_WO * bounds.center();
+  // Its support: an environment object whose top lies within 3σ (vertical) + 1 cm of the
+  // estimate's bottom and whose extent holds the estimate's centre, horizontally.
+  const double reach = 3 * std::sqrt(std::max(estimate.covariance(2, 2), 0.0)) + 0.01;
+  std::optional<double> top;
+  for (const Environment& env : environment_) {
+    Eigen::AlignedBox3d env_W;
+    for (int c = 0; c < 8; ++c) env_W.extend(snapshot_.objects[env.object].X_WO * env.bounds_O.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
+    if (std::abs(env_W.max().z() - bottom) > reach || centre.x() < env_W.min().x() || centre.x() > env_W.max().x() ||
+        centre.y() < env_W.min().y() || centre.y() > env_W.max().y())
+      continue;
+    top = top ? std::max(*top, env_W.max().z()) : env_W.max().z();
+  }
+  if (!top) return 0;
+  // Standing on it, a present object's height in its own frame at a world height z is
+  // z − top above its bottom, whatever the estimate's height says. Two core points one above
+  // the other (a column) at heights where its cross-sections are the same (a box's, a
+  // cylinder's; not a bottle's neck against its body) are inside it together or not at all,
+  // wherever it stands: either seen through rules out the other.
+  const double low = bounds.min()(up), high = bounds.max()(up), margin = 0.005;  // 5 mm: the depth noise
+  const bool upright = X_WO.linear()(2, up) > 0;
+  auto height_in_object = [&](int k) {
+    const double above = (X_WO * CorePoint(e, k)).z() - *top;
+    return upright ? low + above : high - above;
+  };
+  unsigned ruled_out = 0;
+  for (int k = 0; k < 8; ++k) {
+    const int partner = k ^ (1 << up);
+    if (!(core_seen_[e] >> k & 1u) || (core_seen_[e] >> partner & 1u)) continue;
+    const double u = height_in_object(k), v = height_in_object(partner);
+    if (std::min(u, v) > low + margin && std::max(u, v) < high - margin && SameCrossSection(e, up, u, v)) ruled_out |= 1u << partner;
+  }
+  return ruled_out;
+}
+
+bool SimulatorSupportGenerator::SameCrossSection(std::size_t e, int up, double u, double v) const {
+  // On the field's grid over the bounds: no point clearly inside at one height and clearly
+  // outside at the other (within a cell of the surface, the field cannot tell).
+  const scene::ObjectSdf& sdf = *sdf_[e];
+  const Eigen::AlignedBox3d& bounds = object_bounds_O_[e];
+  const int i = (up + 1) % 3, j = (up + 2) % 3;
+  const double step = sdf.resolution(), near = 1.5 * sdf.resolution();
+  Eigen::Vector3d p, q;
+  for (double a = bounds.min()(i); a <= bounds.max()(i); a += step)
+    for (double b = bounds.min()(j); b <= bounds.max()(j); b += step) {
+      p(i) = q(i) = a;
+      p(j) = q(j) = b;
+      p(up) = u;
+      q(up) = v;
+      const double dp = sdf.Distance(p), dq = sdf.Distance(q);
+      if (std::abs(dp) > near && std::abs(dq) > near && (dp < 0) != (dq < 0)) return false;
+    }
+  return true;
+}
+
+Eigen::Vector3d SimulatorSupportGenerator::CorePoint(std::size_t e, int k) const {
+  const Eigen::Vector3d c = object_bounds_O_[e].center(), h = 0.25 * object_bounds_O_[e].sizes();
+  return k == 8 ? c : Eigen::Vector3d(c + Eigen::Vector3d(k & 1 ? h.x() : -h.x(), k & 2 ? h.y() : -h.y(), k & 4 ? h.z() : -h.z()));
 }
 
 std::optional<std::size_t> SimulatorSupportGenerator::EntryOf(int object) const {

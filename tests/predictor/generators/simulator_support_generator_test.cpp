@@ -318,5 +318,84 @@ TEST_F(SimulatorSupportGeneratorTest, AnObjectSeenThroughWhereBelievedIsAbsent) 
   EXPECT_TRUE(predictor.Absent(cylinder_));
 }
 
+// Seen through everywhere but within 1 cm of some points (the arm in front of them).
+struct SeenThroughBut final : fusion::NullRegion {
+  std::vector<Eigen::Vector3d> hidden;
+  bool Contains(const Eigen::Vector3d& p) const override {
+    for (const Eigen::Vector3d& h : hidden)
+      if ((p - h).norm() < 0.01) return false;
+    return true;
+  }
+  std::uint64_t version() const override { return 0; }
+};
+
+// An object standing on the table spans the table's top to its height there, wherever the
+// estimate puts it: a core point hidden is ruled out by the one above or below it seen
+// through, where the object's cross-sections at both heights are the same.
+TEST_F(SimulatorSupportGeneratorTest, AnObjectOnItsSupportIsAbsentWithOneCornerOfItsCoreHidden) {
+  SimulatorSupportGenerator predictor(&mirror_, {}, grid_);
+  scene::SphereModel robot(mirror_.model());
+  robot.Update(mirror_.kinematics());
+  // The cylinder (r = 4 cm, 18 cm tall, base at its origin): its core's lower corner
+  // (−2, +2, 4.5) cm and the one above it (−2, +2, 13.5) cm.
+  const Eigen::Vector3d lower(-0.02, 0.02, 0.045), upper(-0.02, 0.02, 0.135);
+  int estimates = 0;
+  auto observe = [&](const Eigen::Isometry3d& X_WO, std::vector<Eigen::Vector3d> hidden_O) {
+    scene::PoseEstimate e;
+    e.X_WO = X_WO;
+    e.X_WO.translation().x() += 1e-6 * ++estimates;  // a new estimate: what earlier images saw through is forgotten
+    e.covariance.diagonal().head<3>().setConstant(0.02 * 0.02);
+    e.covariance.diagonal().tail<3>().setConstant(std::pow(2 * M_PI / 180, 2));
+    EXPECT_FALSE(mirror_.SetObjectEstimate(cylinder_, e));
+    SeenThroughBut seen_through;
+    for (const Eigen::Vector3d& p : hidden_O) seen_through.hidden.push_back(X_WO * p);
+    predictor.Observe({});
+    predictor.ObserveFreeSpace(seen_through, robot);
+    return predictor.Absent(cylinder_);
+  };
+  Eigen::Isometry3d on_table = Eigen::Isometry3d::Identity();
+  on_table.translation() = Eigen::Vector3d(0.95, 0.3, 0.75 + 0.015);  // the table's top is 0.75 m; 1.5 cm high
+  EXPECT_TRUE(observe(on_table, {lower}));
+  EXPECT_TRUE(observe(on_table, {upper}));
+  EXPECT_FALSE(observe(on_table, {lower, upper}));  // a column hidden: a present object may stand there
+  Eigen::Isometry3d floating = on_table;
+  floating.translation().z() += 0.15;  // 15 cm above: beyond 3σ + 1 cm of the table, on no support
+  EXPECT_FALSE(observe(floating, {lower}));
+  Eigen::Isometry3d off_table = on_table;
+  off_table.translation().y() = 0.7;  // beside the table (it spans y ±0.5 m)
+  EXPECT_FALSE(observe(off_table, {lower}));
+  Eigen::Isometry3d tilted = on_table;
+  tilted.linear() = Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitX()).toRotationMatrix();  // lying at a slant
+  EXPECT_FALSE(observe(tilted, {lower}));
+  Eigen::Isometry3d upside_down = on_table;
+  upside_down.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  upside_down.translation().z() += 0.18;  // its base up, standing on its top
+  EXPECT_TRUE(observe(upside_down, {lower}));
+  EXPECT_TRUE(observe(on_table, {Eigen::Vector3d::Zero()}));  // its base's centre is no core point
+}
+
+// Where an object's cross-sections differ (the sprayer's head above its body), a core point
+// hidden stays unknown however much is seen through above or below it.
+TEST_F(SimulatorSupportGeneratorTest, AnObjectWhoseCrossSectionsDifferNeedsItsWholeCoreSeenThrough) {
+  SimulatorSupportGenerator predictor(&mirror_, {}, grid_);
+  scene::SphereModel robot(mirror_.model());
+  robot.Update(mirror_.kinematics());
+  const int sprayer = *mirror_.FindObject("sprayer");
+  scene::PoseEstimate e;
+  e.X_WO.translation() = Eigen::Vector3d(0.62, -0.24, 0.75);
+  e.covariance.diagonal().setConstant(1e-4);
+  ASSERT_FALSE(mirror_.SetObjectEstimate(sprayer, e));
+  const Eigen::AlignedBox3d bounds = scene::Bounds(mirror_.objects()[sprayer].shapes);
+  const Eigen::Vector3d c = bounds.center(), h = 0.25 * bounds.sizes();
+  SeenThroughBut seen_through;
+  seen_through.hidden.push_back(e.X_WO * (c + Eigen::Vector3d(-h.x(), h.y(), -h.z())));
+  predictor.Observe({});
+  predictor.ObserveFreeSpace(seen_through, robot);
+  EXPECT_FALSE(predictor.Absent(sprayer));
+  seen_through.hidden.clear();
+  predictor.ObserveFreeSpace(seen_through, robot);
+  EXPECT_TRUE(predictor.Absent(sprayer));
+}
+
 }  // namespace
 }  // namespace contactfusion::generators

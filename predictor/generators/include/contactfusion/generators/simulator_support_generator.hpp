@@ -129,6 +129,16 @@ class SimulatorSupportGenerator {
   // SamplingEstimate (as touched) or WorldEstimate on snapshot_.
   const scene::PoseEstimate& FromSnapshot(std::size_t entry, bool as_touched = true) const;
   std::optional<std::size_t> EntryOf(int object) const;  // its entry of objects_, if it has one
+  // Core point k of entry e in its frame: 0–7 the corners of its bounds shrunk by half (bit 0
+  // x, 1 y, 2 z: + when set), 8 the centre.
+  Eigen::Vector3d CorePoint(std::size_t e, int k) const;
+  // The core points of entry e that the points seen through rule out because the object stands
+  // on a support (an environment object just below its estimate): those above or below one
+  // seen through; 0 when it stands on none.
+  unsigned RuledOutOnItsSupport(std::size_t e, const scene::PoseEstimate& estimate) const;
+  // Whether entry e's cross-sections across axis `up` of its frame at heights u and v are the
+  // same, to its distance field's resolution.
+  bool SameCrossSection(std::size_t e, int up, double u, double v) const;
 
   const scene::SceneMirror* mirror_;
   SimulatorSupportConfig config_;
@@ -136,6 +146,11 @@ class SimulatorSupportGenerator {
   std::vector<int> objects_;                              // non-environment objects with an SDF
   std::vector<std::unique_ptr<scene::ObjectSdf>> sdf_;    // per entry of objects_
   std::vector<Eigen::AlignedBox3d> object_bounds_O_;      // per entry of objects_
+  struct Environment {
+    int object;                   // its mirror index
+    Eigen::AlignedBox3d bounds_O;  // its bounds in its frame
+  };
+  std::vector<Environment> environment_;                  // what objects may stand on (e.g. the table)
   std::vector<std::vector<scene::SurfacePoint>> samples_;  // per link
   std::vector<Eigen::AlignedBox3d> link_bounds_L_;
   scene::KinematicsData ahead_;
