@@ -14,22 +14,25 @@ import time
 cf, readings = sys.argv[1], sys.argv[2]
 with open(readings) as f:
     head = "".join(f.readlines()[:30])
-p = subprocess.Popen([cf, "replay", "-"], stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True)
-p.stdin.write(head)
+p = subprocess.Popen([cf, "replay", "-"], stdin=subprocess.PIPE, stdout=subprocess.PIPE)
+p.stdin.write(head.encode())
 p.stdin.flush()
+# Raw reads of the pipe: select() sees only what is still in it, so a buffered readline would
+# keep a cycle that arrived with the line before it out of sight until the deadline.
 sel = selectors.DefaultSelector()
 sel.register(p.stdout, selectors.EVENT_READ)
 deadline = time.monotonic() + 300
-line = ""
-while time.monotonic() < deadline and "stamp_ns" not in line:
+out = b""
+while time.monotonic() < deadline and b"stamp_ns" not in out:
     if not sel.select(timeout=1.0):
         if p.poll() is not None:
             break
         continue
-    line = p.stdout.readline()
-    if not line:
+    chunk = os.read(p.stdout.fileno(), 65536)
+    if not chunk:
         break
-if "stamp_ns" not in line:
+    out += chunk
+if b"stamp_ns" not in out:
     p.kill()
     sys.exit(f"replay pipe: no cycle on standard output while its input is open (exit {p.poll()})")
 p.stdin.close()  # the end of the input ends replay
