@@ -84,8 +84,10 @@ class SimulatorSupportGenerator {
   /// After Observe, what the depth images say of objects they found nothing of: an object
   /// whose core at its estimate — its bounds' centre and the corners of its bounds shrunk by
   /// half — has been seen through point by point (by this image or earlier ones since the
-  /// object was last found or its estimate changed) is absent where believed; an object the
-  /// camera finds — depth_min_points of its points farther than kRobotClearance from `robot`
+  /// object was last found or its estimate changed) is absent where believed — standing on a
+  /// support (an environment object just below its estimate), a core point is also ruled out
+  /// by the one above or below it seen through, where its cross-sections are the same (see
+  /// RuledOutOnItsSupport); an object the camera finds — depth_min_points of its points farther than kRobotClearance from `robot`
   /// (the hand inside the believed volume is seen there too) — is not.
   void ObserveFreeSpace(const fusion::NullRegion& seen_through, const scene::SphereModel& robot);
   static constexpr double kRobotClearance = 0.03;  ///< m: the hand's calibration and the depth noise, with margin
