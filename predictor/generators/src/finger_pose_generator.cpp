@@ -14,8 +14,10 @@ FingerPoseGenerator::FingerPoseGenerator(const scene::Robot& robot, const Finger
 }
 
 void FingerPoseGenerator::Reset(const scene::KinematicsData& data) {
-  for (Finger& f : fingers_) f.reference = data.q[f.q_index];
+  for (Finger& f : fingers_) f.reference = f.reference_sum = data.q[f.q_index];
   has_reference_ = true;
+  reference_start_.reset();
+  reference_readings_ = 1;
 }
 
 std::optional<Refusal> FingerPoseGenerator::Generate(Timestamp stamp, const scene::KinematicsData& data,
@@ -25,6 +27,14 @@ std::optional<Refusal> FingerPoseGenerator::Generate(Timestamp stamp, const scen
   batch->type = fusion::HypothesisType::kRegular;
   if (!data.q.allFinite()) return Refusal{RefusalKind::kNotFinite, "nan: joint positions are not finite"};
   if (!has_reference_) Reset(data);
+  if (!reference_start_) reference_start_ = stamp;
+  if (stamp >= *reference_start_ && !Elapsed(*reference_start_, stamp, DurationFromSeconds(config_.reference_window))) {
+    ++reference_readings_;
+    for (Finger& f : fingers_) {
+      f.reference_sum += data.q[f.q_index];
+      f.reference = f.reference_sum / reference_readings_;
+    }
+  }
   for (const Finger& f : fingers_) {
     const double deflection = data.q[f.q_index] - f.reference;
     if (std::abs(deflection) < config_.deflection_threshold) continue;

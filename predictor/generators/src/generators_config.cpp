@@ -42,6 +42,8 @@ ConfigProblems Validate(const GeneratorsConfig& c) {
   if (!(c.range.motion_boost >= 0 && c.range.motion_boost <= 1))
     p.push_back({"range.motion_boost", Text(c.range.motion_boost), "a likelihood in [0, 1]"});
   Positive(&p, "finger_pose.deflection_threshold", c.finger_pose.deflection_threshold, "rad");
+  if (!(c.finger_pose.reference_window >= 0 && c.finger_pose.reference_window <= 10))
+    p.push_back({"finger_pose.reference_window", Text(c.finger_pose.reference_window), "a duration in [0, 10] s"});
   Positive(&p, "motion_support.window", c.motion_support.window, "s");
   Positive(&p, "motion_support.horizon", c.motion_support.horizon, "s");
   if (!(c.motion_support.likelihood > 0 && c.motion_support.likelihood <= 1))

@@ -80,5 +80,37 @@ TEST(FingerPoseGeneratorTest, NonFiniteJointsAreRejected) {
   EXPECT_TRUE(batch.hypotheses.empty());
 }
 
+// The reference is the mean of the readings over reference_window after Reset: one noisy
+// first reading would shift every later deflection by its noise.
+TEST(FingerPoseGeneratorTest, TheReferenceIsTheMeanOfTheReadingsOfItsWindow) {
+  const scene::Robot& robot = BuiltinRobot();
+  const fusion::VoxelGrid grid(0.005);
+  const int q_index = robot.model.joints()[*robot.model.FindJoint("finger2_distal_joint")].q_index;
+  const Eigen::VectorXd q0 = ReadyPose(robot.model);
+  scene::KinematicsData data(robot.model);
+  auto reading = [&](double offset) {
+    Eigen::VectorXd q = q0;
+    q[q_index] += offset;
+    scene::ForwardKinematics(robot.model, robot.X_WB, q, &data);
+    return data;
+  };
+  for (double window : {0.0, 0.1}) {
+    FingerPoseConfig config;
+    config.deflection_threshold = 0.0025;
+    config.reference_window = window;
+    FingerPoseGenerator gen(robot, config, grid);
+    gen.Reset(reading(0.003));  // the first reading 3 mrad off (3σ of a 1 mrad encoder)
+    fusion::HypothesisBatch batch;
+    for (int ms = 0; ms < 100; ++ms) ASSERT_FALSE(gen.Generate(Timestamp(ms * 1'000'000LL), reading(ms % 2 ? 0.001 : -0.001), &batch));
+    ASSERT_FALSE(gen.Generate(Timestamp(150'000'000), reading(0.0), &batch));  // at rest: q0
+    EXPECT_EQ(batch.hypotheses.empty(), window > 0) << window;  // first reading alone: 3 mrad "deflected"
+    ASSERT_FALSE(gen.Generate(Timestamp(151'000'000), reading(0.004), &batch));
+    EXPECT_EQ(!batch.hypotheses.empty(), window > 0) << window;  // 4 mrad: +1 mrad from the first reading
+    // Readings after the window leave the reference alone: a held deflection stays one.
+    for (int ms = 152; ms < 400; ++ms) ASSERT_FALSE(gen.Generate(Timestamp(ms * 1'000'000LL), reading(0.004), &batch));
+    EXPECT_EQ(!batch.hypotheses.empty(), window > 0) << window;
+  }
+}
+
 }  // namespace
 }  // namespace contactfusion::generators

@@ -20,6 +20,10 @@ namespace contactfusion::generators {
 
 struct FingerPoseConfig {
   double deflection_threshold{0.02};  ///< rad (or m)
+  /// s: the reference is the mean of the readings over this long after Reset (the hand held
+  /// still): one reading carries the encoder's noise into every deflection until the next
+  /// Reset. 0: the first reading.
+  double reference_window{0.1};
 };
 
 class FingerPoseGenerator {
@@ -41,6 +45,7 @@ class FingerPoseGenerator {
     int link;  // the phalanx the joint carries
     std::vector<scene::SurfacePoint> samples;
     double reference{0};
+    double reference_sum{0};
   };
   const scene::Robot* robot_;
   FingerPoseConfig config_;
@@ -48,6 +53,8 @@ class FingerPoseGenerator {
   std::vector<Finger> fingers_;
   std::vector<fusion::Hypothesis> scratch_;
   bool has_reference_{false};
+  std::optional<Timestamp> reference_start_;  // the first Generate after Reset
+  int reference_readings_{0};                 // averaged into the references so far
 };
 
 }  // namespace contactfusion::generators

@@ -86,6 +86,7 @@ struct GeneratorsConfig {
     template <class A>
     void Serialize(A* a) {
       a->Visit("deflection_threshold", &c->deflection_threshold);
+      a->Visit("reference_window", &c->reference_window);
     }
   };
   struct MotionSection {
