@@ -33,6 +33,7 @@ range:                        # multi-contact, Eq. 5
 
 finger_pose:                  # single-contact per finger, uniform on the pushed side
   deflection_threshold: 0.02  # rad: compliant joint deflection from its reference
+  reference_window: 0         # s: the reference is the mean of the readings over this long after a reset (0: the first)
 
 motion_support:               # Support, binary (Eq. 3, 8)
   window: 0.05                # s: least-squares velocity window

@@ -22,8 +22,9 @@ struct FingerPoseConfig {
   double deflection_threshold{0.02};  ///< rad (or m)
   /// s: the reference is the mean of the readings over this long after Reset (the hand held
   /// still): one reading carries the encoder's noise into every deflection until the next
-  /// Reset. 0: the first reading.
-  double reference_window{0.1};
+  /// Reset. 0: the first reading (the default: every measured table of the project is of it;
+  /// 0.1 with a 5 mrad threshold was measured in predictor/generators/README.md).
+  double reference_window{0.0};
 };
 
 class FingerPoseGenerator {
