@@ -17,6 +17,13 @@ bool SameEstimate(const scene::PoseEstimate& solved_from, const scene::PoseEstim
          solved_from.covariance == estimate.covariance;
 }
 
+// The world-aligned bounds of `box` (in its frame) placed at X.
+Eigen::AlignedBox3d BoxInWorld(const Eigen::Isometry3d& X, const Eigen::AlignedBox3d& box) {
+  Eigen::AlignedBox3d out;
+  for (int c = 0; c < 8; ++c) out.extend(X * box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
+  return out;
+}
+
 }  // namespace
 
 SimulatorSupportGenerator::SimulatorSupportGenerator(const scene::SceneMirror* mirror, const SimulatorSupportConfig& config,
@@ -51,15 +58,13 @@ SimulatorSupportGenerator::SimulatorSupportGenerator(const scene::SceneMirror* m
 
 void SimulatorSupportGenerator::Accumulate(const scene::KinematicsData& data, int entry, int sample, const Eigen::Isometry3d& X_WO) {
   const double near = config_.near_contact_distance;
-  Eigen::AlignedBox3d object_W;
-  for (int c = 0; c < 8; ++c) object_W.extend(X_WO * object_bounds_O_[entry].corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
+  Eigen::AlignedBox3d object_W = BoxInWorld(X_WO, object_bounds_O_[entry]);
   object_W.min().array() -= near;
   object_W.max().array() += near;
   const Eigen::Isometry3d X_OW = X_WO.inverse();
   for (std::size_t l = 0; l < samples_.size(); ++l) {
     if (samples_[l].empty()) continue;
-    Eigen::AlignedBox3d link_W;
-    for (int c = 0; c < 8; ++c) link_W.extend(data.X_WL[l] * link_bounds_L_[l].corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
+    const Eigen::AlignedBox3d link_W = BoxInWorld(data.X_WL[l], link_bounds_L_[l]);
     if (!link_W.intersects(object_W)) continue;
     const Eigen::Isometry3d X_OL = X_OW * data.X_WL[l];
     // The distance field is 1-Lipschitz (and a lower bound off its grid): a link whose centre
@@ -231,16 +236,14 @@ unsigned SimulatorSupportGenerator::RuledOutOnItsSupport(std::size_t e, const sc
   int up = 0;
   X_WO.linear().row(2).cwiseAbs().maxCoeff(&up);
   if (std::abs(X_WO.linear()(2, up)) < std::cos(5 * M_PI / 180)) return 0;
-  double bottom = std::numeric_limits<double>::infinity();
-  for (int c = 0; c < 8; ++c) bottom = std::min(bottom, (X_WO * bounds.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c))).z());
+  const double bottom = BoxInWorld(X_WO, bounds).min().z();
   const Eigen::Vector3d centre = X_WO * bounds.center();
   // Its support: an environment object whose top lies within 3σ (vertical) + 1 cm of the
   // estimate's bottom and whose extent holds the estimate's centre, horizontally.
   const double reach = 3 * std::sqrt(std::max(estimate.covariance(2, 2), 0.0)) + 0.01;
   std::optional<double> top;
   for (const Environment& env : environment_) {
-    Eigen::AlignedBox3d env_W;
-    for (int c = 0; c < 8; ++c) env_W.extend(snapshot_.objects[env.object].X_WO * env.bounds_O.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
+    const Eigen::AlignedBox3d env_W = BoxInWorld(snapshot_.objects[env.object].X_WO, env.bounds_O);
     if (std::abs(env_W.max().z() - bottom) > reach || centre.x() < env_W.min().x() || centre.x() > env_W.max().x() ||
         centre.y() < env_W.min().y() || centre.y() > env_W.max().y())
       continue;
