@@ -34,7 +34,11 @@ def one_run(binary, scenario, work, domain, share, env):
     b = subprocess.Popen(b_args, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True, env=env)
     try:
         time.sleep(1.0)
-        robot = subprocess.run([binary, "simrobot", "--scenario", scenario, "--touches", "2", "--fast", "--namespace", "/b",
+        # Real time, not --fast: --fast paces the robot by B's cycles only, so A must keep up with
+        # depth images coming faster than the camera's rate. Two failures in the loaded suite
+        # (106 batches received, none in a contact) fit A falling behind by more than the
+        # entries' ttl; not reproduced since, so B's whole log is printed if it happens again.
+        robot = subprocess.run([binary, "simrobot", "--scenario", scenario, "--touches", "2", "--namespace", "/b",
                                 "--domain", domain, "--output", str(received), "--wait", "20"],
                                capture_output=True, text=True, env=env, timeout=600)
         print(robot.stdout)
@@ -48,7 +52,7 @@ def one_run(binary, scenario, work, domain, share, env):
         _, a_err = a.communicate(timeout=60)
         _, b_err = b.communicate(timeout=60)
     print("A:", a_err.strip().splitlines()[0] if a_err.strip() else "")
-    print("B:", "\n   ".join(l for l in b_err.splitlines() if "shared" in l or "cycles published" in l))
+    print("B:", "\n   ".join(l for l in b_err.splitlines() if "shared" in l or "cycles published" in l or "a/" in l))
     if a.returncode != 0 or b.returncode != 0:
         print(f"FAIL: servers exited {a.returncode}, {b.returncode}")
         return None
@@ -62,6 +66,8 @@ def one_run(binary, scenario, work, domain, share, env):
     contacts = [c for cyc in cycles for c in cyc["contacts"]]
     with_a = sum(1 for c in contacts if "a/range" in c["sources"])
     mean = sum(c["total_likelihood"] for c in contacts) / len(contacts) if contacts else 0.0
+    if share and with_a == 0:  # what B's fusion did with A's batches: its whole log
+        print("B's log:\n" + b_err)
     print(f"share={share}: {len(cycles)} cycles, {len(contacts)} contacts, {with_a} with A's evidence, "
           f"mean total likelihood {mean:.3f}; replay of B's recording {'equal' if same else 'DIFFERS'}")
     return {"with_a": with_a, "mean": mean, "same": same, "contacts": len(contacts)}
