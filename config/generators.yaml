@@ -32,8 +32,8 @@ range:                        # multi-contact, Eq. 5
   motion_boost: 0.5           # p <- 1 - (1 - p)(1 - boost) when the object moves along the hand
 
 finger_pose:                  # single-contact per finger, uniform on the pushed side
-  deflection_threshold: 0.02  # rad: compliant joint deflection from its reference
-  reference_window: 0         # s: the reference is the mean of the readings over this long after a reset (0: the first)
+  deflection_threshold: 0.005 # rad: compliant joint deflection from its reference (5σ of the encoders)
+  reference_window: 0.1       # s: the reference is the mean of the readings over this long after a reset (0: the first reading)
 
 motion_support:               # Support, binary (Eq. 3, 8)
   window: 0.05                # s: least-squares velocity window

@@ -8,6 +8,7 @@
 
 #include "contactfusion/common/error.hpp"
 #include "contactfusion/common/yaml_file.hpp"
+#include "contactfusion/validation/report.hpp"
 #include "contactfusion/validation/touch_metrics.hpp"
 #include "touch_simulation.hpp"
 
@@ -155,6 +156,8 @@ void Score(const SurpriseScenarioConfig& experiment, int seed, const Setup& s,
         if (t.first_unexpected) {
           ++out->detected;
           out->delays_s.push_back(*t.first_unexpected - rec.onset);
+        } else {
+          out->notes.push_back("seed " + std::to_string(seed) + " touch " + std::to_string(i) + ": no unexpected surprise");
         }
         break;
       case SurpriseCaseKind::kMissing:
@@ -170,6 +173,9 @@ void Score(const SurpriseScenarioConfig& experiment, int seed, const Setup& s,
         if (t.first_missing) {
           ++out->detected;
           out->delays_s.push_back(*t.first_missing - *t.predicted);
+        } else {
+          out->notes.push_back("seed " + std::to_string(seed) + " touch " + std::to_string(i) + ": no missing surprise (the mirror predicted a contact " +
+                               FixedText(*t.predicted - rec.move_start, 2) + " s after the motion began)");
         }
         break;
       case SurpriseCaseKind::kMoved:
