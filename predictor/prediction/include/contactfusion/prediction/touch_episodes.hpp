@@ -2,8 +2,11 @@
 /// @file
 /// The places where the robot touched each mirror object, for scene refinement. A touch is an
 /// episode of contacts that a touch sensor (F/T, tactile, finger) felt — range evidence near
-/// the hand is not one — and it counts once it is over: refining from the touch still going on
-/// would pull the object onto that very contact, and the Support would then confirm it.
+/// the hand is not one — and it counts once its episode is over (the intent: refining from the
+/// touch still going on would pull the object onto that very contact, and the Support would
+/// then confirm it). In practice a touch's first cycles blink at the sensors' thresholds, so
+/// most places come from a one-to-three-cycle episode at its start; two whole-touch rules
+/// measured worse (predictor/prediction/README.md, "Refinement").
 
 #include <Eigen/Core>
 
