@@ -131,9 +131,12 @@ void Score(const SurpriseScenarioConfig& experiment, int seed, const Setup& s,
   double seed_fused = 0, seed_refined = 0;
   int n_fused = 0, n_refined = 0;
   for (std::size_t i = 0; i < recs.size(); ++i) {
+    const auto note = [&](const std::string& text) {
+      out->notes.push_back("seed " + std::to_string(seed) + " touch " + std::to_string(i) + ": " + text);
+    };
     const Recording& rec = recs[i];
     if (!rec.simulated) {
-      out->notes.push_back("seed " + std::to_string(seed) + " touch " + std::to_string(i) + ": " + rec.touch.drop_reason);
+      note(rec.touch.drop_reason);
       continue;
     }
     const TouchTrace& t = refined[i];
@@ -148,7 +151,7 @@ void Score(const SurpriseScenarioConfig& experiment, int seed, const Setup& s,
         out->false_onsets += t.onsets_before_expected;
         out->false_onsets_free += t.onsets_before_expected;
         if (!rec.touched) {
-          out->notes.push_back("seed " + std::to_string(seed) + " touch " + std::to_string(i) + ": never touched the object");
+          note("never touched the object");
           break;
         }
         ++out->touches;
@@ -157,7 +160,7 @@ void Score(const SurpriseScenarioConfig& experiment, int seed, const Setup& s,
           ++out->detected;
           out->delays_s.push_back(*t.first_unexpected - rec.onset);
         } else {
-          out->notes.push_back("seed " + std::to_string(seed) + " touch " + std::to_string(i) + ": no unexpected surprise");
+          note("no unexpected surprise");
         }
         break;
       case SurpriseCaseKind::kMissing:
@@ -165,8 +168,7 @@ void Score(const SurpriseScenarioConfig& experiment, int seed, const Setup& s,
         out->false_onsets_free += t.onsets_before_expected;
         if (t.contacts) ++out->touches_with_contacts;
         if (rec.touched || !t.predicted) {
-          out->notes.push_back("seed " + std::to_string(seed) + " touch " + std::to_string(i) + ": " +
-                               (rec.touched ? "touched something" : "the mirror never predicted a contact"));
+          note(rec.touched ? "touched something" : "the mirror never predicted a contact");
           break;
         }
         ++out->touches;
@@ -174,8 +176,8 @@ void Score(const SurpriseScenarioConfig& experiment, int seed, const Setup& s,
           ++out->detected;
           out->delays_s.push_back(*t.first_missing - *t.predicted);
         } else {
-          out->notes.push_back("seed " + std::to_string(seed) + " touch " + std::to_string(i) + ": no missing surprise (the mirror predicted a contact " +
-                               FixedText(*t.predicted - rec.move_start, 2) + " s after the motion began)");
+          note("no missing surprise (the mirror predicted a contact " + FixedText(*t.predicted - rec.move_start, 2) +
+               " s after the motion began)");
         }
         break;
       case SurpriseCaseKind::kMoved:
