@@ -2,11 +2,9 @@
 
 #include <Eigen/Cholesky>
 
-#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <utility>
-#include <vector>
 
 namespace contactfusion::scene {
 namespace {
@@ -29,7 +27,6 @@ struct Problem {
   const RefinerConfig& config;
   const std::vector<double>& sigmas;
   const std::vector<TouchPatch>& patches;
-  double patch_sigma_scale{1.0};  ///< every patch's σ times this (the touches' variance factor, see Refine)
 };
 
 // The minimum of the distance over each patch's points, with what the previous iterations
@@ -89,61 +86,6 @@ Eigen::Matrix<double, N, N> Information(const Problem& p) {
   return information;
 }
 
-// One residual linearised at pose X (and the touches' offset b): its distance d, its row J
-// of ∂d/∂unknowns and its weight w (1/σ², times the Cauchy loss's IRLS weight).
-template <int N>
-struct Row {
-  double d{0}, w{0};
-  Eigen::Matrix<double, 1, N> J{Eigen::Matrix<double, 1, N>::Zero()};
-  double cost{0};  ///< ρ(d) weighted: w d² without the loss, w c² log(1 + d²/c²) with it
-};
-
-// Residual i: i < contacts_W.size() a contact, beyond it patch i − size as its nearest point.
-// false where it says nothing (a non-finite point, σ or distance).
-template <int N>
-bool Linearize(const Problem& p, PatchSearch* search, std::size_t i, const Eigen::Isometry3d& X,
-               const Eigen::Vector3d& b, Row<N>* row) {
-  const Eigen::Matrix3d Rt = X.linear().transpose();
-  Eigen::Vector3d c = Eigen::Vector3d::Zero(), grad_O = Eigen::Vector3d::Zero();
-  double w, d;
-  const bool patch = i >= p.contacts_W.size();
-  if (!patch) {
-    c = p.contacts_W[i];
-    w = p.sigmas.empty() ? 1.0 / (p.config.contact_sigma * p.config.contact_sigma) : 1.0 / (p.sigmas[i] * p.sigmas[i]);
-    if (!c.allFinite() || !std::isfinite(w)) return false;
-    d = p.sdf.Distance(Rt * (c - X.translation()), &grad_O);
-  } else {
-    const std::size_t k = i - p.contacts_W.size();
-    const double sigma = p.patches[k].sigma * p.patch_sigma_scale;
-    w = 1.0 / (sigma * sigma);
-    d = search->Minimum(p.sdf, k, Rt, b, X.translation(), p.config.bound_patch_search, &c, &grad_O);
-    c += b;
-    if (!std::isfinite(d) || !std::isfinite(w)) return false;
-  }
-  const Eigen::Vector3d v = c - X.translation();
-  // ∂q/∂δp = −Rᵀ, ∂q/∂δθ = Rᵀ [v]× for q = Rᵀ Exp(−δθ)(c − p − δp) at the current pose;
-  // a patch point also moves with b: ∂q/∂b = Rᵀ.
-  row->J.setZero();
-  row->J.template head<3>() = -grad_O.transpose() * Rt;
-  row->J.template segment<3>(3) = grad_O.transpose() * Rt * Skew(v);
-  if constexpr (N == 9)
-    if (patch) row->J.template tail<3>() = grad_O.transpose() * Rt;
-  // Cauchy: ρ(d) = c² log(1 + d²/c²), weight ρ'/(2d) = 1 / (1 + d²/c²) (IRLS).
-  const double c2 = p.config.robust_scale * p.config.robust_scale;
-  row->d = d;
-  row->w = c2 > 0 ? w / (1.0 + d * d / c2) : w;
-  row->cost = c2 > 0 ? w * c2 * std::log1p(d * d / c2) : w * d * d;
-  return true;
-}
-
-// The pose (and b) of a deviation δ from the prior mean.
-template <int N>
-std::pair<Eigen::Isometry3d, Eigen::Vector3d> PoseOf(const Problem& p, const Eigen::Matrix<double, N, 1>& delta) {
-  Eigen::Vector3d b = Eigen::Vector3d::Zero();
-  if constexpr (N == 9) b = delta.template tail<3>();
-  return {Apply(p.prior.X_WO, delta.template head<6>()), b};
-}
-
 // Gauss–Newton on N = 6 (the pose) or 9 unknowns (the pose and the touches' offset b, which
 // moves every patch point q to q + b) from `delta`; returns the final cost and the solution,
 // and leaves H at it.
@@ -153,6 +95,7 @@ std::pair<double, Eigen::Matrix<double, N, 1>> Solve(const Problem& p, const Eig
                                                     int* iterations) {
   using Vector = Eigen::Matrix<double, N, 1>;
   using Matrix = Eigen::Matrix<double, N, N>;
+  const double w_default = 1.0 / (p.config.contact_sigma * p.config.contact_sigma);
   Matrix H = information;
   double cost = 0;
   // Each patch's minimum, found without evaluating every point each iteration: a point last
@@ -161,17 +104,46 @@ std::pair<double, Eigen::Matrix<double, N, 1>> Solve(const Problem& p, const Eig
   // the minimum and is skipped. The minimum, its point and gradient are exactly those of the
   // full search (the earliest point among equal distances, as in order).
   PatchSearch search(p.patches);
-  Row<N> row;
   for (int it = 0; it < p.config.max_iterations; ++it) {
-    const auto [X, b] = PoseOf<N>(p, delta);
+    const Eigen::Isometry3d X = Apply(p.prior.X_WO, delta.template head<6>());
+    const Eigen::Matrix3d Rt = X.linear().transpose();
+    Eigen::Vector3d b = Eigen::Vector3d::Zero();
+    if constexpr (N == 9) b = delta.template tail<3>();
     H = information;
     Vector g = information * delta;
     cost = delta.dot(information * delta);
+    // Point i < contacts_W.size() is a contact; beyond, patch i − size as its nearest point.
     for (std::size_t i = 0; i < p.contacts_W.size() + p.patches.size(); ++i) {
-      if (!Linearize<N>(p, &search, i, X, b, &row)) continue;
-      H += row.w * row.J.transpose() * row.J;
-      g += row.w * row.J.transpose() * row.d;
-      cost += row.cost;
+      Eigen::Vector3d c = Eigen::Vector3d::Zero();
+      double w, d = std::numeric_limits<double>::infinity();
+      Eigen::Vector3d grad_O = Eigen::Vector3d::Zero();
+      const bool patch = i >= p.contacts_W.size();
+      if (!patch) {
+        c = p.contacts_W[i];
+        w = p.sigmas.empty() ? w_default : 1.0 / (p.sigmas[i] * p.sigmas[i]);
+        if (!c.allFinite() || !std::isfinite(w)) continue;  // a point or σ that says nothing
+        d = p.sdf.Distance(Rt * (c - X.translation()), &grad_O);
+      } else {
+        const std::size_t k = i - p.contacts_W.size();
+        w = 1.0 / (p.patches[k].sigma * p.patches[k].sigma);
+        d = search.Minimum(p.sdf, k, Rt, b, X.translation(), p.config.bound_patch_search, &c, &grad_O);
+        c += b;
+        if (!std::isfinite(d) || !std::isfinite(w)) continue;
+      }
+      const Eigen::Vector3d v = c - X.translation();
+      // ∂q/∂δp = −Rᵀ, ∂q/∂δθ = Rᵀ [v]× for q = Rᵀ Exp(−δθ)(c − p − δp) at the current pose;
+      // a patch point also moves with b: ∂q/∂b = Rᵀ.
+      Eigen::Matrix<double, 1, N> J = Eigen::Matrix<double, 1, N>::Zero();
+      J.template head<3>() = -grad_O.transpose() * Rt;
+      J.template segment<3>(3) = grad_O.transpose() * Rt * Skew(v);
+      if constexpr (N == 9)
+        if (patch) J.template tail<3>() = grad_O.transpose() * Rt;
+      // Cauchy: ρ(d) = c² log(1 + d²/c²), weight ρ'/(2d) = 1 / (1 + d²/c²) (IRLS).
+      const double c2 = p.config.robust_scale * p.config.robust_scale;
+      const double wi = c2 > 0 ? w / (1.0 + d * d / c2) : w;
+      H += wi * J.transpose() * J;
+      g += wi * J.transpose() * d;
+      cost += c2 > 0 ? w * c2 * std::log1p(d * d / c2) : w * d * d;
     }
     const Vector step = -H.ldlt().solve(g);
     if (!step.allFinite()) break;  // keep the last finite pose
@@ -183,44 +155,9 @@ std::pair<double, Eigen::Matrix<double, N, 1>> Solve(const Problem& p, const Eig
   return std::make_pair(cost, delta);
 }
 
-// The touches' variance factor at δ (Helmert's estimate of one group's variance component):
-// s² = (1 + Σ w d²) / (1 + Σ r) over the patches, r = 1 − w J H⁻¹ Jᵀ each patch's redundancy —
-// the share of its residual that the other information (camera, prior, other touches) checks
-// rather than follows — and the stated σ counted as one observation of it, so touches that
-// nothing checks (Σ r → 0) keep it. s² ≈ 1 where the touches agree with the rest as their σ
-// says.
-template <int N>
-double PatchVarianceFactor(const Problem& p, const Eigen::Matrix<double, N, N>& information,
-                                              const Eigen::Matrix<double, N, 1>& delta) {
-  using Matrix = Eigen::Matrix<double, N, N>;
-  PatchSearch search(p.patches);
-  const auto [X, b] = PoseOf<N>(p, delta);
-  std::vector<Row<N>> rows(p.patches.size());
-  std::vector<bool> used(p.patches.size(), false);
-  Matrix H = information;
-  Row<N> row;
-  for (std::size_t i = 0; i < p.contacts_W.size() + p.patches.size(); ++i) {
-    if (!Linearize<N>(p, &search, i, X, b, &row)) continue;
-    H += row.w * row.J.transpose() * row.J;
-    if (i >= p.contacts_W.size()) rows[i - p.contacts_W.size()] = row, used[i - p.contacts_W.size()] = true;
-  }
-  const Eigen::LDLT<Matrix> ldlt(H);
-  double weighted = 0, redundancy = 0;
-  for (std::size_t k = 0; k < rows.size(); ++k) {
-    if (!used[k]) continue;
-    const double leverage = rows[k].w * (rows[k].J * ldlt.solve(rows[k].J.transpose()))(0, 0);
-    weighted += rows[k].w * rows[k].d * rows[k].d;
-    redundancy += std::clamp(1.0 - leverage, 0.0, 1.0);
-  }
-  return (1.0 + weighted) / (1.0 + redundancy);
-}
-
 // Contacts near an edge of the prior pose can be pulled onto the wrong face: start from the
 // prior mean and from ±1σ along each translation axis, keep the lowest posterior cost. The
 // estimate's covariance is that of the pose's unknowns (the first six) of H⁻¹.
-constexpr int kVarianceRounds = 4;             // re-solves with the touches' σ scaled (each one solve)
-constexpr double kVarianceTolerance = 0.1;     // s² within 10 % of 1: their σ stands
-
 template <int N>
 RefinedPose Refine(const Problem& p) {
   using Vector = Eigen::Matrix<double, N, 1>;
@@ -255,27 +192,6 @@ RefinedPose Refine(const Problem& p) {
       best_H = H;
       best_delta = delta;
     }
-  }
-  // The touches' σ from how well they agree with the rest: while their variance factor says
-  // they disagree by more than their σ (s² > 1),
-  // every patch's σ is scaled by s and the pose solved again from where it was — so touches
-  // that the camera contradicts weigh what their disagreement shows, never more than stated.
-  if (p.config.touch_sigma_from_residuals && !p.patches.empty()) {
-    Problem scaled = p;
-    for (int round = 0; round < kVarianceRounds; ++round) {
-      const double factor = PatchVarianceFactor<N>(scaled, information, best_delta);
-      out.touch_variance_factor = factor;
-      if (factor <= 1.0 + kVarianceTolerance) break;
-      scaled.patch_sigma_scale *= std::sqrt(factor);
-      Matrix H;
-      int iterations = 0;
-      const auto [cost, delta] = Solve<N>(scaled, information, best_delta, &H, &iterations);
-      out.iterations += iterations;
-      if (!delta.allFinite() || !H.allFinite()) break;
-      best_H = H;
-      best_delta = delta;
-    }
-    out.touch_sigma_scale = scaled.patch_sigma_scale;
   }
   const Matrix covariance = best_H.ldlt().solve(Matrix::Identity());
   out.estimate.X_WO = Apply(p.prior.X_WO, best_delta.template head<6>());

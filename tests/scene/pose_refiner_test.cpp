@@ -263,69 +263,6 @@ TEST(SceneRefinerTest, TheHandsOffsetFromTheCameraIsTheRobotsNotTheObjects) {
       RefinePose(sdf, prior, seen, config, sigmas).estimate.X_WO, 1e-12));
 }
 
-// Touches' σ from their residuals (RefinerConfig::touch_sigma_from_residuals), the rule where a
-// touch disagrees with what the camera sees. A box seen on three faces (20 points each, σ 1 cm,
-// 2 mm noise). A touch 1 cm outside the +x face that the camera sees pulls the box by a third
-// of that at the stated 3 mm; its variance factor (s² ≈ 3 at first) raises its σ to about the
-// disagreement and the box stays where the camera puts it. Touches that agree with the camera
-// (each 1.5 mm off at random, under their σ) keep their σ and their pose.
-TEST(SceneRefinerTest, ATouchTheCameraContradictsWeighsWhatItsDisagreementShows) {
-  const std::vector<scene::PlacedGeometry> shapes{{scene::Geometry::Box({0.08, 0.12, 0.2}), Eigen::Isometry3d::Identity()}};
-  const scene::ObjectSdf sdf(shapes, 0.005, 0.05);
-  Eigen::Isometry3d truth = Eigen::Isometry3d::Identity();
-  truth.translation() = Eigen::Vector3d(0.6, 0.25, 0.75);
-  const std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> faces{  // outward normal, a point on it (O)
-      {{1, 0, 0}, {0.04, 0.01, 0.02}}, {{0, -1, 0}, {-0.01, -0.06, 0.03}}, {{0, 0, 1}, {0.01, 0.02, 0.1}}};
-  std::mt19937 rng(5);
-  std::uniform_real_distribution<double> across(-0.03, 0.03);
-  std::normal_distribution<double> depth_noise(0.0, 0.002), touch_noise(0.0, 0.0015);
-  std::vector<Eigen::Vector3d> seen;
-  for (const auto& [n, on_face] : faces) {
-    const Eigen::Vector3d t = n.unitOrthogonal(), s = n.cross(t);
-    for (int i = 0; i < 20; ++i) seen.push_back(truth * (on_face + across(rng) * t + across(rng) * s + depth_noise(rng) * n));
-  }
-  // A flat 3 cm patch on a face, `out` along its outward normal.
-  const auto patch_on = [&](const Eigen::Vector3d& n, const Eigen::Vector3d& on_face, double out) {
-    const Eigen::Vector3d t = n.unitOrthogonal(), s = n.cross(t);
-    TouchPatch patch;
-    for (int i = -5; i <= 5; ++i)
-      for (int j = -5; j <= 5; ++j) patch.points_W.push_back(truth * (on_face + out * n + 0.003 * (i * t + j * s)));
-    return patch;
-  };
-  scene::PoseEstimate prior;
-  prior.X_WO = truth;
-  prior.X_WO.translation() += Eigen::Vector3d(0.015, -0.01, 0.012);
-  prior.covariance.setZero();
-  prior.covariance.diagonal() << 4e-4, 4e-4, 4e-4, 1e-6, 1e-6, 1e-6;
-  RefinerConfig stated;
-  stated.multi_start = false;
-  RefinerConfig from_residuals = stated;
-  from_residuals.touch_sigma_from_residuals = true;
-  const std::vector<double> sigmas(seen.size(), 0.01);
-  const auto error = [&](const RefinedPose& r) { return (r.estimate.X_WO.translation() - truth.translation()).norm(); };
-
-  const std::vector<TouchPatch> contradicted{patch_on(faces[0].first, faces[0].second, 0.01)};
-  const RefinedPose camera = RefinePose(sdf, prior, seen, stated, sigmas);
-  const RefinedPose pulled = RefinePose(sdf, prior, seen, stated, sigmas, contradicted);
-  const RefinedPose weighed = RefinePose(sdf, prior, seen, from_residuals, sigmas, contradicted);
-  std::printf("a touch 1 cm outside a seen face: error camera alone %.1f mm, touch at its stated σ %.1f mm, "
-              "at σ from its residual %.1f mm (σ × %.2f, last s² %.2f)\n",
-              error(camera) * 1e3, error(pulled) * 1e3, error(weighed) * 1e3, weighed.touch_sigma_scale,
-              weighed.touch_variance_factor);
-  EXPECT_GT(error(pulled), error(camera) + 0.002) << "at 3 mm the touch drags the box";
-  EXPECT_LT(error(weighed), error(camera) + 0.001) << "weighed by its disagreement it barely moves it";
-  EXPECT_GT(weighed.touch_sigma_scale, 2.5);
-  EXPECT_DOUBLE_EQ(pulled.touch_sigma_scale, 1.0);  // the option off: as stated
-
-  std::vector<TouchPatch> agreeing;
-  for (int round = 0; round < 2; ++round)
-    for (const auto& [n, on_face] : faces) agreeing.push_back(patch_on(n, on_face, touch_noise(rng)));
-  const RefinedPose as_stated = RefinePose(sdf, prior, seen, stated, sigmas, agreeing);
-  const RefinedPose checked = RefinePose(sdf, prior, seen, from_residuals, sigmas, agreeing);
-  EXPECT_LT(checked.touch_sigma_scale, 1.3) << "touches within their σ keep it";
-  EXPECT_LT((checked.estimate.X_WO.translation() - as_stated.estimate.X_WO.translation()).norm(), 3e-4);
-}
-
 // The bounded search for a patch's minimum skips points, never the result: on the offset
 // test's box and touches, from a prior 2 cm off, every pose and covariance is that of the
 // search over every point, to the bit.

@@ -182,7 +182,6 @@ void SimulatorSupportGenerator::UpdatePosterior(std::size_t e) {
   refiner.multi_start = false;
   refiner.max_iterations = 15;
   refiner.touch_offset_sigma = config_.hand_eye_sigma;  // the prior is perception's, the camera's frame too
-  refiner.touch_sigma_from_residuals = config_.touch_sigma_from_residuals;
   // Tracked: from where the last solve for this very estimate ended. From the estimate each
   // time, an object seen on one face only came out 1–2 cm apart from image to image — the
   // solve ended in whichever of nearby minima the image's points favoured.

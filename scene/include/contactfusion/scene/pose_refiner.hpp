@@ -33,13 +33,6 @@ struct RefinerConfig {
   /// where each was last evaluated): the same result, fewer distance evaluations. false: every
   /// point every iteration (the baseline the benchmark and the test compare with).
   bool bound_patch_search{true};
-  /// Touches' σ from their residuals: after the solve, the patches' variance factor
-  /// s² = (1 + Σ w d²) / (1 + Σ r) (r their redundancies; Helmert's variance component with the
-  /// stated σ counted as one observation) says how far they disagree with the rest — the depth
-  /// points and the prior — beyond their stated σ; while s² > 1 each patch's σ becomes s times
-  /// itself and the pose is solved again (a few rounds). Never below the stated σ. false: the
-  /// patches weigh as stated whatever the rest says.
-  bool touch_sigma_from_residuals{false};
   /// Where Gauss–Newton starts instead of the prior's mean (the prior still weighs as the
   /// prior): the pose (and the touches' offset) an earlier solve of the same object reached.
   bool warm_start{false};
@@ -65,10 +58,6 @@ struct RefinedPose {
   /// The pose in the touching robot's frame — translated by −touch_offset, its covariance that
   /// of the difference — what that robot's kinematics must aim at (= estimate when no offset).
   scene::PoseEstimate as_touched;
-  /// The patches' σ scale that touch_sigma_from_residuals reached (1: as stated) and their last
-  /// variance factor s² (0 when not estimated).
-  double touch_sigma_scale{1.0};
-  double touch_variance_factor{0.0};
   int iterations{0};
   double rms_distance{0.0};  ///< of the contacts to the refined surface (m)
 };

@@ -56,9 +56,6 @@ struct SimulatorSupportConfig {
   /// last one ended (the object has not moved between images; each image is a new sample of
   /// its surface), not from the estimate. false: every solve from the estimate.
   bool track_posterior{true};
-  /// The touches' σ in the posterior is raised to what their disagreement with the camera and
-  /// the prior shows (scene::RefinerConfig::touch_sigma_from_residuals); false: as stated.
-  bool touch_sigma_from_residuals{false};
 };
 
 class SimulatorSupportGenerator {
