@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -87,6 +88,24 @@ TEST(SurpriseExperimentTest, EachCaseRaisesTheSurpriseItMustAndRefinementMovesTh
     EXPECT_NE(text.find("Depth posterior alone"), std::string::npos);
     EXPECT_EQ(html.find("<script"), std::string::npos);  // plain tables: it opens offline
   }
+}
+
+// The shipped surprise scenarios load, and the exact-robot one has the mirror's robot exact in
+// both of its cases and nothing else changed from surprise.yaml's moved and normal cases.
+TEST(SurpriseScenarioTest, TheShippedScenariosLoad) {
+  const std::string dir = std::string(CONTACTFUSION_SOURCE_DIR) + "/config/scenarios/";
+  const SurpriseScenarioConfig shipped = LoadSurpriseScenario(dir + "surprise.yaml");
+  const SurpriseScenarioConfig exact = LoadSurpriseScenario(dir + "surprise_exact_robot.yaml");
+  ASSERT_EQ(exact.cases.size(), 2u);
+  for (const SurpriseCaseConfig& c : exact.cases) {
+    EXPECT_EQ(c.mirror_errors.link_offset, 0.0) << c.name;
+    const auto same = std::find_if(shipped.cases.begin(), shipped.cases.end(), [&](const auto& s) { return s.name == c.name; });
+    ASSERT_NE(same, shipped.cases.end()) << c.name;
+    EXPECT_GT(same->mirror_errors.link_offset, 0.0);
+    EXPECT_EQ(same->mirror_errors.moved, c.mirror_errors.moved);
+    EXPECT_EQ(same->targets.size(), c.targets.size());
+  }
+  EXPECT_EQ(LoadSurpriseScenario(dir + "surprise_other_objects.yaml").cases.size(), 1u);
 }
 
 TEST(SurpriseScenarioTest, ErrorsNameTheFileAndKey) {
