@@ -36,6 +36,11 @@ robot:
     # The validation's mirror has every joint origin off by U(±2 mm) per axis: the palm is 10
     # joints from the torso, the camera 1, so their difference has σ = 2 mm · √(11/3) = 3.8 mm.
     hand_eye_sigma: 0.004
+  # m per axis (1σ): how far each joint origin may be from the real robot's; the refinement then
+  # weighs each touch by those errors carried through its own configuration. 0 here: the one
+  # common offset above measured the same on the validation's robot (2 mm / √3 = 0.00115 with
+  # hand_eye_sigma 0 is its exact model; README, "Surprise and refinement").
+  joint_origin_sigma: 0
   compliant_joints:               # passive joints and their stiffness (N·m/rad)
     - {joint: finger1_distal_joint, stiffness: 0.5}
     - {joint: finger2_distal_joint, stiffness: 0.5}

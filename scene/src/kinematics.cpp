@@ -93,6 +93,17 @@ Eigen::Matrix<double, 6, Eigen::Dynamic> PointJacobian(const RobotModel& model, 
   return J;
 }
 
+Eigen::Matrix<double, 3, Eigen::Dynamic> JointOriginJacobian(const RobotModel& model, const KinematicsData& data, int link) {
+  const auto& joints = model.joints();
+  Eigen::Matrix<double, 3, Eigen::Dynamic> J = Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, 3 * static_cast<int>(joints.size()));
+  if (link < 0) return J;
+  for (int l = link; model.links()[l].parent_joint >= 0; l = joints[model.links()[l].parent_joint].parent_link) {
+    const int j = model.links()[l].parent_joint;
+    J.block<3, 3>(0, 3 * j) = data.X_WL[joints[j].parent_link].linear();
+  }
+  return J;
+}
+
 void ClampToLimits(const RobotModel& model, Eigen::VectorXd* q) {
   for (int i = 0; i < model.num_positions(); ++i) {
     const Joint& j = model.joints()[model.position_joints()[i]];

@@ -2,6 +2,7 @@
 
 #include <Eigen/Cholesky>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <utility>
@@ -28,6 +29,48 @@ struct Problem {
   const std::vector<double>& sigmas;
   const std::vector<TouchPatch>& patches;
 };
+
+// The unknowns beyond the pose's six: the common offset b (3, where touch_offset_sigma > 0)
+// and the basis coordinates some patch moves along (the others stay 0: nothing observes
+// them), each patch's offset their linear function.
+struct OffsetLayout {
+  bool common{false};
+  int width{0};                 // of the widest basis: z's length in and out
+  std::vector<int> active;      // z's columns that some patch's basis moves along
+  std::vector<Eigen::Matrix<double, 3, Eigen::Dynamic>> bases;  // per patch, on `active`
+  int size() const { return 6 + (common ? 3 : 0) + static_cast<int>(active.size()); }
+  int first_z() const { return common ? 9 : 6; }
+  // Patch k's offset for the unknowns x (of size()).
+  Eigen::Vector3d Offset(std::size_t k, const Eigen::VectorXd& x) const {
+    Eigen::Vector3d o = common ? Eigen::Vector3d(x.segment<3>(6)) : Eigen::Vector3d::Zero();
+    if (!active.empty()) o += bases[k] * x.tail(static_cast<Eigen::Index>(active.size()));
+    return o;
+  }
+};
+
+OffsetLayout Layout(const Problem& p) {
+  OffsetLayout layout;
+  if (p.patches.empty()) return layout;
+  const double s = p.config.touch_offset_sigma;
+  layout.common = s > 0 && std::isfinite(s);
+  const auto usable = [](const TouchPatch& patch) { return patch.offset_basis.allFinite(); };
+  for (const TouchPatch& patch : p.patches)
+    if (usable(patch)) layout.width = std::max(layout.width, static_cast<int>(patch.offset_basis.cols()));
+  for (int c = 0; c < layout.width; ++c)
+    for (const TouchPatch& patch : p.patches)
+      if (usable(patch) && c < patch.offset_basis.cols() && !patch.offset_basis.col(c).isZero()) {
+        layout.active.push_back(c);
+        break;
+      }
+  const int k = static_cast<int>(layout.active.size());
+  for (const TouchPatch& patch : p.patches) {
+    Eigen::Matrix<double, 3, Eigen::Dynamic> B = Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, k);
+    for (int i = 0; i < k && usable(patch); ++i)
+      if (layout.active[i] < patch.offset_basis.cols()) B.col(i) = patch.offset_basis.col(layout.active[i]);
+    layout.bases.push_back(std::move(B));
+  }
+  return layout;
+}
 
 // The minimum of the distance over each patch's points, with what the previous iterations
 // learnt of every point (see Solve).
@@ -74,29 +117,28 @@ class PatchSearch {
   std::vector<double> d_last_;
 };
 
-// The prior's information on the N unknowns (a singular prior regularised with 1e-9).
-template <int N>
-Eigen::Matrix<double, N, N> Information(const Problem& p) {
-  Eigen::Matrix<double, N, N> information = Eigen::Matrix<double, N, N>::Zero();
-  information.template topLeftCorner<6, 6>() =
+// The prior's information on the unknowns (a singular prior regularised with 1e-9): the
+// pose's, b's (σ per axis) and z's (unit).
+Eigen::MatrixXd Information(const Problem& p, const OffsetLayout& layout) {
+  const int n = layout.size();
+  Eigen::MatrixXd information = Eigen::MatrixXd::Identity(n, n);
+  information.topLeftCorner<6, 6>() =
       (p.prior.covariance + 1e-9 * scene::Matrix6d::Identity()).ldlt().solve(scene::Matrix6d::Identity());
-  if constexpr (N == 9)
-    information.template bottomRightCorner<3, 3>() =
+  if (layout.common)
+    information.block<3, 3>(6, 6) =
         Eigen::Matrix3d::Identity() / (p.config.touch_offset_sigma * p.config.touch_offset_sigma);
   return information;
 }
 
-// Gauss–Newton on N = 6 (the pose) or 9 unknowns (the pose and the touches' offset b, which
-// moves every patch point q to q + b) from `delta`; returns the final cost and the solution,
-// and leaves H at it.
-template <int N>
-std::pair<double, Eigen::Matrix<double, N, 1>> Solve(const Problem& p, const Eigen::Matrix<double, N, N>& information,
-                                                    Eigen::Matrix<double, N, 1> delta, Eigen::Matrix<double, N, N>* H_out,
-                                                    int* iterations) {
-  using Vector = Eigen::Matrix<double, N, 1>;
-  using Matrix = Eigen::Matrix<double, N, N>;
+// Gauss–Newton on the pose and the offsets' unknowns (OffsetLayout: patch k's points q move to
+// q + its offset) from `delta`; returns the final cost and the solution, and leaves H at it.
+std::pair<double, Eigen::VectorXd> Solve(const Problem& p, const OffsetLayout& layout,
+                                         const Eigen::MatrixXd& information, Eigen::VectorXd delta,
+                                         Eigen::MatrixXd* H_out, int* iterations) {
+  const int n = layout.size();
   const double w_default = 1.0 / (p.config.contact_sigma * p.config.contact_sigma);
-  Matrix H = information;
+  Eigen::MatrixXd H = information;
+  Eigen::VectorXd g(n), J(n);
   double cost = 0;
   // Each patch's minimum, found without evaluating every point each iteration: a point last
   // evaluated at u_last (object frame) with distance d_last is at least d_last − L |u − u_last|
@@ -105,13 +147,11 @@ std::pair<double, Eigen::Matrix<double, N, 1>> Solve(const Problem& p, const Eig
   // full search (the earliest point among equal distances, as in order).
   PatchSearch search(p.patches);
   for (int it = 0; it < p.config.max_iterations; ++it) {
-    const Eigen::Isometry3d X = Apply(p.prior.X_WO, delta.template head<6>());
+    const Eigen::Isometry3d X = Apply(p.prior.X_WO, delta.head<6>());
     const Eigen::Matrix3d Rt = X.linear().transpose();
-    Eigen::Vector3d b = Eigen::Vector3d::Zero();
-    if constexpr (N == 9) b = delta.template tail<3>();
     H = information;
-    Vector g = information * delta;
-    cost = delta.dot(information * delta);
+    g = information * delta;
+    cost = delta.dot(g);
     // Point i < contacts_W.size() is a contact; beyond, patch i − size as its nearest point.
     for (std::size_t i = 0; i < p.contacts_W.size() + p.patches.size(); ++i) {
       Eigen::Vector3d c = Eigen::Vector3d::Zero();
@@ -125,27 +165,37 @@ std::pair<double, Eigen::Matrix<double, N, 1>> Solve(const Problem& p, const Eig
         d = p.sdf.Distance(Rt * (c - X.translation()), &grad_O);
       } else {
         const std::size_t k = i - p.contacts_W.size();
+        const Eigen::Vector3d offset = layout.Offset(k, delta);
         w = 1.0 / (p.patches[k].sigma * p.patches[k].sigma);
-        d = search.Minimum(p.sdf, k, Rt, b, X.translation(), p.config.bound_patch_search, &c, &grad_O);
-        c += b;
+        d = search.Minimum(p.sdf, k, Rt, offset, X.translation(), p.config.bound_patch_search, &c, &grad_O);
+        c += offset;
         if (!std::isfinite(d) || !std::isfinite(w)) continue;
       }
       const Eigen::Vector3d v = c - X.translation();
       // ∂q/∂δp = −Rᵀ, ∂q/∂δθ = Rᵀ [v]× for q = Rᵀ Exp(−δθ)(c − p − δp) at the current pose;
-      // a patch point also moves with b: ∂q/∂b = Rᵀ.
-      Eigen::Matrix<double, 1, N> J = Eigen::Matrix<double, 1, N>::Zero();
-      J.template head<3>() = -grad_O.transpose() * Rt;
-      J.template segment<3>(3) = grad_O.transpose() * Rt * Skew(v);
-      if constexpr (N == 9)
-        if (patch) J.template tail<3>() = grad_O.transpose() * Rt;
+      // a patch point also moves with its offset: ∂q/∂b = Rᵀ, ∂q/∂z = Rᵀ B.
+      const Eigen::RowVector3d gR = grad_O.transpose() * Rt;
       // Cauchy: ρ(d) = c² log(1 + d²/c²), weight ρ'/(2d) = 1 / (1 + d²/c²) (IRLS).
       const double c2 = p.config.robust_scale * p.config.robust_scale;
       const double wi = c2 > 0 ? w / (1.0 + d * d / c2) : w;
-      H += wi * J.transpose() * J;
-      g += wi * J.transpose() * d;
       cost += c2 > 0 ? w * c2 * std::log1p(d * d / c2) : w * d * d;
+      Eigen::Matrix<double, 6, 1> J6;
+      J6.head<3>() = -gR.transpose();
+      J6.tail<3>() = (gR * Skew(v)).transpose();
+      if (!patch || n == 6) {  // only the pose's block: most points are the camera's
+        H.topLeftCorner<6, 6>() += wi * J6 * J6.transpose();
+        g.head<6>() += wi * d * J6;
+        continue;
+      }
+      J.setZero();
+      J.head<6>() = J6;
+      if (layout.common) J.segment<3>(6) = gR.transpose();
+      if (!layout.active.empty())
+        J.tail(static_cast<Eigen::Index>(layout.active.size())) = (gR * layout.bases[i - p.contacts_W.size()]).transpose();
+      H.noalias() += wi * J * J.transpose();
+      g += wi * d * J;
     }
-    const Vector step = -H.ldlt().solve(g);
+    const Eigen::VectorXd step = -H.ldlt().solve(g);
     if (!step.allFinite()) break;  // keep the last finite pose
     delta += step;
     *iterations = it + 1;
@@ -158,34 +208,36 @@ std::pair<double, Eigen::Matrix<double, N, 1>> Solve(const Problem& p, const Eig
 // Contacts near an edge of the prior pose can be pulled onto the wrong face: start from the
 // prior mean and from ±1σ along each translation axis, keep the lowest posterior cost. The
 // estimate's covariance is that of the pose's unknowns (the first six) of H⁻¹.
-template <int N>
 RefinedPose Refine(const Problem& p) {
-  using Vector = Eigen::Matrix<double, N, 1>;
-  using Matrix = Eigen::Matrix<double, N, N>;
-  std::vector<Vector> starts{Vector::Zero()};
+  const OffsetLayout layout = Layout(p);
+  const int n = layout.size();
+  const Eigen::Index nz = static_cast<Eigen::Index>(layout.active.size());
+  std::vector<Eigen::VectorXd> starts{Eigen::VectorXd::Zero(n)};
   if (p.config.warm_start) {  // δ of the given start: (p − p0, Log(R R0ᵀ)) as Apply reads it
-    Vector s = Vector::Zero();
-    s.template head<3>() = p.config.start_X_WO.translation() - p.prior.X_WO.translation();
+    Eigen::VectorXd s = Eigen::VectorXd::Zero(n);
+    s.head<3>() = p.config.start_X_WO.translation() - p.prior.X_WO.translation();
     const Eigen::AngleAxisd w(p.config.start_X_WO.linear() * p.prior.X_WO.linear().transpose());
-    s.template segment<3>(3) = w.angle() * w.axis();
-    if constexpr (N == 9) s.template tail<3>() = p.config.start_touch_offset;
+    s.segment<3>(3) = w.angle() * w.axis();
+    if (layout.common) s.segment<3>(6) = p.config.start_touch_offset;
+    if (p.config.start_basis_coordinates.size() == layout.width)
+      for (Eigen::Index i = 0; i < nz; ++i) s[layout.first_z() + i] = p.config.start_basis_coordinates[layout.active[i]];
     if (s.allFinite()) starts.front() = s;
   }
   for (int a = 0; a < 3 && p.config.multi_start; ++a)
     for (double sign : {-1.0, 1.0}) {
-      Vector s = Vector::Zero();
+      Eigen::VectorXd s = Eigen::VectorXd::Zero(n);
       s[a] = sign * std::sqrt(std::max(p.prior.covariance(a, a), 0.0));
       if (s[a] != 0) starts.push_back(s);
     }
   RefinedPose out;
   double best = std::numeric_limits<double>::infinity();
-  const Matrix information = Information<N>(p);  // once: every start shares the prior
-  Matrix best_H = information;
-  Vector best_delta = Vector::Zero();
-  for (const Vector& start : starts) {
-    Matrix H;
+  const Eigen::MatrixXd information = Information(p, layout);  // once: every start shares the prior
+  Eigen::MatrixXd best_H = information;
+  Eigen::VectorXd best_delta = Eigen::VectorXd::Zero(n);
+  for (const Eigen::VectorXd& start : starts) {
+    Eigen::MatrixXd H;
     int iterations = 0;
-    const auto [cost, delta] = Solve<N>(p, information, start, &H, &iterations);
+    const auto [cost, delta] = Solve(p, layout, information, start, &H, &iterations);
     out.iterations += iterations;
     if (cost < best && delta.allFinite() && H.allFinite()) {
       best = cost;
@@ -193,18 +245,23 @@ RefinedPose Refine(const Problem& p) {
       best_delta = delta;
     }
   }
-  const Matrix covariance = best_H.ldlt().solve(Matrix::Identity());
-  out.estimate.X_WO = Apply(p.prior.X_WO, best_delta.template head<6>());
-  out.estimate.covariance = covariance.template topLeftCorner<6, 6>();
+  const Eigen::MatrixXd covariance = best_H.ldlt().solve(Eigen::MatrixXd::Identity(n, n));
+  out.estimate.X_WO = Apply(p.prior.X_WO, best_delta.head<6>());
+  out.estimate.covariance = covariance.topLeftCorner<6, 6>();
   out.estimate.covariance = 0.5 * (out.estimate.covariance + out.estimate.covariance.transpose());
   out.estimate.stamp = p.prior.stamp;
   out.as_touched = out.estimate;
-  if constexpr (N == 9) {
-    out.touch_offset = best_delta.template tail<3>();
-    // (δp − b, δθ): A = [I 0 −I; 0 I 0].
-    Eigen::Matrix<double, 6, 9> A = Eigen::Matrix<double, 6, 9>::Zero();
-    A.template leftCols<6>().setIdentity();
-    A.template rightCols<3>().template topRows<3>() = -Eigen::Matrix3d::Identity();
+  if (layout.width > 0) out.basis_coordinates = Eigen::VectorXd::Zero(layout.width);
+  if (n > 6) {
+    if (layout.common) out.common_offset = best_delta.segment<3>(6);
+    for (Eigen::Index i = 0; i < nz; ++i) out.basis_coordinates[layout.active[i]] = best_delta[layout.first_z() + i];
+    const std::size_t last = p.patches.size() - 1;
+    out.touch_offset = layout.Offset(last, best_delta);
+    // The last patch's frame: (δp − offset, δθ), A = [I 0; 0 I] less ∂offset on the first rows.
+    Eigen::MatrixXd A = Eigen::MatrixXd::Zero(6, n);
+    A.leftCols<6>().setIdentity();
+    if (layout.common) A.block<3, 3>(0, 6) = -Eigen::Matrix3d::Identity();
+    if (nz > 0) A.block(0, layout.first_z(), 3, nz) = -layout.bases[last];
     out.as_touched.X_WO.translation() -= out.touch_offset;
     out.as_touched.covariance = A * covariance * A.transpose();
     out.as_touched.covariance = 0.5 * (out.as_touched.covariance + out.as_touched.covariance.transpose());
@@ -214,6 +271,8 @@ RefinedPose Refine(const Problem& p) {
     out.estimate = p.prior;  // nothing finite came of it: the prior stands
     out.as_touched = p.prior;
     out.touch_offset.setZero();
+    out.common_offset.setZero();
+    out.basis_coordinates.setZero();
   }
   double sum = 0;
   std::size_t used = 0;
@@ -231,10 +290,8 @@ RefinedPose Refine(const Problem& p) {
 RefinedPose RefinePose(const scene::ObjectSdf& sdf, const scene::PoseEstimate& prior,
                        const std::vector<Eigen::Vector3d>& contacts_W, const RefinerConfig& config,
                        const std::vector<double>& sigmas, const std::vector<TouchPatch>& patches) {
-  const Problem problem{sdf, prior, contacts_W, config, sigmas, patches};
-  // The offset is only estimated where there are touches to move and a σ that lets it.
-  const bool offset = config.touch_offset_sigma > 0 && std::isfinite(config.touch_offset_sigma) && !patches.empty();
-  return offset ? Refine<9>(problem) : Refine<6>(problem);
+  // Offsets are only estimated where there are touches to move and a σ or basis that lets them.
+  return Refine(Problem{sdf, prior, contacts_W, config, sigmas, patches});
 }
 
 }  // namespace contactfusion::scene

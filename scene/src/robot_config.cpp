@@ -82,6 +82,8 @@ ConfigProblems Validate(const RobotConfig& c) {
     if (!(d.hand_eye_sigma >= 0 && d.hand_eye_sigma < 1))
       p.push_back({"depth_camera.hand_eye_sigma", Text(d.hand_eye_sigma), "a σ in m, >= 0 and < 1"});
   }
+  if (!(c.joint_origin_sigma >= 0 && c.joint_origin_sigma < 1))
+    p.push_back({"joint_origin_sigma", Text(c.joint_origin_sigma), "a σ in m, >= 0 and < 1"});
   for (std::size_t i = 0; i < c.compliant_joints.size(); ++i)
     if (!(c.compliant_joints[i].stiffness > 0))
       p.push_back({"compliant_joints[" + std::to_string(i) + "].stiffness", Text(c.compliant_joints[i].stiffness), "a stiffness > 0"});
@@ -181,6 +183,7 @@ Robot BuildRobot(const RobotConfig& config, const std::string& config_dir, const
   for (std::size_t i = 0; i < config.ignore_joints.size(); ++i)
     CF_THROW_UNLESS(!m.FindJoint(config.ignore_joints[i]), source, ": ignore_joints[", i, "]: '", config.ignore_joints[i],
                     "' is a joint of the robot: it cannot be ignored");
+  robot.joint_origin_sigma = config.joint_origin_sigma;
   robot.joint_map = config.joint_map;
   robot.ignore_joints = config.ignore_joints;
   return robot;

@@ -174,8 +174,22 @@ struct RefineInput {
   }
 };
 
-void RefineWithTouches(benchmark::State& state, bool as_patches, double hand_eye_sigma = 0.0, bool bounded = true) {
+// A touch's offset basis as a 13-joint chain gives one (palm to fingertip, the built-in robot):
+// 39 columns, each joint's parent rotation (a different one per touch) times 1.15 mm.
+std::vector<TouchPatch> WithJointOriginBases(std::vector<TouchPatch> patches) {
+  for (std::size_t k = 0; k < patches.size(); ++k) {
+    patches[k].offset_basis.resize(3, 39);
+    for (int j = 0; j < 13; ++j)
+      patches[k].offset_basis.block<3, 3>(0, 3 * j) =
+          0.00115 * Eigen::AngleAxisd(0.3 * j + 0.7 * static_cast<double>(k), Eigen::Vector3d(1, 0.5 * j, 0.2).normalized()).toRotationMatrix();
+  }
+  return patches;
+}
+
+void RefineWithTouches(benchmark::State& state, bool as_patches, double hand_eye_sigma = 0.0, bool bounded = true,
+                       bool joint_origins = false) {
   static const RefineInput in;
+  static const std::vector<TouchPatch> with_bases = WithJointOriginBases(in.patches);
   RefinerConfig config;
   config.bound_patch_search = bounded;  // false: every patch point every iteration
   config.touch_offset_sigma = hand_eye_sigma;  // > 0: nine unknowns, the touches' offset too
@@ -186,7 +200,8 @@ void RefineWithTouches(benchmark::State& state, bool as_patches, double hand_eye
   if (!as_patches) points.insert(points.end(), in.places.begin(), in.places.end());
   const std::vector<double> sigmas(points.size(), 0.01);
   for (auto _ : state) {
-    const RefinedPose r = RefinePose(in.sdf, in.prior, points, config, sigmas, as_patches ? in.patches : std::vector<TouchPatch>{});
+    const RefinedPose r = RefinePose(in.sdf, in.prior, points, config, sigmas,
+                                     !as_patches ? std::vector<TouchPatch>{} : joint_origins ? with_bases : in.patches);
     benchmark::DoNotOptimize(r.estimate.X_WO.data());
   }
 }
@@ -194,6 +209,7 @@ void BM_RefineTouchesAsPlaces(benchmark::State& s) { RefineWithTouches(s, false)
 void BM_RefineTouchesAsPatches(benchmark::State& s) { RefineWithTouches(s, true); }
 void BM_RefineTouchesAsPatchesWithHandEyeOffset(benchmark::State& s) { RefineWithTouches(s, true, 0.004); }
 void BM_RefineTouchesAsPatchesFullSearch(benchmark::State& s) { RefineWithTouches(s, true, 0.0, false); }
+void BM_RefineTouchesAsPatchesWithJointOrigins(benchmark::State& s) { RefineWithTouches(s, true, 0.0, true, true); }
 
 BENCHMARK(BM_KinematicsAndWorldUpdate)->Unit(benchmark::kMicrosecond)->MinTime(0.5);
 BENCHMARK(BM_KinematicsFiniteDifferenceJacobian)->Unit(benchmark::kMicrosecond)->MinTime(0.5);
@@ -204,6 +220,7 @@ BENCHMARK(BM_RefineTouchesAsPlaces)->Unit(benchmark::kMicrosecond)->MinTime(0.5)
 BENCHMARK(BM_RefineTouchesAsPatches)->Unit(benchmark::kMicrosecond)->MinTime(0.5);
 BENCHMARK(BM_RefineTouchesAsPatchesWithHandEyeOffset)->Unit(benchmark::kMicrosecond)->MinTime(0.5);
 BENCHMARK(BM_RefineTouchesAsPatchesFullSearch)->Unit(benchmark::kMicrosecond)->MinTime(0.5);
+BENCHMARK(BM_RefineTouchesAsPatchesWithJointOrigins)->Unit(benchmark::kMicrosecond)->MinTime(0.5);
 
 }  // namespace
 }  // namespace contactfusion::scene
@@ -230,6 +247,9 @@ int main(int argc, char** argv) {
   if (us.count("BM_RefineTouchesAsPatches") && us.count("BM_RefineTouchesAsPatchesWithHandEyeOffset"))
     std::printf("  ratio with the hand-eye offset estimated / without = %.2fx\n",
                 us["BM_RefineTouchesAsPatchesWithHandEyeOffset"] / us["BM_RefineTouchesAsPatches"]);
+  if (us.count("BM_RefineTouchesAsPatches") && us.count("BM_RefineTouchesAsPatchesWithJointOrigins"))
+    std::printf("  ratio with the joint origins' offsets (39 more unknowns) / without = %.2fx\n",
+                us["BM_RefineTouchesAsPatchesWithJointOrigins"] / us["BM_RefineTouchesAsPatches"]);
   benchmark::Shutdown();
   return 0;
 }

@@ -75,6 +75,44 @@ TEST(KinematicsTest, PointJacobianMatchesFiniteDifferences) {
   }
 }
 
+// The joint-origin Jacobian against the model with its origins moved: exact (a translation of
+// an origin turns no frame), and blind to the joints off the link's path.
+TEST(KinematicsTest, JointOriginJacobianIsHowOriginErrorsMoveALink) {
+  CF_ROBOT_MODEL(urdf, "franka_panda/panda.urdf");
+  const RobotModel panda = LoadUrdf(urdf, NoEnv());
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), mm(-0.002, 0.002);
+  const int finger = *panda.FindLink("panda_rightfinger");
+  const int left = *panda.FindLink("panda_leftfinger");
+  const Eigen::Vector3d p_L(0.01, -0.02, 0.03);
+  for (int trial = 0; trial < 5; ++trial) {
+    Eigen::VectorXd q(panda.num_positions());
+    for (int i = 0; i < q.size(); ++i) q[i] = u(rng);
+    q[7] = 0.02;
+    RobotModel moved = panda;
+    Eigen::VectorXd t(3 * panda.joints().size());
+    for (std::size_t j = 0; j < panda.joints().size(); ++j) {
+      Eigen::Isometry3d X = panda.joints()[j].X_PJ;
+      t.segment<3>(3 * j) = Eigen::Vector3d(mm(rng), mm(rng), mm(rng));
+      X.translation() += t.segment<3>(3 * j);
+      moved.SetJointOrigin(static_cast<int>(j), X);
+    }
+    KinematicsData data(panda), after(moved);
+    ForwardKinematics(panda, Eigen::Isometry3d::Identity(), q, &data);
+    ForwardKinematics(moved, Eigen::Isometry3d::Identity(), q, &after);
+    const Eigen::Matrix<double, 3, Eigen::Dynamic> J = JointOriginJacobian(panda, data, finger);
+    ASSERT_EQ(J.cols(), t.size());
+    EXPECT_LT((after.X_WL[finger] * p_L - data.X_WL[finger] * p_L - J * t).norm(), 1e-12) << trial;
+    // The left finger's own joint is not on the right finger's path, and the reverse.
+    const int left_joint = panda.links()[left].parent_joint;
+    EXPECT_TRUE((J.block<3, 3>(0, 3 * left_joint).isZero())) << trial;
+    EXPECT_FALSE((JointOriginJacobian(panda, data, left).block<3, 3>(0, 3 * left_joint).isZero())) << trial;
+  }
+  KinematicsData data(panda);
+  ForwardKinematics(panda, Eigen::Isometry3d::Identity(), Eigen::VectorXd::Zero(panda.num_positions()), &data);
+  EXPECT_TRUE(JointOriginJacobian(panda, data, -1).isZero());  // the world moves with no origin
+}
+
 TEST(KinematicsTest, RejectsUnknownJointNaNAndMimic) {
   CF_ROBOT_MODEL(urdf, "franka_panda/panda.urdf");
   const RobotModel panda = LoadUrdf(urdf, NoEnv());

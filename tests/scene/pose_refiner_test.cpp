@@ -263,6 +263,108 @@ TEST(SceneRefinerTest, TheHandsOffsetFromTheCameraIsTheRobotsNotTheObjects) {
       RefinePose(sdf, prior, seen, config, sigmas).estimate.X_WO, 1e-12));
 }
 
+// A robot's touches err by different amounts at different configurations: each patch's offset
+// B_k z for shared coordinates z ~ N(0, I), B_k = σ [R_k1 … R_k4] — four joint origins, each
+// turned by that touch's configuration (random rotations here). Two touches per face of the
+// camera-seen box. Where every B_k is alike the basis is the common offset of σ_b = 2σ (the
+// same estimate); where they differ, weighing each touch by its own offset finds the box
+// better than one common offset of the same size per touch, over 30 draws of z and of the
+// camera's noise — by what the model says it should here, about 5 %: the camera gives a face
+// σ 2.2 mm (20 points at 1 cm), its two touches 5 mm each (3 mm, offset 4 mm), nearly
+// independent (own) or one shared (common) — 1.86 against 1.96 mm.
+TEST(SceneRefinerTest, TouchesThatErrByConfigurationAreWeighedByTheirOwnOffsets) {
+  const std::vector<scene::PlacedGeometry> shapes{{scene::Geometry::Box({0.08, 0.12, 0.2}), Eigen::Isometry3d::Identity()}};
+  const scene::ObjectSdf sdf(shapes, 0.005, 0.05);
+  Eigen::Isometry3d truth = Eigen::Isometry3d::Identity();
+  truth.translation() = Eigen::Vector3d(0.6, 0.25, 0.75);
+  const std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> faces{  // outward normal, a point on it (O)
+      {{1, 0, 0}, {0.04, 0.01, 0.02}}, {{0, -1, 0}, {-0.01, -0.06, 0.03}}, {{0, 0, 1}, {0.01, 0.02, 0.1}}};
+  const double sigma = 0.002;  // per joint origin and axis
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> across(-0.03, 0.03);
+  std::normal_distribution<double> depth_noise(0.0, 0.01), n(0.0, 1.0);  // as the σ the refiner is given
+  const auto rotation = [&] {
+    const Eigen::Vector3d w(n(rng), n(rng), n(rng));
+    return Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix();
+  };
+  const auto camera = [&] {
+    std::vector<Eigen::Vector3d> seen;
+    for (const auto& [normal, on_face] : faces) {
+      const Eigen::Vector3d t = normal.unitOrthogonal(), s = normal.cross(t);
+      for (int i = 0; i < 20; ++i) seen.push_back(truth * (on_face + across(rng) * t + across(rng) * s + depth_noise(rng) * normal));
+    }
+    return seen;
+  };
+  const std::vector<Eigen::Vector3d> seen = camera();
+  // Six touches, two per face, each with its configuration's basis.
+  std::vector<TouchPatch> touches;
+  std::vector<Eigen::Matrix<double, 3, Eigen::Dynamic>> bases;
+  for (int k = 0; k < 6; ++k) {
+    const auto& [normal, on_face] = faces[k % 3];
+    const Eigen::Vector3d t = normal.unitOrthogonal(), s = normal.cross(t);
+    TouchPatch patch;
+    const Eigen::Vector3d centre = on_face + (k < 3 ? 0.015 : -0.015) * t;
+    for (int i = -4; i <= 4; ++i)
+      for (int j = -4; j <= 4; ++j) patch.points_W.push_back(truth * (centre + 0.003 * (i * t + j * s)));
+    touches.push_back(patch);
+    Eigen::Matrix<double, 3, Eigen::Dynamic> B(3, 12);
+    for (int j = 0; j < 4; ++j) B.block<3, 3>(0, 3 * j) = sigma * rotation();
+    bases.push_back(B);
+  }
+  scene::PoseEstimate prior;
+  prior.X_WO = truth;
+  prior.covariance.setZero();
+  prior.covariance.diagonal() << 4e-4, 4e-4, 4e-4, 1e-6, 1e-6, 1e-6;
+  const std::vector<double> sigmas(seen.size(), 0.01);
+  RefinerConfig common;
+  common.multi_start = false;
+  common.touch_offset_sigma = 2 * sigma;  // the same size per touch: √4 joints · σ
+  RefinerConfig basis = common;
+  basis.touch_offset_sigma = 0;
+  // Every B_k alike: the common offset's estimate, whatever the coordinates' names.
+  {
+    std::vector<TouchPatch> alike = touches;
+    const Eigen::Vector3d error(0.004, -0.003, 0.0035);
+    for (TouchPatch& patch : alike) {
+      for (Eigen::Vector3d& q : patch.points_W) q -= error;
+      patch.offset_basis.resize(3, 12);
+      for (int j = 0; j < 4; ++j) patch.offset_basis.block<3, 3>(0, 3 * j) = sigma * Eigen::Matrix3d::Identity();
+    }
+    const RefinedPose as_basis = RefinePose(sdf, prior, seen, basis, sigmas, alike);
+    for (TouchPatch& patch : alike) patch.offset_basis.resize(3, 0);
+    const RefinedPose as_common = RefinePose(sdf, prior, seen, common, sigmas, alike);
+    EXPECT_LT((as_basis.estimate.X_WO.translation() - as_common.estimate.X_WO.translation()).norm(), 1e-6);
+    EXPECT_LT((as_basis.touch_offset - as_common.touch_offset).norm(), 1e-6);
+    EXPECT_GT(as_common.touch_offset.dot(error), 0.5 * error.squaredNorm());  // most of it is the offset's
+    EXPECT_EQ(as_basis.basis_coordinates.size(), 12);
+    EXPECT_TRUE(as_basis.as_touched.X_WO.isApprox(as_common.as_touched.X_WO, 1e-6));
+  }
+  int better = 0;
+  double sum_common = 0, sum_basis = 0;
+  for (int trial = 0; trial < 30; ++trial) {
+    Eigen::VectorXd z(12);
+    for (int i = 0; i < 12; ++i) z[i] = n(rng);
+    std::vector<TouchPatch> felt = touches;
+    for (std::size_t k = 0; k < felt.size(); ++k) {
+      for (Eigen::Vector3d& q : felt[k].points_W) q -= bases[k] * z;  // the kinematics' error: q + B z is true
+      felt[k].offset_basis = bases[k];
+    }
+    scene::PoseEstimate start = prior;
+    start.X_WO.translation() += 0.01 * Eigen::Vector3d(n(rng), n(rng), n(rng));
+    const std::vector<Eigen::Vector3d> seen = camera();  // the camera's noise drawn anew too
+    const double e_basis = (RefinePose(sdf, start, seen, basis, sigmas, felt).estimate.X_WO.translation() - truth.translation()).norm();
+    for (TouchPatch& patch : felt) patch.offset_basis.resize(3, 0);
+    const double e_common = (RefinePose(sdf, start, seen, common, sigmas, felt).estimate.X_WO.translation() - truth.translation()).norm();
+    better += e_basis < e_common;
+    sum_common += e_common;
+    sum_basis += e_basis;
+  }
+  std::printf("30 draws: box error with one common offset %.2f mm, with each touch's own %.2f mm (better in %d)\n",
+              sum_common / 30 * 1e3, sum_basis / 30 * 1e3, better);
+  EXPECT_LT(sum_basis, 0.97 * sum_common);
+  EXPECT_GE(better, 18);
+}
+
 // The bounded search for a patch's minimum skips points, never the result: on the offset
 // test's box and touches, from a prior 2 cm off, every pose and covariance is that of the
 // search over every point, to the bit.

@@ -189,12 +189,15 @@ void SimulatorSupportGenerator::UpdatePosterior(std::size_t e) {
   if (config_.track_posterior && solved_before && SameEstimate(post.prior, estimate)) {
     refiner.warm_start = true;
     refiner.start_X_WO = post.posterior.X_WO;
-    refiner.start_touch_offset = post.posterior.X_WO.translation() - post.as_touched.X_WO.translation();
+    refiner.start_touch_offset = post.common_offset;
+    refiner.start_basis_coordinates = post.basis_coordinates;
   }
   post.prior = estimate;
   const scene::RefinedPose refined = scene::RefinePose(*sdf_[e], post.prior, points_, refiner, sigmas_, patches);
   post.posterior = refined.estimate;
   post.as_touched = refined.as_touched;
+  post.common_offset = refined.common_offset;
+  post.basis_coordinates = refined.basis_coordinates;
 }
 
 void SimulatorSupportGenerator::ObserveFreeSpace(const fusion::NullRegion& seen_through, const scene::SphereModel& robot) {

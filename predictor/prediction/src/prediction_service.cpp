@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "contactfusion/common/error.hpp"
+#include "contactfusion/scene/kinematics.hpp"
 
 namespace contactfusion::predictor {
 namespace {
@@ -239,12 +240,28 @@ void PredictionService::RefineFromTouches(CycleOutput* cycle) {
     std::vector<scene::TouchPatch>& patches = patches_[object];
     while (patches.size() < points.size()) {  // the new places, at this cycle's pose of the robot
       patches.emplace_back();
-      attributor_->SurfacePatch(points[patches.size() - 1], 3 * kTouchSigma, kPatchSpacing, &patches.back().points_W);
+      const Eigen::Vector3d& place = points[patches.size() - 1];
+      attributor_->SurfacePatch(place, 3 * kTouchSigma, kPatchSpacing, &patches.back().points_W);
+      patches.back().offset_basis = KinematicOffsetBasis(place);
     }
     simulator_->SetTouches(object, points, kTouchSigma, patches);
     out.refined.emplace_back(object, simulator_->WorldEstimate(object));  // the object's, not the hand's offset
     refined_with_[object] = points.size();
   }
+}
+
+// How the joint origins' errors move a touch at `place` from where the camera sees things, at
+// this cycle's configuration: σ (J_link − J_camera) with J the JointOriginJacobian of the
+// touching link (the robot's nearest to the place) and of the camera's — the joints both paths
+// share cancel. Empty where the origins are exact or no link is near.
+Eigen::Matrix<double, 3, Eigen::Dynamic> PredictionService::KinematicOffsetBasis(const Eigen::Vector3d& place) const {
+  const scene::Robot& robot = mirror_->robot();
+  int link = -1;
+  if (robot.joint_origin_sigma > 0) robot_spheres_->SignedDistance(place, 0.1, &link);
+  if (link < 0) return {};
+  const int camera = robot.depth_camera ? robot.depth_camera->link : -1;
+  return robot.joint_origin_sigma * (scene::JointOriginJacobian(robot.model, mirror_->kinematics(), link) -
+                                     scene::JointOriginJacobian(robot.model, mirror_->kinematics(), camera));
 }
 
 std::optional<Refusal> PredictionService::Counted(std::optional<Refusal> refusal) {

@@ -100,5 +100,15 @@ TEST(RobotConfigYamlTest, TheHandEyeSigmaIsReadAndABadOneNamed) {
                           LoadError, std::string("depth_camera.hand_eye_sigma: got ") + bad);
 }
 
+// So is the joint origins' σ; left out, the origins are exact.
+TEST(RobotConfigYamlTest, TheJointOriginSigmaIsReadAndABadOneNamed) {
+  const std::string arm = "robot:\n  urdfs: [{file: " + std::string(CONTACTFUSION_SOURCE_DIR) + "/config/robots/builtin/arm.urdf}]\n";
+  EXPECT_EQ(LoadRobot(test::WriteTempFile("jo0.yaml", arm)).joint_origin_sigma, 0.0);
+  EXPECT_EQ(LoadRobot(test::WriteTempFile("jo.yaml", arm + "  joint_origin_sigma: 0.00115\n")).joint_origin_sigma, 0.00115);
+  for (const char* bad : {"-0.001", "2", ".nan"})
+    EXPECT_THROWS_MESSAGE(LoadRobot(test::WriteTempFile("jo_bad.yaml", arm + "  joint_origin_sigma: " + bad + "\n")), LoadError,
+                          "joint_origin_sigma: got ");
+}
+
 }  // namespace
 }  // namespace contactfusion::predictor

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <fstream>
+#include <iterator>
 #include <sstream>
 
 #include "contactfusion/common/error.hpp"
@@ -17,8 +19,8 @@ namespace {
 const std::string kSource = CONTACTFUSION_SOURCE_DIR;
 
 // A service YAML beside a copy of nothing: paths point into the repository.
-std::string ServiceYaml(const std::string& extra) {
-  return test::WriteTempFile("service.yaml", "robot: " + kSource + "/config/robots/builtin.yaml\nobjects: " + kSource +
+std::string ServiceYaml(const std::string& extra, const std::string& robot = kSource + "/config/robots/builtin.yaml") {
+  return test::WriteTempFile("service.yaml", "robot: " + robot + "\nobjects: " + kSource +
                                                  "/config/scenes/builtin_objects.yaml\ngenerators: " + kSource +
                                                  "/config/generators.yaml\nfusion: " + kSource +
                                                  "/config/service_fusion.yaml\n" + extra);
@@ -289,12 +291,15 @@ TEST(PredictionServiceTest, PlugAndUnplugAtRunTime) {
   EXPECT_FALSE(service.BuiltSettings("sonar"));
 }
 
-// Touches of a mirror object at three distinct places refine its pose in the mirror.
-TEST(PredictionServiceTest, TouchesRefineTheObjectPose) {
-  PredictionService service(LoadServiceSetup(ServiceYaml("simulator: mean_pose\n")));
+// Three touches of the box along finger 1's distal phalanx (the robot still), each 20 ms and
+// followed by 30 ms without contact: a touch counts once it is over (its evidence has
+// expired). Returns whether a cycle refined the box; *belief and *pose are then the service's
+// ObjectBelief and ObjectPose of it, *sent the mirror's estimate.
+bool TouchTheBoxThrice(PredictionService& service, scene::PoseEstimate* belief, scene::PoseEstimate* pose,
+                       scene::PoseEstimate* sent) {
   const std::vector<std::string> names{"joint2", "joint4", "joint6", "joint7"};
   const std::vector<double> q{0.75, 1.45, 0.4, 0.6};
-  ASSERT_FALSE(service.OnJointState(Timestamp(1'000'000), names, q));
+  EXPECT_FALSE(service.OnJointState(Timestamp(1'000'000), names, q));
   const scene::KinematicsData& d = service.mirror().kinematics();
   generators::HandModel hand(service.mirror().robot(), 0.005);
   const Eigen::Isometry3d X_WS = hand.SensorPose(d);
@@ -306,7 +311,7 @@ TEST(PredictionServiceTest, TouchesRefineTheObjectPose) {
   e.X_WO = d.X_WL[tip];
   e.X_WO.translation() = d.X_WL[tip] * Eigen::Vector3d(0.009 + 0.04, 0, -0.07);
   e.covariance.diagonal() << 4e-4, 4e-4, 4e-4, 1.2e-3, 1.2e-3, 1.2e-3;
-  ASSERT_FALSE(service.OnObjectPose("box", e));
+  EXPECT_FALSE(service.OnObjectPose("box", e));
   service.Tare();
   std::int64_t t = 1'000'000;
   for (int i = 0; i < 5; ++i) {  // free of contact: the first reading is the tare
@@ -314,13 +319,11 @@ TEST(PredictionServiceTest, TouchesRefineTheObjectPose) {
     r.stamp = Timestamp(t += 1'000'000);
     r.force_S = g;
     r.torque_S = hand.CenterOfMassInSensor(d).cross(g);
-    ASSERT_FALSE(service.OnWrench(r));
+    EXPECT_FALSE(service.OnWrench(r));
   }
   service.TakeCycles();
   bool refined = false;
-  // Three touches at places along the phalanx 18 mm apart, each 20 ms and followed by 30 ms
-  // without contact: a touch counts once it is over (its evidence has expired).
-  for (double z : {0.012, 0.03, 0.048}) {
+  for (double z : {0.012, 0.03, 0.048}) {  // places 18 mm apart
     const Eigen::Vector3d p_W = d.X_WL[tip] * Eigen::Vector3d(0.009, 0, z);
     const Eigen::Vector3d f_S = X_WS.linear().transpose() * (d.X_WL[tip].linear() * Eigen::Vector3d(-4, 0, 0));
     for (int i = 0; i < 50; ++i) {
@@ -329,19 +332,60 @@ TEST(PredictionServiceTest, TouchesRefineTheObjectPose) {
       r.force_S = g + (i < 20 ? f_S : Eigen::Vector3d::Zero());
       r.torque_S = hand.CenterOfMassInSensor(d).cross(g) +
                    (i < 20 ? Eigen::Vector3d((X_WS.inverse() * p_W).cross(f_S)) : Eigen::Vector3d::Zero());
-      ASSERT_FALSE(service.OnWrench(r));
+      EXPECT_FALSE(service.OnWrench(r));
       for (const auto& c : service.TakeCycles()) {
         for (const auto& [object, estimate] : c.refined) refined |= object.value() == box;
       }
     }
   }
-  EXPECT_TRUE(refined);
+  *belief = service.ObjectBelief(scene::ObjectIndex(box));
+  *pose = service.ObjectPose(scene::ObjectIndex(box));
+  *sent = service.mirror().Snapshot().objects[box];  // a copy: the snapshot is a temporary
+  return refined;
+}
+
+double PositionTrace(const scene::PoseEstimate& e) { return e.covariance.topLeftCorner<3, 3>().trace(); }
+
+// Touches of a mirror object at three distinct places refine its pose in the mirror.
+TEST(PredictionServiceTest, TouchesRefineTheObjectPose) {
+  PredictionService service(LoadServiceSetup(ServiceYaml("simulator: mean_pose\n")));
+  scene::PoseEstimate now, pose, sent;
+  EXPECT_TRUE(TouchTheBoxThrice(service, &now, &pose, &sent));
   // The belief the simulator predicts from is less uncertain; the mirror's estimate stays
   // what perception sent (the touches are counted once, in the belief).
-  const scene::PoseEstimate now = service.ObjectBelief(scene::ObjectIndex(box));
-  EXPECT_LT(now.covariance(0, 0) + now.covariance(1, 1) + now.covariance(2, 2), 12e-4);
-  const scene::PoseEstimate sent = service.mirror().Snapshot().objects[box];  // a copy: the snapshot is a temporary
-  EXPECT_GE(sent.covariance(0, 0) + sent.covariance(1, 1) + sent.covariance(2, 2), 12e-4);
+  EXPECT_LT(PositionTrace(now), 12e-4);
+  EXPECT_GE(PositionTrace(sent), 12e-4);
+}
+
+// The built-in robot with its joint origins uncertain (joint_origin_sigma, no common offset)
+// against the same robot taken as exact: each touch's patch gets its chain's offsets, so the
+// touches constrain the box less, and where the robot finds it (ObjectBelief) is no longer
+// where the camera's frame has it (ObjectPose) — as with exact origins it is.
+TEST(PredictionServiceTest, UncertainJointOriginsMakeEachTouchsOffsetTheRobots) {
+  std::ifstream in(kSource + "/config/robots/builtin.yaml");
+  std::string robot((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const char* urdf : {"file: builtin/arm.urdf", "file: builtin/hand.urdf"}) {
+    const std::size_t at = robot.find(urdf);
+    ASSERT_NE(at, std::string::npos) << urdf;
+    robot.replace(at, 6, "file: " + kSource + "/config/robots/");
+  }
+  const auto with = [&](const std::string& hand_eye, const std::string& joint_origin) {
+    std::string text = robot;
+    const std::size_t he = text.find("hand_eye_sigma: 0.004"), jo = text.find("joint_origin_sigma: 0");
+    EXPECT_NE(he, std::string::npos);
+    EXPECT_NE(jo, std::string::npos);
+    text.replace(jo, std::string("joint_origin_sigma: 0").size(), "joint_origin_sigma: " + joint_origin);
+    text.replace(he, std::string("hand_eye_sigma: 0.004").size(), "hand_eye_sigma: " + hand_eye);
+    return ServiceYaml("simulator: mean_pose\n", test::WriteTempFile("robot_" + joint_origin + ".yaml", text));
+  };
+  PredictionService exact(LoadServiceSetup(with("0", "0"))), uncertain(LoadServiceSetup(with("0", "0.00115")));
+  scene::PoseEstimate belief_exact, pose_exact, belief, pose, sent;
+  ASSERT_TRUE(TouchTheBoxThrice(exact, &belief_exact, &pose_exact, &sent));
+  ASSERT_TRUE(TouchTheBoxThrice(uncertain, &belief, &pose, &sent));
+  EXPECT_TRUE(belief_exact.X_WO.isApprox(pose_exact.X_WO, 1e-12));
+  EXPECT_GT((belief.X_WO.translation() - pose.X_WO.translation()).norm(), 1e-5);
+  EXPECT_GT(PositionTrace(pose), PositionTrace(pose_exact));
+  EXPECT_LT(PositionTrace(pose), PositionTrace(sent));
 }
 
 }  // namespace

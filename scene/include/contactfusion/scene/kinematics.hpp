@@ -45,6 +45,14 @@ void ForwardKinematics(const RobotModel& model, const Eigen::Isometry3d& X_WB, c
 Eigen::Matrix<double, 6, Eigen::Dynamic> PointJacobian(const RobotModel& model, const KinematicsData& data, int link,
                                                        const Eigen::Vector3d& p_LP);
 
+/// How every point of link `link` (−1: the world) moves with the translations of the joint
+/// origins X_PJ, each in its parent link's frame: 3 columns per joint, in joint order — the
+/// parent link's world rotation for a joint on the path from the root to `link`, 0 for any
+/// other. Exact, not a linearisation: a translation turns no frame. What an error in the
+/// model's joint origins does to where the kinematics put the link, at this configuration.
+/// @pre ForwardKinematics ran on `data`.
+Eigen::Matrix<double, 3, Eigen::Dynamic> JointOriginJacobian(const RobotModel& model, const KinematicsData& data, int link);
+
 /// Moves `q` into the joint limits (revolute, prismatic); continuous joints are free.
 void ClampToLimits(const RobotModel& model, Eigen::VectorXd* q);
 

@@ -157,6 +157,11 @@ struct RobotConfig {
   std::vector<TactilePadConfig> tactile_pads;
   std::optional<DepthCameraConfig> depth_camera;
   std::vector<CompliantJointConfig> compliant_joints;
+  /// m per axis (1σ): how far each joint origin of the model may be from the real robot's
+  /// (its URDF's `<origin xyz>`, calibration left over). A touch then errs by that error
+  /// carried through its configuration's chain, and the scene refinement weighs it so
+  /// (scene::JointOriginJacobian). 0: the origins are exact.
+  double joint_origin_sigma{0.0};
   /// Joint names as the robot's driver sends them → the model's (e.g. fr3_joint1 → panda_joint1).
   std::map<std::string, std::string> joint_map;
   /// Joints the driver sends that the model does not have (e.g. a gripper's), skipped; any
@@ -174,6 +179,7 @@ struct RobotConfig {
     a->Visit("tactile_pads", &tactile_pads);
     a->Visit("depth_camera", &depth_camera);
     a->Visit("compliant_joints", &compliant_joints);
+    a->Visit("joint_origin_sigma", &joint_origin_sigma);
     a->Visit("joint_map", &joint_map);
     a->Visit("ignore_joints", &ignore_joints);
   }
@@ -212,6 +218,7 @@ struct Robot {
   std::vector<TactilePad> tactile_pads;
   std::optional<DepthCamera> depth_camera;
   std::vector<std::pair<int, double>> compliant_joints;  ///< joint index, stiffness
+  double joint_origin_sigma{0};  ///< m per axis (RobotConfig::joint_origin_sigma)
   std::map<std::string, std::string> joint_map;  ///< driver name → model joint name
   std::vector<std::string> ignore_joints;        ///< driver names skipped
 };

@@ -171,6 +171,8 @@ class SimulatorSupportGenerator {
     scene::PoseEstimate prior;  // the estimate it was computed from
     scene::PoseEstimate posterior;   // in the world (the camera's frame)
     scene::PoseEstimate as_touched;  // in the robot's kinematics (= posterior without touches)
+    Eigen::Vector3d common_offset{Eigen::Vector3d::Zero()};  // the touches' offsets it ended at
+    Eigen::VectorXd basis_coordinates;                       // (scene::RefinedPose)
   };
   std::vector<Posterior> posterior_;                     // per entry of objects_
   std::vector<std::vector<Eigen::Vector3d>> assigned_;    // per entry: its points in the latest image

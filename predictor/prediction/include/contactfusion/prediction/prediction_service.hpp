@@ -225,6 +225,7 @@ class PredictionService {
   void Add(const std::string& source, fusion::HypothesisBatch* batch);
   void OnCycle(Timestamp stamp);
   void RefineFromTouches(CycleOutput* out);  // scene refinement from earlier touches (OnCycle)
+  Eigen::Matrix<double, 3, Eigen::Dynamic> KinematicOffsetBasis(const Eigen::Vector3d& place) const;
 
   ServiceConfig config_;
   generators::GeneratorsConfig generators_config_;
