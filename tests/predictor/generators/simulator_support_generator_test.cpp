@@ -143,8 +143,13 @@ TEST_F(SimulatorSupportGeneratorTest, SampledSupportIsGradedByDistance) {
 // Depth points of the true top face near the hand pull the sampled mode's distribution to the
 // truth along what they constrain (the height) and leave the rest to the prior; points of
 // something else barely move it; too few points, or a new estimate, fall back to the prior.
+// At the σ these limits were set at, 1 cm per depth point; at the default 5 mm the other
+// thing's 8 points move the posterior 8 mm along the face (which says nothing of x and y): the
+// price of weighing the camera 4× more against the prior's 2 cm.
 TEST_F(SimulatorSupportGeneratorTest, SampledDrawsFromThePosteriorGivenDepthPoints) {
-  SimulatorSupportGenerator predictor(&mirror_, {}, grid_);
+  SimulatorSupportConfig config;
+  config.depth_sigma = 0.01;
+  SimulatorSupportGenerator predictor(&mirror_, config, grid_);
   const Eigen::Vector3d true_top = tip_ - Eigen::Vector3d(0, 0, 0.005);
   const Eigen::Vector3d believed_top = true_top + Eigen::Vector3d(0.01, -0.01, 0.015);
   PlaceCylinder(believed_top, 0.02);
@@ -202,6 +207,9 @@ TEST_F(SimulatorSupportGeneratorTest, ATrackedPosteriorSolvesWhatAnUntrackedOneD
   ASSERT_FALSE(mirror_.SetObjectEstimate(box, e));
   SimulatorSupportConfig config, untracked_config;
   config.hand_eye_sigma = untracked_config.hand_eye_sigma = 0.004;  // the touches' offset is tracked too
+  // 1 cm per depth point, as when measured: at the default 5 mm the two end up to 10 mm and
+  // 1.6° apart (tracked the nearer to the truth, 5.1 against 5.5 mm in the mean).
+  config.depth_sigma = untracked_config.depth_sigma = 0.01;
   untracked_config.track_posterior = false;
   SimulatorSupportGenerator tracked(&mirror_, config, grid_), untracked(&mirror_, untracked_config, grid_);
   std::vector<Eigen::Vector3d> places;  // a fingertip's pad from above: a disc of 3 cm radius

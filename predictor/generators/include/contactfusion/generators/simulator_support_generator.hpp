@@ -43,7 +43,11 @@ struct SimulatorSupportConfig {
   double graded_lambda{0.005};
   /// Sampled mode: draw from each object's posterior given the observed depth points (below).
   bool condition_on_depth{true};
-  double depth_sigma{0.01};       ///< m, of an observed point off the object's surface (voxel, camera error)
+  /// m, of an observed point off the object's surface (voxel, camera error). 5 mm: with 1 cm
+  /// the posterior claimed 4× the variance of its errors (their Mahalanobis distance in the
+  /// camera's frame, median 0.6 against χ²₃'s 2.37) and leaned on the prior; with 5 mm, median
+  /// 1.0–1.4 — still on the safe side, for the held points' errors are not independent.
+  double depth_sigma{0.005};
   double depth_robust_scale{0.01};  ///< m, Cauchy scale: points of other things lose their pull
   int depth_max_points{60};       ///< per object, evenly subsampled (bounds cost and overconfidence)
   int depth_min_points{10};       ///< fewer constrain too little: the prior is used
