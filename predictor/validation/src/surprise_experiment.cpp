@@ -210,6 +210,11 @@ void Score(const SurpriseScenarioConfig& experiment, int seed, const Setup& s,
       if (std::find(experiment.pose_after.begin(), experiment.pose_after.end(), k) != experiment.pose_after.end()) {
         track.refined.push_back(ErrorOf(t.belief->X_WO, s.objects[o].X_WO));
         track.depth.push_back(ErrorOf(fused[i].belief->X_WO, s.objects[o].X_WO));
+        RefinementSample sample;
+        sample.camera_error = fused[i].belief->X_WO.translation() - s.objects[o].X_WO.translation();
+        sample.refined_error = t.belief->X_WO.translation() - s.objects[o].X_WO.translation();
+        sample.refined_covariance = t.belief->covariance.topLeftCorner<3, 3>();
+        track.position.push_back(sample);
       }
     }
     if (!rec.touch.dropped) {

@@ -46,6 +46,18 @@ double MedianAt(const std::vector<ObjectPoseTrack>& objects, std::size_t a, bool
   return Median(v);
 }
 
+constexpr double kWorseMargin = 0.0005;  // m: further off than the camera by more than this counts as worse
+
+// The audit of the refined positions after the a-th pose_after entry, over the objects that got that far.
+RefinementAudit AuditAt(const std::vector<ObjectPoseTrack>& objects, std::size_t a) {
+  std::vector<RefinementSample> samples;
+  for (const ObjectPoseTrack& o : objects)
+    if (a < o.position.size()) samples.push_back(o.position[a]);
+  return AuditRefinement(samples, kWorseMargin);
+}
+
+Json VectorJson(const Eigen::Vector3d& v) { return {RoundTo(v.x(), 1e6), RoundTo(v.y(), 1e6), RoundTo(v.z(), 1e6)}; }
+
 Json ErrorJson(const PoseError& e) {
   return {{"position_m", RoundTo(e.position_m, 1e6)}, {"rotation_deg", RoundTo(e.rotation_rad * kDeg, 1e4)}};
 }
@@ -121,6 +133,26 @@ Table PoseTable(const SurpriseResults& r, const SurpriseCaseResult& c) {
   return t;
 }
 
+Table AuditTable(const SurpriseResults& r, const SurpriseCaseResult& c) {
+  Table t;
+  t.title = c.name + ": refined against the depth posterior alone, per object (position)";
+  t.header = {"After", "Objects", "Worse by > 0.5 mm", "Expected: as claimed", "calibrated", "Move scale κ", "NEES median"};
+  for (std::size_t a = 0; a < r.pose_after.size(); ++a) {
+    const RefinementAudit audit = AuditAt(c.objects, a);
+    if (audit.objects == 0) continue;
+    t.rows.push_back({std::to_string(r.pose_after[a]) + (r.pose_after[a] == 1 ? " touch" : " touches"), std::to_string(audit.objects),
+                      std::to_string(audit.worse), FixedText(audit.worse_expected, 1), FixedText(audit.worse_expected_calibrated, 1),
+                      std::isfinite(audit.move_scale) ? FixedText(audit.move_scale, 2) + " ± " + FixedText(audit.move_scale_se, 2) : "—",
+                      FixedText(audit.nees_median, 2)});
+  }
+  t.note =
+      "Expected: the objects the posterior mean of a correct model would leave worse, given the same moves and the refinement's "
+      "covariance (as claimed, and scaled to a mean normalised squared error of 3 on these objects): its remaining error owes "
+      "nothing to its move, so it points along the move about as often as not. κ: the scale of the moves that fits the truth "
+      "best (1: as far as they should; < 1: too far). NEES: χ²₃'s median is 2.37.";
+  return t;
+}
+
 Table ErrorTable(const SurpriseResults& r) {
   Table t;
   t.title = "Contacts' ε (measuring cycles, matched one to one)";
@@ -138,7 +170,7 @@ Table ErrorTable(const SurpriseResults& r) {
 std::vector<Table> Tables(const SurpriseResults& r) {
   std::vector<Table> tables{CasesTable(r)};
   for (const SurpriseCaseResult& c : r.cases)
-    if (!c.objects.empty()) tables.push_back(PoseTable(r, c));
+    if (!c.objects.empty()) tables.push_back(PoseTable(r, c)), tables.push_back(AuditTable(r, c));
   tables.push_back(ErrorTable(r));
   return tables;
 }
@@ -248,9 +280,33 @@ void WriteSurpriseResultsJson(const SurpriseResults& r, const std::string& path)
       for (const PoseError& e : o.depth) b.push_back(ErrorJson(e));
       j["refined"] = a;
       j["depth_posterior"] = b;
+      Json position = Json::array();
+      for (const RefinementSample& p : o.position) {
+        Json covariance = Json::array();
+        for (int row = 0; row < 3; ++row) covariance.push_back(VectorJson(p.refined_covariance.row(row).transpose()));
+        position.push_back({{"depth_posterior_error_m", VectorJson(p.camera_error)},
+                            {"refined_error_m", VectorJson(p.refined_error)},
+                            {"refined_covariance_m2", covariance}});
+      }
+      j["position"] = position;
       objects.push_back(j);
     }
     k["objects"] = objects;
+    Json audits = Json::array();
+    for (std::size_t a = 0; a < r.pose_after.size() && !c.objects.empty(); ++a) {
+      const RefinementAudit audit = AuditAt(c.objects, a);
+      if (audit.objects == 0) continue;
+      audits.push_back({{"after", r.pose_after[a]},
+                        {"objects", audit.objects},
+                        {"worse_margin_m", kWorseMargin},
+                        {"worse", audit.worse},
+                        {"worse_expected", RoundTo(audit.worse_expected, 1e3)},
+                        {"worse_expected_calibrated", RoundTo(audit.worse_expected_calibrated, 1e3)},
+                        {"move_scale", RoundTo(audit.move_scale, 1e4)},
+                        {"move_scale_se", RoundTo(audit.move_scale_se, 1e4)},
+                        {"nees_median", RoundTo(audit.nees_median, 1e4)}});
+    }
+    k["refinement_audit"] = audits;
     k["notes"] = c.notes;
     cases.push_back(k);
   }

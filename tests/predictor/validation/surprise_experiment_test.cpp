@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Cholesky>
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -65,6 +67,14 @@ TEST(SurpriseExperimentTest, EachCaseRaisesTheSurpriseItMustAndRefinementMovesTh
     ASSERT_EQ(box.refined.size(), 2u);  // after 1 and 3 touches
     EXPECT_LT(box.refined.back().position_m, 0.01);
     EXPECT_LE(box.refined.back().position_m, box.depth.back().position_m + 0.002);
+    // The audit's input: the same errors as vectors, and the covariance the refinement claims.
+    ASSERT_EQ(box.position.size(), 2u);
+    for (std::size_t a = 0; a < 2; ++a) {
+      EXPECT_NEAR(box.position[a].refined_error.norm(), box.refined[a].position_m, 1e-12);
+      EXPECT_NEAR(box.position[a].camera_error.norm(), box.depth[a].position_m, 1e-12);
+      EXPECT_GT(box.position[a].refined_covariance.ldlt().vectorD().minCoeff(), 0.0) << "positive definite";
+      EXPECT_LT(box.position[a].refined_covariance.trace(), 3 * 0.02 * 0.02) << "the touches narrowed the 2 cm prior";
+    }
     // The contacts not grossly worse for it. Per object refinement can cost a few millimetres
     // (this box: 1.33 → 1.43 cm since the fingers' 5 mrad threshold, each of its 3 touches
     // 2–4 mm worse) while it helps pooled over objects (better on all 10 seeds of the full
@@ -86,6 +96,9 @@ TEST(SurpriseExperimentTest, EachCaseRaisesTheSurpriseItMustAndRefinementMovesTh
       EXPECT_NE(html.find(std::string("<td class=\"name\">") + name + "</td>"), std::string::npos) << name;
     }
     EXPECT_NE(text.find("Depth posterior alone"), std::string::npos);
+    EXPECT_NE(text.find("moved: refined against the depth posterior alone, per object"), std::string::npos);
+    EXPECT_NE(json.find("\"refinement_audit\""), std::string::npos);
+    EXPECT_NE(json.find("\"refined_covariance_m2\""), std::string::npos);
     EXPECT_EQ(html.find("<script"), std::string::npos);  // plain tables: it opens offline
   }
 }

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "contactfusion/validation/refinement_audit.hpp"
 #include "contactfusion/validation/scenario.hpp"
 
 namespace contactfusion::predictor {
@@ -74,6 +75,8 @@ struct ObjectPoseTrack {
   PoseError before;
   std::vector<PoseError> refined;  ///< per pose_after entry (missing entries: fewer touches)
   std::vector<PoseError> depth;    ///< per pose_after entry
+  /// Per pose_after entry: both positions' errors and the refined covariance (AuditRefinement's input).
+  std::vector<RefinementSample> position;
   int touches{0};
   int touches_felt{0};  ///< of them, touches that touched it
 };
