@@ -8,6 +8,7 @@
 
 #include "contactfusion/common/error.hpp"
 #include "contactfusion/common/yaml_file.hpp"
+#include "contactfusion/scene/kinematics.hpp"
 #include "contactfusion/validation/report.hpp"
 #include "contactfusion/validation/touch_metrics.hpp"
 #include "touch_simulation.hpp"
@@ -22,6 +23,29 @@ constexpr double kTopHitRadius = 0.02;  // m, as the validation's top-1
 PoseError ErrorOf(const Eigen::Isometry3d& estimate, const Eigen::Isometry3d& truth) {
   return {(estimate.translation() - truth.translation()).norm(),
           Eigen::AngleAxisd(estimate.linear() * truth.linear().transpose()).angle()};
+}
+
+// Where the mirror's camera puts what the true camera sees: X_WC(mirror) · X_WC(true)⁻¹ at the
+// touch's last joint state (identity without a camera or a joint state). The depth posterior
+// and the touches are both estimated in that frame (the touches' offset is the hand's from the
+// camera), so the audit scores them against the truth moved by it: its error is what the
+// camera's own mount puts on both, which no data here can tell.
+Eigen::Isometry3d CameraFrameOfTheMirror(const Setup& s, const Recording& rec) {
+  if (!s.robot.depth_camera || !s.mirror_robot.depth_camera) return Eigen::Isometry3d::Identity();
+  const Reading* joints = nullptr;
+  for (const Reading& r : rec.readings)
+    if (r.kind == Reading::Kind::kJointState) joints = &r;
+  if (!joints) return Eigen::Isometry3d::Identity();
+  auto camera = [&](const scene::Robot& robot) {
+    const scene::DepthCamera& c = *robot.depth_camera;
+    if (c.link < 0) return c.X_LC;
+    scene::KinematicsData data(robot.model);
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(robot.model.num_positions());
+    scene::SetJointPositions(robot.model, joints->names(), joints->joint_positions, &q);
+    scene::ForwardKinematics(robot.model, robot.X_WB, q, &data);
+    return Eigen::Isometry3d(data.X_WL[static_cast<std::size_t>(c.link)] * c.X_LC);
+  };
+  return camera(s.mirror_robot) * camera(s.robot).inverse();
 }
 
 /// What one row saw of one touch.
@@ -211,8 +235,9 @@ void Score(const SurpriseScenarioConfig& experiment, int seed, const Setup& s,
         track.refined.push_back(ErrorOf(t.belief->X_WO, s.objects[o].X_WO));
         track.depth.push_back(ErrorOf(fused[i].belief->X_WO, s.objects[o].X_WO));
         RefinementSample sample;
-        sample.camera_error = fused[i].belief->X_WO.translation() - s.objects[o].X_WO.translation();
-        sample.refined_error = t.belief->X_WO.translation() - s.objects[o].X_WO.translation();
+        const Eigen::Vector3d seen = CameraFrameOfTheMirror(s, rec) * s.objects[o].X_WO.translation();
+        sample.camera_error = fused[i].belief->X_WO.translation() - seen;
+        sample.refined_error = t.belief->X_WO.translation() - seen;
         sample.refined_covariance = t.belief->covariance.topLeftCorner<3, 3>();
         track.position.push_back(sample);
       }

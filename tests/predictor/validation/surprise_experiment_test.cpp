@@ -67,11 +67,14 @@ TEST(SurpriseExperimentTest, EachCaseRaisesTheSurpriseItMustAndRefinementMovesTh
     ASSERT_EQ(box.refined.size(), 2u);  // after 1 and 3 touches
     EXPECT_LT(box.refined.back().position_m, 0.01);
     EXPECT_LE(box.refined.back().position_m, box.depth.back().position_m + 0.002);
-    // The audit's input: the same errors as vectors, and the covariance the refinement claims.
+    // The audit's input: the errors as vectors against the truth where the mirror's camera
+    // sees it (the world's moved by the camera mount's error: 1–3 mm on these seeds), and the
+    // covariance the refinement claims.
     ASSERT_EQ(box.position.size(), 2u);
     for (std::size_t a = 0; a < 2; ++a) {
-      EXPECT_NEAR(box.position[a].refined_error.norm(), box.refined[a].position_m, 1e-12);
-      EXPECT_NEAR(box.position[a].camera_error.norm(), box.depth[a].position_m, 1e-12);
+      EXPECT_NEAR(box.position[a].refined_error.norm(), box.refined[a].position_m, 0.005);
+      EXPECT_NEAR(box.position[a].camera_error.norm(), box.depth[a].position_m, 0.005);
+      EXPECT_NE(box.position[a].refined_error.norm(), box.refined[a].position_m) << "the camera's frame, not the world";
       EXPECT_GT(box.position[a].refined_covariance.ldlt().vectorD().minCoeff(), 0.0) << "positive definite";
       EXPECT_LT(box.position[a].refined_covariance.trace(), 3 * 0.02 * 0.02) << "the touches narrowed the 2 cm prior";
     }

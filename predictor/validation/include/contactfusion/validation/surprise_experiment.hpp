@@ -75,7 +75,9 @@ struct ObjectPoseTrack {
   PoseError before;
   std::vector<PoseError> refined;  ///< per pose_after entry (missing entries: fewer touches)
   std::vector<PoseError> depth;    ///< per pose_after entry
-  /// Per pose_after entry: both positions' errors and the refined covariance (AuditRefinement's input).
+  /// Per pose_after entry: both positions' errors and the refined covariance (AuditRefinement's
+  /// input), against the truth where the mirror's camera sees it — both estimates are made in
+  /// the camera's frame, and its mount's own error is beyond what any of their data can tell.
   std::vector<RefinementSample> position;
   int touches{0};
   int touches_felt{0};  ///< of them, touches that touched it
