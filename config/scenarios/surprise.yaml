@@ -23,7 +23,7 @@
 name: surprise
 base: builtin.yaml          # world, robot, service, sensor noise and protocol
 max_seeds: 100              # seeds one `surprise --seeds A-B` run may have
-pose_after: [1, 3, 5]       # touches of an object after which its pose error is taken
+pose_after: [1, 3, 5, 10, 15]   # touches of an object after which its pose error is taken (moved: 6 per object)
 cases:
   - name: unexpected
     kind: unexpected
