@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iomanip>
 #include <sstream>
+#include <utility>
 
 #include "contactfusion/common/error.hpp"
 #include "contactfusion/common/output_file.hpp"
@@ -48,12 +49,17 @@ double MedianAt(const std::vector<ObjectPoseTrack>& objects, std::size_t a, bool
 
 constexpr double kWorseMargin = 0.0005;  // m: further off than the camera by more than this counts as worse
 
-// The audit of the refined positions after the a-th pose_after entry, over the objects that got that far.
-RefinementAudit AuditAt(const std::vector<ObjectPoseTrack>& objects, std::size_t a) {
-  std::vector<RefinementSample> samples;
-  for (const ObjectPoseTrack& o : objects)
-    if (a < o.position.size()) samples.push_back(o.position[a]);
-  return AuditRefinement(samples, kWorseMargin);
+// The audit of the refined positions after each pose_after entry some object got to, over the
+// objects that got that far: (touches, audit).
+std::vector<std::pair<int, RefinementAudit>> Audits(const SurpriseResults& r, const SurpriseCaseResult& c) {
+  std::vector<std::pair<int, RefinementAudit>> out;
+  for (std::size_t a = 0; a < r.pose_after.size(); ++a) {
+    std::vector<RefinementSample> samples;
+    for (const ObjectPoseTrack& o : c.objects)
+      if (a < o.position.size()) samples.push_back(o.position[a]);
+    if (!samples.empty()) out.emplace_back(r.pose_after[a], AuditRefinement(samples, kWorseMargin));
+  }
+  return out;
 }
 
 Json VectorJson(const Eigen::Vector3d& v) { return {RoundTo(v.x(), 1e6), RoundTo(v.y(), 1e6), RoundTo(v.z(), 1e6)}; }
@@ -137,10 +143,8 @@ Table AuditTable(const SurpriseResults& r, const SurpriseCaseResult& c) {
   Table t;
   t.title = c.name + ": refined against the depth posterior alone, per object (position)";
   t.header = {"After", "Objects", "Worse by > 0.5 mm", "Expected: as claimed", "calibrated", "Move scale κ", "NEES median"};
-  for (std::size_t a = 0; a < r.pose_after.size(); ++a) {
-    const RefinementAudit audit = AuditAt(c.objects, a);
-    if (audit.objects == 0) continue;
-    t.rows.push_back({std::to_string(r.pose_after[a]) + (r.pose_after[a] == 1 ? " touch" : " touches"), std::to_string(audit.objects),
+  for (const auto& [touches, audit] : Audits(r, c)) {
+    t.rows.push_back({std::to_string(touches) + (touches == 1 ? " touch" : " touches"), std::to_string(audit.objects),
                       std::to_string(audit.worse), FixedText(audit.worse_expected, 1), FixedText(audit.worse_expected_calibrated, 1),
                       std::isfinite(audit.move_scale) ? FixedText(audit.move_scale, 2) + " ± " + FixedText(audit.move_scale_se, 2) : "—",
                       FixedText(audit.nees_median, 2)});
@@ -170,7 +174,10 @@ Table ErrorTable(const SurpriseResults& r) {
 std::vector<Table> Tables(const SurpriseResults& r) {
   std::vector<Table> tables{CasesTable(r)};
   for (const SurpriseCaseResult& c : r.cases)
-    if (!c.objects.empty()) tables.push_back(PoseTable(r, c)), tables.push_back(AuditTable(r, c));
+    if (!c.objects.empty()) {
+      tables.push_back(PoseTable(r, c));
+      tables.push_back(AuditTable(r, c));
+    }
   tables.push_back(ErrorTable(r));
   return tables;
 }
@@ -293,10 +300,8 @@ void WriteSurpriseResultsJson(const SurpriseResults& r, const std::string& path)
     }
     k["objects"] = objects;
     Json audits = Json::array();
-    for (std::size_t a = 0; a < r.pose_after.size() && !c.objects.empty(); ++a) {
-      const RefinementAudit audit = AuditAt(c.objects, a);
-      if (audit.objects == 0) continue;
-      audits.push_back({{"after", r.pose_after[a]},
+    for (const auto& [touches, audit] : Audits(r, c)) {
+      audits.push_back({{"after", touches},
                         {"objects", audit.objects},
                         {"worse_margin_m", kWorseMargin},
                         {"worse", audit.worse},

@@ -22,7 +22,8 @@
 
 namespace contactfusion::predictor {
 
-/// One object's position after some touches, against the truth (world frame).
+/// One object's position after some touches, against the truth in the frame both estimates
+/// are made in (the surprise experiment: where the mirror's camera sees it).
 struct RefinementSample {
   Eigen::Vector3d camera_error{Eigen::Vector3d::Zero()};   ///< the depth posterior alone − truth (m)
   Eigen::Vector3d refined_error{Eigen::Vector3d::Zero()};  ///< the refined estimate − truth (m)
