@@ -1,6 +1,7 @@
 #include "contactfusion/scene/object_sdf.hpp"
 
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <memory>
 
@@ -11,6 +12,10 @@
 namespace contactfusion::scene {
 
 namespace {
+
+// How far off a face its two sides are tested (m): well above the ray casts' rounding, well
+// below any wall an object has.
+constexpr double kFaceSideOffset = 1e-4;
 
 // Inside a closed mesh: odd crossings, every triangle counted, along three of five fixed
 // generic directions (a ray through an edge or vertex may count it twice; three such rays of
@@ -28,6 +33,30 @@ bool InsideMesh(const RayCaster& mesh, const Eigen::Vector3d& p, double far) {
   return odd >= 3;
 }
 
+// A mesh's triangles that bound the shapes' union: a triangle is left out when the union is
+// inside on both of its sides at its centroid and near each of its corners (two parts' shared
+// face, a part's cap inside another): the distance to the union's surface must not be the
+// distance to a face buried in it (the carton's roof on its box: 3 mm deep where it is 13).
+// Testing near the corners too keeps a face that is only partly buried (a cap wider than the
+// part on it). Cost: a clean mesh, three ray casts per triangle (its first point's outer side).
+std::shared_ptr<const TriangleMesh> SurfaceTriangles(const TriangleMesh& mesh, const Eigen::Isometry3d& X_BS,
+                                                     const std::function<bool(const Eigen::Vector3d&)>& inside,
+                                                     double offset) {
+  auto kept = std::make_shared<TriangleMesh>();
+  kept->vertices = mesh.vertices;
+  for (const Eigen::Vector3i& t : mesh.triangles) {
+    const Eigen::Vector3d a = X_BS * mesh.vertices[t.x()], b = X_BS * mesh.vertices[t.y()], c = X_BS * mesh.vertices[t.z()];
+    const Eigen::Vector3d normal = (b - a).cross(c - a);
+    bool buried = normal.norm() > 0;  // a degenerate triangle has no sides to test: kept
+    const Eigen::Vector3d n = buried ? normal.normalized() : Eigen::Vector3d::Zero();
+    const Eigen::Vector3d centroid = (a + b + c) / 3;
+    const Eigen::Vector3d points[4] = {centroid, 0.2 * centroid + 0.8 * a, 0.2 * centroid + 0.8 * b, 0.2 * centroid + 0.8 * c};
+    for (int k = 0; k < 4 && buried; ++k) buried = inside(points[k] + offset * n) && inside(points[k] - offset * n);
+    if (!buried) kept->triangles.push_back(t);
+  }
+  return kept;
+}
+
 }  // namespace
 
 ObjectSdf::ObjectSdf(const std::vector<PlacedGeometry>& shapes, double resolution, double margin) : h_(resolution) {
@@ -37,8 +66,6 @@ ObjectSdf::ObjectSdf(const std::vector<PlacedGeometry>& shapes, double resolutio
   // point lying exactly on the surface would be ambiguous.
   origin_ = box.min() - Eigen::Vector3d::Constant(margin + 0.371 * resolution);
   n_ = ((box.sizes() + Eigen::Vector3d::Constant(2 * margin)) / h_).array().ceil().cast<int>() + 1;
-  CollisionWorld distance(RobotModel{});
-  const int object = distance.AddObject("o", shapes, Eigen::Isometry3d::Identity());
   std::vector<std::unique_ptr<RayCaster>> meshes;  // one per mesh shape: parity is per closed part
   struct Primitive {
     Geometry::Kind kind;
@@ -54,6 +81,27 @@ ObjectSdf::ObjectSdf(const std::vector<PlacedGeometry>& shapes, double resolutio
       primitives.push_back({s.geometry.kind, HalfExtents(s.geometry), s.X_BS.inverse()});
     }
   const double far = 10 * (box.sizes().norm() + margin);
+  auto inside_union = [&](const Eigen::Vector3d& p) {
+    for (const Primitive& s : primitives)
+      if (PrimitiveSignedDistance(s.kind, s.half, s.X_SB * p) < 0) return true;
+    for (const auto& mesh : meshes)
+      if (InsideMesh(*mesh, p, far)) return true;
+    return false;
+  };
+  // The distance is to the union's surface: each mesh without its buried triangles.
+  std::vector<PlacedGeometry> surface;
+  for (const PlacedGeometry& s : shapes) {
+    if (s.geometry.kind != Geometry::Kind::kMesh) {
+      surface.push_back(s);
+      continue;
+    }
+    PlacedGeometry part = s;
+    part.geometry.mesh = SurfaceTriangles(*s.geometry.mesh, s.X_BS, inside_union, kFaceSideOffset);
+    if (!part.geometry.mesh->triangles.empty()) surface.push_back(std::move(part));
+  }
+  CF_THROW_UNLESS(!surface.empty(), "ObjectSdf: every triangle is inside the shapes' union (no closed surface)");
+  CollisionWorld distance(RobotModel{});
+  const int object = distance.AddObject("o", surface, Eigen::Isometry3d::Identity());
   values_.resize(static_cast<std::size_t>(n_.prod()));
   for (int x = 0; x < n_.x(); ++x)
     for (int y = 0; y < n_.y(); ++y)

@@ -58,6 +58,33 @@ TEST(ObjectSdfTest, TheSignOfAMeshOfPartsSharingFacesIsThatOfTheirUnion) {
   EXPECT_EQ(wrong, 0) << "worst |d| of a wrongly signed point: " << worst << " m";
 }
 
+// The shipped carton is its box and its gable roof, two closed parts merged, the roof's base
+// face on the box's top face (meshes/generate_other_objects.py). Inside the roof the depth is
+// the distance to its slopes, not to that buried face (it was: 3 mm deep where it is 13, the
+// gradient pointing down into the box).
+TEST(ObjectSdfTest, TheDepthIsToTheUnionsSurfaceNotToAFaceBuriedInIt) {
+  const std::string src = CONTACTFUSION_SOURCE_DIR;
+  const ObjectSdf sdf({{Geometry::Mesh(LoadMesh(src + "/meshes/carton.stl")), Eigen::Isometry3d::Identity()}}, 0.005, 0.03);
+  // The carton is convex (7 × 9 cm, 20 cm to the eaves, 22 to the ridge along y), so inside
+  // it the signed distance is the largest of its face planes' signed distances.
+  const Eigen::Vector2d slope = Eigen::Vector2d(0.02, 0.035).normalized();  // the +x roof's normal in (x, z)
+  auto exact = [&](const Eigen::Vector3d& p) {
+    const double roof = std::max(slope.dot(Eigen::Vector2d(p.x(), p.z() - 0.22)), slope.dot(Eigen::Vector2d(-p.x(), p.z() - 0.22)));
+    return std::max({std::abs(p.x()) - 0.035, std::abs(p.y()) - 0.045, -p.z(), roof});
+  };
+  int points = 0;
+  for (double x = -0.025; x <= 0.025; x += 0.005)
+    for (double z = 0.196; z <= 0.212; z += 0.002) {
+      const Eigen::Vector3d p(x, 0.01, z);
+      if (std::abs(x) < 0.008 || exact(p) > -0.002) continue;  // the ridge's crease: interpolation rounds it
+      ++points;
+      Eigen::Vector3d g;
+      EXPECT_NEAR(sdf.Distance(p, &g), exact(p), 1.5e-3) << "at " << p.transpose();
+      EXPECT_GT(g.z(), 0.3) << "at " << p.transpose() << ": the gradient points into the box";
+    }
+  EXPECT_GT(points, 30);
+}
+
 TEST(ObjectSdfTest, PrimitivesAreSignedExactly) {
   // A 10 cm cube and a cylinder (r 2 cm, 20 cm long) overlapping it by 1 cm along x.
   const ObjectSdf sdf({{Geometry::Box({0.1, 0.1, 0.1}), Eigen::Isometry3d::Identity()},
