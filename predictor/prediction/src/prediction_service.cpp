@@ -224,6 +224,11 @@ void PredictionService::OnCycle(Timestamp stamp) {
 // of the current belief is within 3σ of what both allow, √(σ_touch² + σ_belief²); beyond, it
 // is not where this object was touched (a felt contact on a neighbouring finger, another
 // object) and is left out rather than bending the pose towards it.
+// And a place must be on the robot when its episode ends (within its own σ of the surface):
+// a felt contact that lasted into the hand's motion has its surface points averaged along the
+// path, a point the robot never touched, and its patch — the robot's surface there moved onto
+// it — lay 9 mm inside the true carton (a place 6.6 cm off the hand; exact robot, seed 1), which
+// pushed the carton 6.5 mm along its ridge.
 void PredictionService::RefineFromTouches(CycleOutput* cycle) {
   constexpr double kTouchSigma = 0.01;     // m: a condensed contact's place is good to about a centimetre
   constexpr double kPatchSpacing = 0.003;  // m: finer than the object field's grid
@@ -231,6 +236,7 @@ void PredictionService::RefineFromTouches(CycleOutput* cycle) {
   touches_->Observe(out.contacts, 0.01, [&](int object, const Eigen::Vector3d& place) {
     const scene::ObjectSdf* sdf = simulator_->Sdf(object);
     if (sdf == nullptr) return true;
+    if (!(std::abs(robot_spheres_->SignedDistance(place, 0.1)) <= kTouchSigma)) return false;
     const scene::PoseEstimate& now = simulator_->SamplingEstimate(object);
     const double sigma = std::hypot(kTouchSigma, scene::PositionSigma(now));
     return std::abs(sdf->Distance(now.X_WO.inverse() * place)) <= 3 * sigma;

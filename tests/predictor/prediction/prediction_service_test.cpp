@@ -294,9 +294,11 @@ TEST(PredictionServiceTest, PlugAndUnplugAtRunTime) {
 // Three touches of the box along finger 1's distal phalanx (the robot still), each 20 ms and
 // followed by 30 ms without contact: a touch counts once it is over (its evidence has
 // expired). Returns whether a cycle refined the box; *belief and *pose are then the service's
-// ObjectBelief and ObjectPose of it, *sent the mirror's estimate.
+// ObjectBelief and ObjectPose of it, *sent the mirror's estimate. With `swing` > 0 the arm's
+// joint2 turns by that much halfway through each touch and back once it is over: the felt
+// contact moves with the hand, so its mean is a point the robot never touched.
 bool TouchTheBoxThrice(PredictionService& service, scene::PoseEstimate* belief, scene::PoseEstimate* pose,
-                       scene::PoseEstimate* sent) {
+                       scene::PoseEstimate* sent, double swing = 0) {
   const std::vector<std::string> names{"joint2", "joint4", "joint6", "joint7"};
   const std::vector<double> q{0.75, 1.45, 0.4, 0.6};
   EXPECT_FALSE(service.OnJointState(Timestamp(1'000'000), names, q));
@@ -327,6 +329,11 @@ bool TouchTheBoxThrice(PredictionService& service, scene::PoseEstimate* belief, 
     const Eigen::Vector3d p_W = d.X_WL[tip] * Eigen::Vector3d(0.009, 0, z);
     const Eigen::Vector3d f_S = X_WS.linear().transpose() * (d.X_WL[tip].linear() * Eigen::Vector3d(-4, 0, 0));
     for (int i = 0; i < 50; ++i) {
+      if (swing > 0 && (i == 10 || i == 20)) {
+        std::vector<double> moved = q;
+        if (i == 10) moved[0] += swing;
+        EXPECT_FALSE(service.OnJointState(Timestamp(t + 500'000), names, moved));
+      }
       generators::WrenchReading r;
       r.stamp = Timestamp(t += 1'000'000);
       r.force_S = g + (i < 20 ? f_S : Eigen::Vector3d::Zero());
@@ -355,6 +362,19 @@ TEST(PredictionServiceTest, TouchesRefineTheObjectPose) {
   // what perception sent (the touches are counted once, in the belief).
   EXPECT_LT(PositionTrace(now), 12e-4);
   EXPECT_GE(PositionTrace(sent), 12e-4);
+}
+
+// A place must be where the robot was: a felt contact that moved with the hand through its
+// touch (joint2 turned by 0.05 rad, the fingertip about 4 cm) averages to a point off the
+// robot, and refining from the robot's surface moved onto that point would bend the pose; such
+// places are left out, so nothing refines the box.
+TEST(PredictionServiceTest, APlaceTheHandMovedThroughIsNotATouch) {
+  PredictionService still(LoadServiceSetup(ServiceYaml("simulator: mean_pose\n"))),
+      moving(LoadServiceSetup(ServiceYaml("simulator: mean_pose\n")));
+  scene::PoseEstimate now, pose, sent;
+  EXPECT_TRUE(TouchTheBoxThrice(still, &now, &pose, &sent));
+  EXPECT_FALSE(TouchTheBoxThrice(moving, &now, &pose, &sent, 0.05));
+  EXPECT_GE(PositionTrace(now), 12e-4) << "the box's belief was refined from a place off the robot";
 }
 
 // The built-in robot with its joint origins uncertain (joint_origin_sigma, no common offset)
