@@ -20,7 +20,7 @@ class ObjectSdf {
   /// face count two) an odd number of times along three of five directions. The magnitude is
   /// the distance to the union's surface: a mesh's triangles with the union on both sides (a
   /// face two parts share, a cap buried in another part) are left out of it. Cost: one FCL
-  /// distance and three to five ray casts per grid point, and three to twenty-four per triangle.
+  /// distance and three to five ray casts per grid point, and three (a clean mesh) to forty per triangle.
   ObjectSdf(const std::vector<PlacedGeometry>& shapes, double resolution = 0.005, double margin = 0.03);
 
   /// Signed distance at p_O (object frame, m); outside the grid, the distance to the grid box
