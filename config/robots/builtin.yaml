@@ -32,15 +32,16 @@ robot:
     fy: 262.5
     cx: 159.5
     cy: 119.5
-    # m per axis: how far the kinematics may put the hand from where this camera sees things.
-    # The validation's mirror has every joint origin off by U(±2 mm) per axis: the palm is 10
-    # joints from the torso, the camera 1, so their difference has σ = 2 mm · √(11/3) = 3.8 mm.
-    hand_eye_sigma: 0.004
+    # m per axis: one offset common to every touch between where the kinematics puts the hand
+    # and where this camera sees things. 0 here: the joint origins' model below carries the
+    # hand's error touch by touch instead (one common offset of 4 mm, σ = 2 mm · √(11/3) for the
+    # 11 perturbed joints between palm and camera, measured worse; README, "Surprise and
+    # refinement"). A robot without a model of its joint origins sets this instead.
+    hand_eye_sigma: 0
   # m per axis (1σ): how far each joint origin may be from the real robot's; the refinement then
-  # weighs each touch by those errors carried through its own configuration. 0 here: the one
-  # common offset above measured the same on the validation's robot (2 mm / √3 = 0.00115 with
-  # hand_eye_sigma 0 is its exact model; README, "Surprise and refinement").
-  joint_origin_sigma: 0
+  # weighs each touch by those errors carried through its own configuration. The validation's
+  # mirror has every joint origin off by U(±2 mm) per axis: σ = 2 mm / √3.
+  joint_origin_sigma: 0.00115
   compliant_joints:               # passive joints and their stiffness (N·m/rad)
     - {joint: finger1_distal_joint, stiffness: 0.5}
     - {joint: finger2_distal_joint, stiffness: 0.5}

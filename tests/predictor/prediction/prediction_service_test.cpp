@@ -391,11 +391,11 @@ TEST(PredictionServiceTest, UncertainJointOriginsMakeEachTouchsOffsetTheRobots) 
   }
   const auto with = [&](const std::string& hand_eye, const std::string& joint_origin) {
     std::string text = robot;
-    const std::size_t he = text.find("hand_eye_sigma: 0.004"), jo = text.find("joint_origin_sigma: 0");
-    EXPECT_NE(he, std::string::npos);
-    EXPECT_NE(jo, std::string::npos);
-    text.replace(jo, std::string("joint_origin_sigma: 0").size(), "joint_origin_sigma: " + joint_origin);
-    text.replace(he, std::string("hand_eye_sigma: 0.004").size(), "hand_eye_sigma: " + hand_eye);
+    for (const auto& [key, value] : {std::pair{std::string("hand_eye_sigma: "), hand_eye}, {std::string("joint_origin_sigma: "), joint_origin}}) {
+      const std::size_t at = text.find(key);  // the value up to the line's end
+      EXPECT_NE(at, std::string::npos) << key;
+      if (at != std::string::npos) text.replace(at + key.size(), text.find('\n', at) - at - key.size(), value);
+    }
     return ServiceYaml("simulator: mean_pose\n", test::WriteTempFile("robot_" + joint_origin + ".yaml", text));
   };
   PredictionService exact(LoadServiceSetup(with("0", "0"))), uncertain(LoadServiceSetup(with("0", "0.00115")));
