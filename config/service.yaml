@@ -12,6 +12,7 @@ inside_robot_margin: 0.005         # Null inside the robot's spheres shrunk by t
 null_seen_through: true            # Null where the latest depth image sees through
 sources: [ft, tactile, range, finger, motion]   # generators whose hypotheses are fused (the F/T always paces the cycles)
 refine: true                       # refine an object's pose from three or more distinct touches
+contacts_in_camera_frame: true     # a contact on a refined object moved by the kinematic error its touches estimated (where the camera sees it)
 surprise_hold: 0.01                # s: an unexpected contact is a surprise once it held this long (one tactile period at 100 Hz); 0: at once
 simulator_rate: 100                # Hz: simulator predictions (its Support looks 50 ms ahead)
 motion_rate: 100                   # Hz: motion-support predictions (its Support looks 50 ms ahead too)

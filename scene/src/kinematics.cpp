@@ -104,6 +104,17 @@ Eigen::Matrix<double, 3, Eigen::Dynamic> JointOriginJacobian(const RobotModel& m
   return J;
 }
 
+Eigen::Vector3d JointOriginDisplacement(const RobotModel& model, const KinematicsData& data, int link, const Eigen::VectorXd& t) {
+  const auto& joints = model.joints();
+  Eigen::Vector3d d = Eigen::Vector3d::Zero();
+  if (link < 0) return d;
+  for (int l = link; model.links()[l].parent_joint >= 0; l = joints[model.links()[l].parent_joint].parent_link) {
+    const int j = model.links()[l].parent_joint;
+    d += data.X_WL[joints[j].parent_link].linear() * t.segment<3>(3 * j);
+  }
+  return d;
+}
+
 void ClampToLimits(const RobotModel& model, Eigen::VectorXd* q) {
   for (int i = 0; i < model.num_positions(); ++i) {
     const Joint& j = model.joints()[model.position_joints()[i]];

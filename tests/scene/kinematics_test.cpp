@@ -103,6 +103,7 @@ TEST(KinematicsTest, JointOriginJacobianIsHowOriginErrorsMoveALink) {
     const Eigen::Matrix<double, 3, Eigen::Dynamic> J = JointOriginJacobian(panda, data, finger);
     ASSERT_EQ(J.cols(), t.size());
     EXPECT_LT((after.X_WL[finger] * p_L - data.X_WL[finger] * p_L - J * t).norm(), 1e-12) << trial;
+    EXPECT_LT((JointOriginDisplacement(panda, data, finger, t) - J * t).norm(), 1e-15) << trial;
     // The left finger's own joint is not on the right finger's path, and the reverse.
     const int left_joint = panda.links()[left].parent_joint;
     EXPECT_TRUE((J.block<3, 3>(0, 3 * left_joint).isZero())) << trial;
@@ -111,6 +112,7 @@ TEST(KinematicsTest, JointOriginJacobianIsHowOriginErrorsMoveALink) {
   KinematicsData data(panda);
   ForwardKinematics(panda, Eigen::Isometry3d::Identity(), Eigen::VectorXd::Zero(panda.num_positions()), &data);
   EXPECT_TRUE(JointOriginJacobian(panda, data, -1).isZero());  // the world moves with no origin
+  EXPECT_TRUE(JointOriginDisplacement(panda, data, -1, Eigen::VectorXd::Ones(3 * static_cast<int>(panda.joints().size()))).isZero());
 }
 
 TEST(KinematicsTest, RejectsUnknownJointNaNAndMimic) {

@@ -319,6 +319,19 @@ const scene::PoseEstimate& SimulatorSupportGenerator::SamplingEstimate(int objec
 
 const scene::PoseEstimate& SimulatorSupportGenerator::WorldEstimate(int object) const { return Estimate(object, false); }
 
+bool SimulatorSupportGenerator::TouchOffsets(int object, Eigen::Vector3d* b, Eigen::VectorXd* z) const {
+  b->setZero();
+  const std::optional<std::size_t> e = EntryOf(object);
+  if (!e || !config_.condition_on_depth) return false;
+  mirror_->Snapshot(&snapshot_);
+  const Posterior& post = posterior_[*e];
+  const scene::PoseEstimate& prior = snapshot_.objects[static_cast<std::size_t>(object)];
+  if (!post.valid || post.prior.X_WO.matrix() != prior.X_WO.matrix() || post.prior.covariance != prior.covariance) return false;
+  *b = post.common_offset;
+  *z = post.basis_coordinates;
+  return true;
+}
+
 const scene::PoseEstimate& SimulatorSupportGenerator::Estimate(int object, bool as_touched) const {
   mirror_->Snapshot(&snapshot_);
   if (const std::optional<std::size_t> e = EntryOf(object)) return FromSnapshot(*e, as_touched);

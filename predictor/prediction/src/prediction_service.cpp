@@ -208,6 +208,35 @@ void PredictionService::OnCycle(Timestamp stamp) {
   }
   times_.attribution_us = Since(start);
   if (simulator_ && config_.refine) RefineFromTouches(&out);
+  if (simulator_ && config_.refine && config_.contacts_in_camera_frame) InCameraFrame(&out);
+}
+
+// A contact on a touched object, moved by what those touches say of the kinematics' error
+// at its link (the refined posterior's b + B z): the refined pose is in the camera's frame,
+// and a contact in the kinematics' frame lies off it by that error — the whole of the
+// error, on the surface the touches moved the object to (measured: other objects, seed 1,
+// the refined contacts 5.0 mm along the hand's 8 mm error, sampled's 4.1 mm).
+void PredictionService::InCameraFrame(CycleOutput* cycle) {
+  for (AttributedContact& a : cycle->contacts) {
+    if (!a.object || !a.link) continue;
+    const Eigen::Vector3d offset = KinematicError(static_cast<int>(a.object->value()), static_cast<int>(a.link->value()));
+    a.contact.centroid_W += offset;
+    a.surface_W += offset;
+  }
+  for (ContactEvent& e : cycle->events)
+    if (e.object && e.link) e.p_W += KinematicError(static_cast<int>(e.object->value()), static_cast<int>(e.link->value()));
+}
+
+// b + σ (J_link − J_camera) z of `object`'s refined posterior at this configuration; zero
+// where its touches refined nothing.
+Eigen::Vector3d PredictionService::KinematicError(int object, int link) {
+  Eigen::Vector3d b;
+  if (refined_with_.count(object) == 0 || !simulator_->TouchOffsets(object, &b, &touch_z_)) return Eigen::Vector3d::Zero();
+  const scene::Robot& robot = mirror_->robot();
+  if (robot.joint_origin_sigma <= 0 || touch_z_.size() != 3 * static_cast<Eigen::Index>(robot.model.joints().size())) return b;
+  const int camera = robot.depth_camera ? robot.depth_camera->link : -1;
+  return b + robot.joint_origin_sigma * (scene::JointOriginDisplacement(robot.model, mirror_->kinematics(), link, touch_z_) -
+                                         scene::JointOriginDisplacement(robot.model, mirror_->kinematics(), camera, touch_z_));
 }
 
 // Scene refinement from earlier touches (TouchEpisodes): each place where an object was

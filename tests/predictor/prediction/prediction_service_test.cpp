@@ -296,9 +296,15 @@ TEST(PredictionServiceTest, PlugAndUnplugAtRunTime) {
 // expired). Returns whether a cycle refined the box; *belief and *pose are then the service's
 // ObjectBelief and ObjectPose of it, *sent the mirror's estimate. With `swing` > 0 the arm's
 // joint2 turns by that much halfway through each touch and back once it is over: the felt
-// contact moves with the hand, so its mean is a point the robot never touched.
+// contact moves with the hand, so its mean is a point the robot never touched. `seen`, when
+// given, gets every cycle with where the service has the box then, in the camera's frame less
+// as the robot finds it (ObjectPose − ObjectBelief); `touches` > 3 touches again between them.
+struct SeenCycle {
+  CycleOutput cycle;
+  Eigen::Vector3d pose_minus_belief;
+};
 bool TouchTheBoxThrice(PredictionService& service, scene::PoseEstimate* belief, scene::PoseEstimate* pose,
-                       scene::PoseEstimate* sent, double swing = 0) {
+                       scene::PoseEstimate* sent, double swing = 0, std::vector<SeenCycle>* seen = nullptr, int touches = 3) {
   const std::vector<std::string> names{"joint2", "joint4", "joint6", "joint7"};
   const std::vector<double> q{0.75, 1.45, 0.4, 0.6};
   EXPECT_FALSE(service.OnJointState(Timestamp(1'000'000), names, q));
@@ -325,7 +331,9 @@ bool TouchTheBoxThrice(PredictionService& service, scene::PoseEstimate* belief, 
   }
   service.TakeCycles();
   bool refined = false;
-  for (double z : {0.012, 0.03, 0.048}) {  // places 18 mm apart
+  const std::vector<double> places{0.012, 0.03, 0.048, 0.021, 0.039};  // the first three 18 mm apart
+  for (int touch = 0; touch < touches; ++touch) {
+    const double z = places.at(static_cast<std::size_t>(touch));
     const Eigen::Vector3d p_W = d.X_WL[tip] * Eigen::Vector3d(0.009, 0, z);
     const Eigen::Vector3d f_S = X_WS.linear().transpose() * (d.X_WL[tip].linear() * Eigen::Vector3d(-4, 0, 0));
     for (int i = 0; i < 50; ++i) {
@@ -342,6 +350,9 @@ bool TouchTheBoxThrice(PredictionService& service, scene::PoseEstimate* belief, 
       EXPECT_FALSE(service.OnWrench(r));
       for (const auto& c : service.TakeCycles()) {
         for (const auto& [object, estimate] : c.refined) refined |= object.value() == box;
+        if (seen != nullptr)
+          seen->push_back({c, service.ObjectPose(scene::ObjectIndex(box)).X_WO.translation() -
+                                  service.ObjectBelief(scene::ObjectIndex(box)).X_WO.translation()});
       }
     }
   }
@@ -375,6 +386,38 @@ TEST(PredictionServiceTest, APlaceTheHandMovedThroughIsNotATouch) {
   EXPECT_TRUE(TouchTheBoxThrice(still, &now, &pose, &sent));
   EXPECT_FALSE(TouchTheBoxThrice(moving, &now, &pose, &sent, 0.05));
   EXPECT_GE(PositionTrace(now), 12e-4) << "the box's belief was refined from a place off the robot";
+}
+
+// contacts_in_camera_frame: a contact on the touched box is moved by the kinematic error its
+// touches estimated, at its link and configuration — here the touches' own, so by exactly what
+// separates the box in the camera's frame from the box as the robot finds it — and nothing
+// else changes: the same contacts, ids and points on the link, the same refinement.
+TEST(PredictionServiceTest, ContactsInTheCameraFrameAreMovedByTheTouchesKinematicError) {
+  PredictionService kinematic(LoadServiceSetup(ServiceYaml("simulator: mean_pose\n"))),
+      camera(LoadServiceSetup(ServiceYaml("simulator: mean_pose\ncontacts_in_camera_frame: true\n")));
+  ASSERT_GT(camera.mirror().robot().joint_origin_sigma, 0) << "the built-in robot models its joint origins";
+  scene::PoseEstimate belief, pose, sent, belief_k, pose_k;
+  std::vector<SeenCycle> seen_k, seen_c;
+  ASSERT_TRUE(TouchTheBoxThrice(kinematic, &belief_k, &pose_k, &sent, 0, &seen_k, 5));
+  ASSERT_TRUE(TouchTheBoxThrice(camera, &belief, &pose, &sent, 0, &seen_c, 5));
+  EXPECT_TRUE(pose.X_WO.isApprox(pose_k.X_WO, 1e-12));
+  ASSERT_EQ(seen_k.size(), seen_c.size());
+  int moved = 0, same = 0;
+  for (std::size_t i = 0; i < seen_k.size(); ++i) {
+    const auto& k = seen_k[i].cycle.contacts;
+    const auto& c = seen_c[i].cycle.contacts;
+    ASSERT_EQ(k.size(), c.size()) << "cycle " << i;
+    for (std::size_t j = 0; j < k.size(); ++j) {
+      EXPECT_EQ(k[j].id, c[j].id);
+      EXPECT_TRUE(k[j].p_L.isApprox(c[j].p_L, 1e-12));
+      const Eigen::Vector3d offset = seen_c[i].pose_minus_belief;
+      EXPECT_LT((c[j].contact.centroid_W - k[j].contact.centroid_W - offset).norm(), 1e-9) << "cycle " << i;
+      EXPECT_LT((c[j].surface_W - k[j].surface_W - offset).norm(), 1e-9) << "cycle " << i;
+      (offset.norm() > 1e-6 ? moved : same) += 1;  // the box touched where the prior has it: µm apart
+    }
+  }
+  EXPECT_GT(moved, 0) << "no contact on the box after it was refined";
+  EXPECT_GT(same, 0) << "no contact before the box was refined";
 }
 
 // The built-in robot with its joint origins uncertain (joint_origin_sigma, no common offset)

@@ -52,6 +52,10 @@ Eigen::Matrix<double, 6, Eigen::Dynamic> PointJacobian(const RobotModel& model, 
 /// model's joint origins does to where the kinematics put the link, at this configuration.
 /// @pre ForwardKinematics ran on `data`.
 Eigen::Matrix<double, 3, Eigen::Dynamic> JointOriginJacobian(const RobotModel& model, const KinematicsData& data, int link);
+/// JointOriginJacobian(model, data, link) · t without forming the Jacobian (no allocation: for
+/// the 1 kHz cycle): where the joint origins' translations t (3 per joint) move the link.
+/// @pre t.size() == 3 · joints.
+Eigen::Vector3d JointOriginDisplacement(const RobotModel& model, const KinematicsData& data, int link, const Eigen::VectorXd& t);
 
 /// Moves `q` into the joint limits (revolute, prismatic); continuous joints are free.
 void ClampToLimits(const RobotModel& model, Eigen::VectorXd* q);

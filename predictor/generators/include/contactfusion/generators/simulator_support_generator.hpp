@@ -114,6 +114,11 @@ class SimulatorSupportGenerator {
   /// The object's pose in the world as the camera sees it (prior or posterior): = the
   /// SamplingEstimate but for the touches' offset (SimulatorSupportConfig::hand_eye_sigma).
   const scene::PoseEstimate& WorldEstimate(int object) const;
+  /// What object `object`'s touches say of the robot's kinematic error (scene::RefinedPose):
+  /// the common offset b and the joint origins' coordinates z, a robot point q being at
+  /// q + b + B z in the camera's frame. False (b 0, z untouched) without a current posterior;
+  /// z's storage is reused when its size is the same.
+  bool TouchOffsets(int object, Eigen::Vector3d* b, Eigen::VectorXd* z) const;
 
   /// A robot surface point that the mirror puts inside an object (at its mean pose).
   struct Penetration {

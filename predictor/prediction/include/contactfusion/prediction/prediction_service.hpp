@@ -61,6 +61,12 @@ struct ServiceConfig {
   /// rest still read their sensors, and the F/T still paces the cycles with empty batches.
   std::vector<std::string> sources{"ft", "tactile", "range", "finger", "motion"};
   bool refine{true};  ///< refine an object's pose from its touches (needs the sampled simulator)
+  /// Where a contact on an object whose touches refined it is reported (centroid, surface
+  /// point, its events): false, where the robot's kinematics puts it; true, moved by the
+  /// kinematic error those touches estimated at the contact's link and this configuration
+  /// (the common offset b + the joint origins' B z), i.e. in the world as the camera sees it,
+  /// the frame of the refined poses. The point on the link (p_L) is the same either way.
+  bool contacts_in_camera_frame{false};
   /// s: an unexpected contact is reported as a surprise once it has held this long, cycle
   /// after cycle (surprise_hold.hpp): one reading period of the slowest felt sensor (the
   /// tactile arrays' 10 ms at 100 Hz), over which the fusion's contacts may still change;
@@ -91,6 +97,7 @@ struct ServiceConfig {
     a->Visit("null_seen_through", &null_seen_through);
     a->Visit("sources", &sources);
     a->Visit("refine", &refine);
+    a->Visit("contacts_in_camera_frame", &contacts_in_camera_frame);
     a->Visit("surprise_hold", &surprise_hold);
     a->Visit("simulator_rate", &simulator_rate);
     a->Visit("motion_rate", &motion_rate);
@@ -225,6 +232,8 @@ class PredictionService {
   void Add(const std::string& source, fusion::HypothesisBatch* batch);
   void OnCycle(Timestamp stamp);
   void RefineFromTouches(CycleOutput* out);  // scene refinement from earlier touches (OnCycle)
+  void InCameraFrame(CycleOutput* out);  // contacts_in_camera_frame (OnCycle)
+  Eigen::Vector3d KinematicError(int object, int link);  // b + B z of the object's touches at the link
   Eigen::Matrix<double, 3, Eigen::Dynamic> KinematicOffsetBasis(const Eigen::Vector3d& place) const;
 
   ServiceConfig config_;
@@ -273,6 +282,7 @@ class PredictionService {
   // Places touched per object (refinement input), and how many were used last.
   std::unique_ptr<TouchEpisodes> touches_;
   std::map<int, std::size_t> refined_with_;
+  Eigen::VectorXd touch_z_;  // KinematicError's, its storage reused
   std::map<int, std::vector<scene::TouchPatch>> patches_;  // per object, one per place of touches_
 
   std::map<std::string, fusion::SourceSettings> built_settings_;
