@@ -93,25 +93,30 @@ Eigen::Matrix<double, 6, Eigen::Dynamic> PointJacobian(const RobotModel& model, 
   return J;
 }
 
-Eigen::Matrix<double, 3, Eigen::Dynamic> JointOriginJacobian(const RobotModel& model, const KinematicsData& data, int link) {
+namespace {
+// Calls f(joint, parent link's world rotation) for each joint on the path from the root to
+// `link` (none for the world, −1): the joints whose origin's translation moves the link.
+template <class F>
+void ForEachJointToLink(const RobotModel& model, const KinematicsData& data, int link, F f) {
+  if (link < 0) return;
   const auto& joints = model.joints();
-  Eigen::Matrix<double, 3, Eigen::Dynamic> J = Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, 3 * static_cast<int>(joints.size()));
-  if (link < 0) return J;
   for (int l = link; model.links()[l].parent_joint >= 0; l = joints[model.links()[l].parent_joint].parent_link) {
     const int j = model.links()[l].parent_joint;
-    J.block<3, 3>(0, 3 * j) = data.X_WL[joints[j].parent_link].linear();
+    f(j, data.X_WL[joints[j].parent_link].linear());
   }
+}
+}  // namespace
+
+Eigen::Matrix<double, 3, Eigen::Dynamic> JointOriginJacobian(const RobotModel& model, const KinematicsData& data, int link) {
+  Eigen::Matrix<double, 3, Eigen::Dynamic> J =
+      Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, 3 * static_cast<int>(model.joints().size()));
+  ForEachJointToLink(model, data, link, [&](int j, const Eigen::Matrix3d& R) { J.block<3, 3>(0, 3 * j) = R; });
   return J;
 }
 
 Eigen::Vector3d JointOriginDisplacement(const RobotModel& model, const KinematicsData& data, int link, const Eigen::VectorXd& t) {
-  const auto& joints = model.joints();
   Eigen::Vector3d d = Eigen::Vector3d::Zero();
-  if (link < 0) return d;
-  for (int l = link; model.links()[l].parent_joint >= 0; l = joints[model.links()[l].parent_joint].parent_link) {
-    const int j = model.links()[l].parent_joint;
-    d += data.X_WL[joints[j].parent_link].linear() * t.segment<3>(3 * j);
-  }
+  ForEachJointToLink(model, data, link, [&](int j, const Eigen::Matrix3d& R) { d += R * t.segment<3>(3 * j); });
   return d;
 }
 

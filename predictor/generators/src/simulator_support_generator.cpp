@@ -324,9 +324,8 @@ bool SimulatorSupportGenerator::TouchOffsets(int object, Eigen::Vector3d* b, Eig
   const std::optional<std::size_t> e = EntryOf(object);
   if (!e || !config_.condition_on_depth) return false;
   mirror_->Snapshot(&snapshot_);
+  if (!Current(*e)) return false;
   const Posterior& post = posterior_[*e];
-  const scene::PoseEstimate& prior = snapshot_.objects[static_cast<std::size_t>(object)];
-  if (!post.valid || post.prior.X_WO.matrix() != prior.X_WO.matrix() || post.prior.covariance != prior.covariance) return false;
   *b = post.common_offset;
   *z = post.basis_coordinates;
   return true;
@@ -339,13 +338,17 @@ const scene::PoseEstimate& SimulatorSupportGenerator::Estimate(int object, bool 
 }
 
 const scene::PoseEstimate& SimulatorSupportGenerator::FromSnapshot(std::size_t entry, bool as_touched) const {
+  const scene::PoseEstimate& prior = snapshot_.objects[static_cast<std::size_t>(objects_[entry])];
+  if (!Current(entry) || !config_.condition_on_depth) return prior;
+  const Posterior& post = posterior_[entry];
+  return as_touched ? post.as_touched : post.posterior;
+}
+
+bool SimulatorSupportGenerator::Current(std::size_t entry) const {
   const Posterior& post = posterior_[entry];
   const scene::PoseEstimate& prior = snapshot_.objects[static_cast<std::size_t>(objects_[entry])];
   // A posterior of an estimate since replaced (refinement, a new pose message) is stale.
-  const bool current =
-      post.valid && post.prior.X_WO.matrix() == prior.X_WO.matrix() && post.prior.covariance == prior.covariance;
-  if (!current || !config_.condition_on_depth) return prior;
-  return as_touched ? post.as_touched : post.posterior;
+  return post.valid && post.prior.X_WO.matrix() == prior.X_WO.matrix() && post.prior.covariance == prior.covariance;
 }
 
 const scene::ObjectSdf* SimulatorSupportGenerator::Sdf(int object) const {

@@ -139,6 +139,7 @@ class SimulatorSupportGenerator {
   const scene::PoseEstimate& Estimate(int object, bool as_touched) const;  // SamplingEstimate or WorldEstimate
   // SamplingEstimate (as touched) or WorldEstimate on snapshot_.
   const scene::PoseEstimate& FromSnapshot(std::size_t entry, bool as_touched = true) const;
+  bool Current(std::size_t entry) const;  // its posterior is of the estimate on snapshot_
   std::optional<std::size_t> EntryOf(int object) const;  // its entry of objects_, if it has one
   // Core point k of entry e in its frame: 0–7 the corners of its bounds shrunk by half (bit 0
   // x, 1 y, 2 z: + when set), 8 the centre.
