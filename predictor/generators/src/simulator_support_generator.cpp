@@ -179,7 +179,6 @@ void SimulatorSupportGenerator::UpdatePosterior(std::size_t e) {
   sigmas_.resize(points_.size(), touch_sigma_);
   scene::RefinerConfig refiner;
   refiner.robust_scale = config_.depth_robust_scale;
-  refiner.multi_start = false;
   refiner.max_iterations = 15;
   refiner.touch_offset_sigma = config_.hand_eye_sigma;  // the prior is perception's, the camera's frame too
   // Tracked: from where the last solve for this very estimate ended. From the estimate each
@@ -192,6 +191,10 @@ void SimulatorSupportGenerator::UpdatePosterior(std::size_t e) {
     refiner.start_touch_offset = post.common_offset;
     refiner.start_basis_coordinates = post.basis_coordinates;
   }
+  // A new estimate, far off, can lead the robust solve from its mean to a wrong minimum (a
+  // bottle 5 cm off ended 7 cm off): solved first from the mean and from ±1σ along each axis,
+  // the lowest posterior cost kept; tracked from there on.
+  refiner.multi_start = !refiner.warm_start;
   post.prior = estimate;
   const scene::RefinedPose refined = scene::RefinePose(*sdf_[e], post.prior, points_, refiner, sigmas_, patches);
   post.posterior = refined.estimate;

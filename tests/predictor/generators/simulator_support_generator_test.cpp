@@ -10,6 +10,7 @@
 
 #include "contactfusion/io/robot_config_yaml.hpp"
 #include "contactfusion/io/scene_config_yaml.hpp"
+#include "contactfusion/scene/ray_caster.hpp"
 
 namespace contactfusion::generators {
 namespace {
@@ -252,6 +253,69 @@ TEST_F(SimulatorSupportGeneratorTest, ATrackedPosteriorSolvesWhatAnUntrackedOneD
   EXPECT_LT(worst_angle, 0.5 * M_PI / 180);
   EXPECT_LT(err_t, err_u + 30 * 0.0005) << "tracked, no further from the truth";
   EXPECT_LT(moved, moved_u + 29 * 0.0005) << "nor jumping more from image to image";
+}
+
+// A new estimate far off: the bottle of the other objects' scene (r = 3.5 cm, a shoulder and
+// a neck) seen by the head camera from where it truly stands, its estimate 5 cm off in eight
+// directions. Solved from the estimate's mean alone, the robust solve can end in a wrong
+// minimum further off than it began (the other objects' surprise experiment: 5.2 cm off, put
+// 7.2 cm off); the posterior of a new estimate is solved from its mean and ±1σ along each
+// axis and keeps the lowest posterior cost, so it ends near the truth from every direction.
+TEST(SimulatorSupportGeneratorFarOffTest, ANewEstimate5cmOffIsSolvedToTheTruthFromEveryDirection) {
+  scene::SceneMirror mirror(predictor::LoadRobot(kSource + "/config/robots/builtin.yaml"),
+                            predictor::LoadObjects(kSource + "/config/scenes/other_objects.yaml"));
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(mirror.model().num_positions());
+  mirror.SetConfiguration(q, Timestamp(1));
+  const int bottle = *mirror.FindObject("bottle");
+  const Eigen::Isometry3d truth = mirror.Snapshot().objects[bottle].X_WO;
+  const Eigen::Vector3d camera = mirror.kinematics().X_WL[*mirror.model().FindLink("head_camera")].translation();
+  scene::RayCaster caster;
+  caster.AddObject("bottle", mirror.objects()[bottle].shapes, truth);
+  std::vector<Eigen::Vector3d> seen;  // a grid of rays at the bottle, 5 mm apart across it
+  const Eigen::Vector3d aim = truth * Eigen::Vector3d(0, 0, 0.12);
+  const Eigen::Vector3d side = (aim - camera).cross(Eigen::Vector3d::UnitZ()).normalized();
+  const Eigen::Vector3d up = side.cross(aim - camera).normalized();
+  for (double a = -0.05; a <= 0.05; a += 0.005)
+    for (double b = -0.14; b <= 0.14; b += 0.005) {
+      const scene::RayHit hit = caster.Cast(camera, camera + 3 * (aim + a * side + b * up - camera));
+      if (hit.hit) seen.push_back(hit.p_W);
+    }
+  ASSERT_GT(seen.size(), 100u);
+  fusion::VoxelGrid grid(0.005);
+  SimulatorSupportConfig config;
+  SimulatorSupportGenerator predictor(&mirror, config, grid);  // each estimate below a new one
+  int single_start_off = 0;
+  for (int k = 0; k < 8; ++k) {
+    const double azimuth = k * M_PI / 4;
+    scene::PoseEstimate e;
+    e.X_WO = truth;
+    e.X_WO.translation() += 0.05 * Eigen::Vector3d(std::cos(azimuth), std::sin(azimuth), 0);
+    e.covariance.diagonal() << 4e-4, 4e-4, 4e-4, std::pow(2 * M_PI / 180, 2), std::pow(2 * M_PI / 180, 2), std::pow(2 * M_PI / 180, 2);
+    ASSERT_FALSE(mirror.SetObjectEstimate(bottle, e));
+    const auto t0 = std::chrono::steady_clock::now();
+    predictor.Observe(seen);  // seven starts
+    const auto t1 = std::chrono::steady_clock::now();
+    predictor.Observe(seen);  // the next image: tracked, one start
+    const auto t2 = std::chrono::steady_clock::now();
+    const double error = (predictor.SamplingEstimate(bottle).X_WO.translation() - truth.translation()).norm();
+    // The same solve from the mean alone, as the posterior was solved before.
+    std::vector<Eigen::Vector3d> points;
+    for (std::size_t i = 0; i < seen.size() && static_cast<int>(points.size()) < config.depth_max_points; ++i)
+      points.push_back(seen[static_cast<std::size_t>(i * seen.size() / config.depth_max_points)]);
+    scene::RefinerConfig single;
+    single.robust_scale = config.depth_robust_scale;
+    single.multi_start = false;
+    single.max_iterations = 15;
+    const scene::RefinedPose from_mean = scene::RefinePose(*predictor.Sdf(bottle), e, points, single,
+                                                           std::vector<double>(points.size(), config.depth_sigma));
+    const double error_from_mean = (from_mean.estimate.X_WO.translation() - truth.translation()).norm();
+    std::printf("estimate 5 cm off at %3.0f deg: posterior %.2f cm off (from the mean alone %.2f cm); Observe %.2f ms new, %.2f ms tracked\n",
+                azimuth * 180 / M_PI, 100 * error, 100 * error_from_mean, std::chrono::duration<double, std::milli>(t1 - t0).count(),
+                std::chrono::duration<double, std::milli>(t2 - t1).count());
+    single_start_off += error_from_mean > 0.02;
+    EXPECT_LT(error, 0.01) << "azimuth " << azimuth * 180 / M_PI << " deg";
+  }
+  EXPECT_GT(single_start_off, 0) << "no direction where the mean alone goes wrong: the case tests nothing";
 }
 
 // Scene refinement: places touched on the true cylinder's side pull the belief of an estimate
