@@ -58,7 +58,8 @@ struct SimulatorSupportConfig {
   double hand_eye_sigma{0.0};
   /// The posterior is tracked: each solve for the same estimate of an object starts where the
   /// last one ended (the object has not moved between images; each image is a new sample of
-  /// its surface), not from the estimate. false: every solve from the estimate.
+  /// its surface), not from the estimate. A new estimate's first solve is multi-started (its
+  /// mean and ±1σ along each axis, the lowest posterior cost kept). false: every solve so.
   bool track_posterior{true};
 };
 
