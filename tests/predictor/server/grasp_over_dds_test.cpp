@@ -18,6 +18,7 @@
 #include "contactfusion/server/reading_publisher.hpp"
 #include "contactfusion/validation/grasp_experiment.hpp"
 #include "predictor/dds/dds_test_env.hpp"
+#include "test_utils.hpp"
 
 namespace contactfusion::server {
 namespace {
@@ -157,8 +158,12 @@ TEST(GraspOverDdsTest, TheFusedPrimitiveOnAServersContactsGraspsWhereOpenLoopMis
   EXPECT_TRUE(outcome.success) << outcome.failure << "\ncontacts acted on:\n" << acted.str() << log.str();
   EXPECT_FALSE(outcome.acted.empty());
   // Open loop pushes it 4 cm; over DDS on a loaded machine the contacts come a few ms later
-  // than in-process (1.1 cm was seen with both cores busy), hence the looser bound.
-  EXPECT_LT(outcome.push_m, 0.02);
+  // than in-process (1.1 cm was seen with both cores busy), hence the looser bound. How far is
+  // a matter of keeping up with the wall clock, which holds only without a sanitizer: under
+  // AddressSanitizer beside another test the grasp still succeeded, pushing it 6.0 cm.
+  if (!test::kSanitized) {
+    EXPECT_LT(outcome.push_m, 0.02);
+  }
   EXPECT_GT(open.push_m, 0.03);
 }
 
