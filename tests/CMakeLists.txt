@@ -114,6 +114,7 @@ if(CONTACTFUSION_BUILD_TESTS)
     predictor/validation/confidence_fit_test.cpp
     predictor/validation/surprise_experiment_test.cpp
     predictor/validation/refinement_audit_test.cpp
+    predictor/validation/paired_difference_test.cpp
     predictor/validation/grasp_experiment_test.cpp)
   target_link_libraries(validation_tests PRIVATE contactfusion_validation ZLIB::ZLIB)
 

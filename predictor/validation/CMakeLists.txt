@@ -18,6 +18,7 @@ contactfusion_library(contactfusion_validation validation
   src/surprise_experiment.cpp
   src/surprise_report.cpp
   src/refinement_audit.cpp
+  src/paired_difference.cpp
   src/grasp_experiment.cpp
   src/grasp_report.cpp
   src/touch_metrics.cpp

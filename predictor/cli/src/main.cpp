@@ -94,14 +94,15 @@ int Run(int argc, char** argv) {
   bool no_progress = false;
   validate_cmd->add_flag("--no-progress", no_progress, "no progress bar (drawn only when standard error is a terminal)");
 
-  contactfusion::predictor::ValidateOptions surprise;
+  contactfusion::predictor::SurpriseCommandOptions surprise;
   CLI::App* surprise_cmd = app.add_subcommand(
       "surprise", "Run the surprise and refinement experiment: the mirror wrong on purpose (an unknown, a missing, a moved object)");
-  surprise_cmd->add_option("--scenario", surprise.scenario, "surprise scenario YAML (default: config/scenarios/surprise.yaml)");
-  auto* surprise_seed = surprise_cmd->add_option("--seed", surprise.seed, "the seed of the run (default 1)");
-  surprise_cmd->add_option("--seeds", surprise.seeds, "A-B: every seed from A to B; the figures pool them")->excludes(surprise_seed);
-  surprise_cmd->add_option("--jobs", surprise.jobs, "threads (default 2)");
-  surprise_cmd->add_option("--report", surprise.report, "output folder for results.json (default: surprise-report)");
+  surprise_cmd->add_option("--scenario", surprise.common.scenario, "surprise scenario YAML (default: config/scenarios/surprise.yaml)");
+  auto* surprise_seed = surprise_cmd->add_option("--seed", surprise.common.seed, "the seed of the run (default 1)");
+  surprise_cmd->add_option("--seeds", surprise.common.seeds, "A-B: every seed from A to B; the figures pool them")->excludes(surprise_seed);
+  surprise_cmd->add_option("--cases", surprise.cases, "NAME[,NAME...]: only these cases of the scenario (default: all)");
+  surprise_cmd->add_option("--jobs", surprise.common.jobs, "threads (default 2)");
+  surprise_cmd->add_option("--report", surprise.common.report, "output folder for results.json (default: surprise-report)");
   surprise_cmd->add_flag("--no-progress", no_progress, "no progress bar (drawn only when standard error is a terminal)");
 
   contactfusion::predictor::GraspCommandOptions grasp;
@@ -186,7 +187,7 @@ int Run(int argc, char** argv) {
     return contactfusion::predictor::RunGrasp(grasp, std::cout, std::cerr);
   }
   if (*surprise_cmd) {
-    surprise.progress = !no_progress && contactfusion::predictor::StderrIsTerminal();
+    surprise.common.progress = !no_progress && contactfusion::predictor::StderrIsTerminal();
     return contactfusion::predictor::RunSurprise(surprise, std::cout, std::cerr);
   }
   if (*validate_cmd) {

@@ -247,6 +247,9 @@ void Score(const SurpriseScenarioConfig& experiment, int seed, const Setup& s,
       eps_fused->push_back({regions, &fused[i].measured});
       eps_refined->push_back({regions, &t.measured});
       ++out->measured;
+      const double nan = std::numeric_limits<double>::quiet_NaN();
+      out->touch_errors.push_back({seed, object, k, fused[i].measured.detected ? fused[i].measured.error_m : nan,
+                                   t.measured.detected ? t.measured.error_m : nan});
       if (fused[i].measured.detected) seed_fused += fused[i].measured.error_m, ++n_fused;
       if (t.measured.detected) seed_refined += t.measured.error_m, ++n_refined;
     }

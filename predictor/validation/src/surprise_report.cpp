@@ -10,6 +10,7 @@
 
 #include "contactfusion/common/error.hpp"
 #include "contactfusion/common/output_file.hpp"
+#include "contactfusion/validation/paired_difference.hpp"
 #include "contactfusion/validation/report.hpp"
 #include "contactfusion/validation/surprise_experiment.hpp"
 #include "contactfusion/validation/touch_metrics.hpp"
@@ -62,6 +63,36 @@ std::vector<std::pair<int, RefinementAudit>> Audits(const SurpriseResults& r, co
   return out;
 }
 
+// Refined − depth posterior's position error per object after the a-th pose_after entry (m).
+PairedDifference PoseDifferenceAt(const SurpriseCaseResult& c, std::size_t a) {
+  std::vector<double> d;
+  for (const ObjectPoseTrack& o : c.objects)
+    if (a < o.refined.size() && a < o.depth.size()) d.push_back(o.refined[a].position_m - o.depth[a].position_m);
+  return SummarizePairedDifferences(d);
+}
+
+// With − without refinement, the contacts' ε per touch both rows detected (m).
+PairedDifference TouchDifference(const SurpriseCaseResult& c) {
+  std::vector<double> d;
+  for (const TouchErrorPair& t : c.touch_errors) d.push_back(t.with_m - t.without_m);  // NaN where either missed: left out
+  return SummarizePairedDifferences(d);
+}
+
+// "mean ± half width" in the unit `scale` turns metres into, with `digits` decimals.
+std::string MeanWithInterval(const PairedDifference& d, double scale, int digits) {
+  if (d.n == 0) return "—";
+  return FixedText(scale * d.mean, digits) + " ± " + (std::isfinite(d.half_width_95) ? FixedText(scale * d.half_width_95, digits) : "∞");
+}
+
+Json DifferenceJson(const PairedDifference& d) {
+  return {{"pairs", d.n},
+          {"mean_m", RoundTo(d.mean, 1e6)},
+          {"half_width_95_m", std::isfinite(d.half_width_95) ? Json(RoundTo(d.half_width_95, 1e6)) : Json()},
+          {"median_m", RoundTo(d.median, 1e6)},
+          {"lower", d.lower},
+          {"higher", d.higher}};
+}
+
 Json VectorJson(const Eigen::Vector3d& v) { return {RoundTo(v.x(), 1e6), RoundTo(v.y(), 1e6), RoundTo(v.z(), 1e6)}; }
 
 Json ErrorJson(const PoseError& e) {
@@ -108,11 +139,12 @@ Table CasesTable(const SurpriseResults& r) {
 Table PoseTable(const SurpriseResults& r, const SurpriseCaseResult& c) {
   Table t;
   t.title = c.name + ": the object's pose error in the world, median over " + std::to_string(c.objects.size()) + " objects";
-  t.header = {"After", "Refined: position [cm]", "rotation [°]", "Depth posterior alone: position [cm]", "rotation [°]", "Objects"};
+  t.header = {"After", "Refined: position [cm]", "rotation [°]", "Depth posterior alone: position [cm]", "rotation [°]",
+              "Objects", "Refined − depth, per object: mean ± 95 % [mm]", "lower | higher"};
   std::vector<double> bp, br;
   for (const ObjectPoseTrack& o : c.objects) bp.push_back(o.before.position_m), br.push_back(o.before.rotation_rad);
   t.rows.push_back({"no touch (the estimate)", FixedText(100 * Median(bp), 2), FixedText(kDeg * Median(br), 2), "", "",
-                    std::to_string(c.objects.size())});
+                    std::to_string(c.objects.size()), "", ""});
   for (std::size_t a = 0; a < r.pose_after.size(); ++a) {
     int n = 0, m = 0;
     const double rp = MedianAt(c.objects, a, false, [](const PoseError& e) { return e.position_m; }, &n);
@@ -120,8 +152,10 @@ Table PoseTable(const SurpriseResults& r, const SurpriseCaseResult& c) {
     const double dp = MedianAt(c.objects, a, true, [](const PoseError& e) { return e.position_m; }, &m);
     const double dr = MedianAt(c.objects, a, true, [](const PoseError& e) { return e.rotation_rad; }, &m);
     if (n == 0) continue;
+    const PairedDifference d = PoseDifferenceAt(c, a);
     t.rows.push_back({std::to_string(r.pose_after[a]) + (r.pose_after[a] == 1 ? " touch" : " touches"), FixedText(100 * rp, 2),
-                      FixedText(kDeg * rr, 2), FixedText(100 * dp, 2), FixedText(kDeg * dr, 2), std::to_string(n)});
+                      FixedText(kDeg * rr, 2), FixedText(100 * dp, 2), FixedText(kDeg * dr, 2), std::to_string(n),
+                      MeanWithInterval(d, 1000, 1), std::to_string(d.lower) + " | " + std::to_string(d.higher)});
   }
   int lowered = 0, below_depth = 0, never_worse = 0, compared = 0;
   const std::size_t three = std::find(r.pose_after.begin(), r.pose_after.end(), 3) - r.pose_after.begin();
@@ -135,7 +169,9 @@ Table PoseTable(const SurpriseResults& r, const SurpriseCaseResult& c) {
   const std::string of = "/" + std::to_string(compared);
   t.note = "Position error lowered by the touches (after the last vs the estimate): " + std::to_string(lowered) + of +
            " objects; refined at most the depth posterior's (after the last): " + std::to_string(never_worse) + of +
-           "; below it after 3 touches: " + std::to_string(below_depth) + of + ".";
+           "; below it after 3 touches: " + std::to_string(below_depth) + of +
+           ". Refined − depth: the paired difference's mean with its 95 % interval (Student's t); where the interval holds 0, "
+           "these objects cannot tell the two apart.";
   return t;
 }
 
@@ -160,14 +196,20 @@ Table AuditTable(const SurpriseResults& r, const SurpriseCaseResult& c) {
 Table ErrorTable(const SurpriseResults& r) {
   Table t;
   t.title = "Contacts' ε (measuring cycles, matched one to one)";
-  t.header = {"Case", "Without refinement [cm]", "Detected", "With refinement [cm]", "Detected", "Per seed, without | with [cm]"};
+  t.header = {"Case", "Without refinement [cm]", "Detected", "With refinement [cm]", "Detected",
+              "With − without, per touch: mean ± 95 % [cm]", "median", "lower | higher", "Per seed, without | with [cm]"};
   for (const SurpriseCaseResult& c : r.cases) {
     if (c.measured == 0) continue;
     std::string per_seed;
     for (const auto& [a, b] : c.error_per_seed_m) per_seed += (per_seed.empty() ? "" : "  ") + FixedText(100 * a, 2) + " | " + FixedText(100 * b, 2);
+    const PairedDifference d = TouchDifference(c);
     t.rows.push_back({c.name, FixedText(100 * c.error_fused_m, 2), std::to_string(c.detected_fused) + "/" + std::to_string(c.measured),
-                      FixedText(100 * c.error_refined_m, 2), std::to_string(c.detected_refined) + "/" + std::to_string(c.measured), per_seed});
+                      FixedText(100 * c.error_refined_m, 2), std::to_string(c.detected_refined) + "/" + std::to_string(c.measured),
+                      MeanWithInterval(d, 100, 2), d.n ? FixedText(100 * d.median, 2) : "—",
+                      std::to_string(d.lower) + " | " + std::to_string(d.higher), per_seed});
   }
+  t.note = "With − without: over the touches both rows detected, the paired difference's mean with its 95 % interval "
+           "(Student's t), its median, and the touches refinement put nearer (lower) and further (higher).";
   return t;
 }
 
@@ -274,6 +316,15 @@ void WriteSurpriseResultsJson(const SurpriseResults& r, const std::string& path)
     Json per_seed = Json::array();
     for (const auto& [a, b] : c.error_per_seed_m) per_seed.push_back({RoundTo(a, 1e6), RoundTo(b, 1e6)});
     k["error_per_seed_m"] = per_seed;
+    Json touch_errors = Json::array();
+    for (const TouchErrorPair& t : c.touch_errors)
+      touch_errors.push_back({{"seed", t.seed},
+                              {"object", t.object},
+                              {"touch", t.touch},
+                              {"without_m", std::isfinite(t.without_m) ? Json(RoundTo(t.without_m, 1e6)) : Json()},
+                              {"with_m", std::isfinite(t.with_m) ? Json(RoundTo(t.with_m, 1e6)) : Json()}});
+    k["touch_errors"] = touch_errors;
+    k["touch_difference"] = DifferenceJson(TouchDifference(c));
     Json objects = Json::array();
     for (const ObjectPoseTrack& o : c.objects) {
       Json j;
@@ -299,6 +350,15 @@ void WriteSurpriseResultsJson(const SurpriseResults& r, const std::string& path)
       objects.push_back(j);
     }
     k["objects"] = objects;
+    Json pose_difference = Json::array();
+    for (std::size_t a = 0; a < r.pose_after.size(); ++a) {
+      const PairedDifference d = PoseDifferenceAt(c, a);
+      if (d.n == 0) continue;
+      Json j = DifferenceJson(d);
+      j["after"] = r.pose_after[a];
+      pose_difference.push_back(j);
+    }
+    k["pose_difference"] = pose_difference;
     Json audits = Json::array();
     for (const auto& [touches, audit] : Audits(r, c)) {
       audits.push_back({{"after", touches},

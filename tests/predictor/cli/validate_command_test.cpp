@@ -53,22 +53,44 @@ TEST(ValidateCommandTest, AReportFolderThatCannotBeMadeIsAnErrorNamingTheOption)
 
 // `surprise` takes the same options and refuses bad ones the same way, before any work.
 TEST(SurpriseCommandTest, BadOptionsAreErrorsNamingTheOptionOrFile) {
-  ValidateOptions o;
+  SurpriseCommandOptions command;
+  ValidateOptions& o = command.common;
   o.progress = false;
   std::ostringstream out, err;
   o.scenario = "/nonexistent/surprise.yaml";
-  EXPECT_EQ(RunSurprise(o, out, err), 2);
+  EXPECT_EQ(RunSurprise(command, out, err), 2);
   EXPECT_NE(err.str().find("/nonexistent/surprise.yaml"), std::string::npos) << err.str();
   o.scenario = std::string(CONTACTFUSION_SOURCE_DIR) + "/config/scenarios/surprise.yaml";  // loads: the shipped file is valid
   o.jobs = 0;
-  EXPECT_EQ(RunSurprise(o, out, err), 2);
+  EXPECT_EQ(RunSurprise(command, out, err), 2);
   EXPECT_NE(err.str().find("--jobs: expected 1..64"), std::string::npos) << err.str();
   o.jobs = 2;
   o.seeds = "1-2x";
-  EXPECT_EQ(RunSurprise(o, out, err), 2);
+  EXPECT_EQ(RunSurprise(command, out, err), 2);
   EXPECT_NE(err.str().find("--seeds: got '1-2x'"), std::string::npos) << err.str();
+  o.seeds = "1-1";
+  command.cases = "moved,mooved";
+  EXPECT_EQ(RunSurprise(command, out, err), 2);
+  EXPECT_NE(err.str().find("--cases: no case 'mooved' in " + o.scenario + " (its cases: unexpected, missing, moved, normal)"),
+            std::string::npos)
+      << err.str();
   EXPECT_TRUE(out.str().empty());
 }
+
+// --cases keeps the named cases in the scenario's order, whatever order they are named in.
+TEST(SurpriseCommandTest, CasesKeepsTheNamedCasesInTheScenariosOrder) {
+  const std::string path = std::string(CONTACTFUSION_SOURCE_DIR) + "/config/scenarios/surprise.yaml";
+  SurpriseScenarioConfig scenario = LoadSurpriseScenario(path);
+  SurpriseScenarioConfig all = scenario;
+  KeepCases("", path, &all);
+  EXPECT_EQ(all.cases.size(), scenario.cases.size());
+  KeepCases("normal,moved", path, &scenario);
+  ASSERT_EQ(scenario.cases.size(), 2u);
+  EXPECT_EQ(scenario.cases[0].name, "moved");
+  EXPECT_EQ(scenario.cases[1].name, "normal");
+  EXPECT_THROWS_MESSAGE(KeepCases(",", path, &scenario), LoadError, "--cases: expected case names");
+}
+
 
 // `grasp` too, and its --trials within the scenario's max_trials.
 TEST(GraspCommandTest, BadOptionsAreErrorsNamingTheOptionOrFile) {

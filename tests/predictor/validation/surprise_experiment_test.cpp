@@ -5,6 +5,7 @@
 #include <Eigen/Cholesky>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -83,6 +84,20 @@ TEST(SurpriseExperimentTest, EachCaseRaisesTheSurpriseItMustAndRefinementMovesTh
     // 2–4 mm worse) while it helps pooled over objects (better on all 10 seeds of the full
     // experiment); a broken refinement costs centimetres, which this catches.
     EXPECT_LE(c.error_refined_m, c.error_fused_m + 0.005);
+    // Each measured touch's pair, whose means are the case's ε without and with refinement.
+    ASSERT_EQ(static_cast<int>(c.touch_errors.size()), c.measured);
+    double without = 0, with = 0;
+    int n_without = 0, n_with = 0, k = 0;
+    for (const TouchErrorPair& t : c.touch_errors) {
+      EXPECT_EQ(t.object, "box");
+      EXPECT_EQ(t.touch, ++k);  // every touch of the box measured here, in order
+      if (std::isfinite(t.without_m)) without += t.without_m, ++n_without;
+      if (std::isfinite(t.with_m)) with += t.with_m, ++n_with;
+    }
+    EXPECT_EQ(n_without, c.detected_fused);
+    EXPECT_EQ(n_with, c.detected_refined);
+    EXPECT_NEAR(without / n_without, c.error_fused_m, 1e-12);
+    EXPECT_NEAR(with / n_with, c.error_refined_m, 1e-12);
   }
   {
     SCOPED_TRACE("the table, the page and the JSON carry every case");
@@ -102,6 +117,10 @@ TEST(SurpriseExperimentTest, EachCaseRaisesTheSurpriseItMustAndRefinementMovesTh
     EXPECT_NE(text.find("moved: refined against the depth posterior alone, per object"), std::string::npos);
     EXPECT_NE(json.find("\"refinement_audit\""), std::string::npos);
     EXPECT_NE(json.find("\"refined_covariance_m2\""), std::string::npos);
+    EXPECT_NE(text.find("With − without, per touch: mean ± 95 % [cm]"), std::string::npos);
+    EXPECT_NE(text.find("Refined − depth, per object: mean ± 95 % [mm]"), std::string::npos);
+    for (const char* key : {"\"touch_errors\"", "\"touch_difference\"", "\"pose_difference\"", "\"half_width_95_m\""})
+      EXPECT_NE(json.find(key), std::string::npos) << key;
     EXPECT_EQ(html.find("<script"), std::string::npos);  // plain tables: it opens offline
   }
 }

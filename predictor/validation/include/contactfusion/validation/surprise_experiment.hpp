@@ -83,6 +83,15 @@ struct ObjectPoseTrack {
   int touches_felt{0};  ///< of them, touches that touched it
 };
 
+/// One measured touch's contacts' ε without and with refinement (NaN where that row detected
+/// nothing): the pair that says whether refinement helped this touch.
+struct TouchErrorPair {
+  int seed{0};
+  std::string object;
+  int touch{0};  ///< of this object in this seed, from 1
+  double without_m{0}, with_m{0};
+};
+
 /// The pooled figures of one case (pool of every seed's touches).
 struct SurpriseCaseResult {
   std::string name;
@@ -104,6 +113,7 @@ struct SurpriseCaseResult {
   double error_fused_m{0}, error_refined_m{0};
   /// Per seed: ε without and with refinement (NaN when nothing was detected).
   std::vector<std::pair<double, double>> error_per_seed_m;
+  std::vector<TouchErrorPair> touch_errors;  ///< per measured touch, in the order touched
   std::vector<ObjectPoseTrack> objects;
   std::vector<std::string> notes;  ///< touches left out of the scoring, and why
 };
