@@ -21,8 +21,6 @@ using Json = nlohmann::ordered_json;
 
 Json Point(const Eigen::Vector3d& p) { return Json::array({RoundTo(p.x(), 1e6), RoundTo(p.y(), 1e6), RoundTo(p.z(), 1e6)}); }
 
-Json Number(double v, double per_unit) { return std::isfinite(v) ? Json(RoundTo(v, per_unit)) : Json(); }
-
 Json ActedJson(const grasp::ActedContact& a) {
   return {{"t", RoundTo(a.t, 1e6)}, {"p", Point(a.p_W)}, {"palm_side", a.on_palm_side}, {"lateral", RoundTo(a.lateral, 1e6)},
           {"shift", RoundTo(a.shift, 1e6)}, {"real", a.real}};
@@ -35,8 +33,8 @@ Json ResultsJson(const GraspResults& r) {
   Json controllers = Json::array();
   for (const GraspControllerSummary& c : r.controllers)
     controllers.push_back({{"name", c.name}, {"trials", c.trials}, {"successes", c.successes},
-                           {"push_median_m", Number(c.push_median_m, 1e6)}, {"corrections_mean", Number(c.corrections_mean, 1e4)},
-                           {"time_to_grasp_median_s", Number(c.time_to_grasp_median_s, 1e6)}});
+                           {"push_median_m", RoundedOrNull(c.push_median_m, 1e6)}, {"corrections_mean", RoundedOrNull(c.corrections_mean, 1e4)},
+                           {"time_to_grasp_median_s", RoundedOrNull(c.time_to_grasp_median_s, 1e6)}});
   json["controllers"] = controllers;
   Json trials = Json::array();
   for (const GraspTrialResult& t : r.trials) {
@@ -47,7 +45,7 @@ Json ResultsJson(const GraspResults& r) {
       for (const grasp::ActedContact& a : o.acted) acted.push_back(ActedJson(a));
       per.push_back({{"name", r.controllers[i].name}, {"success", o.success}, {"failure", o.failure},
                      {"push_m", RoundTo(o.push_m, 1e6)}, {"corrections", o.corrections},
-                     {"time_to_grasp_s", Number(o.time_to_grasp_s, 1e6)}, {"rise_m", RoundTo(o.rise_m, 1e6)},
+                     {"time_to_grasp_s", RoundedOrNull(o.time_to_grasp_s, 1e6)}, {"rise_m", RoundTo(o.rise_m, 1e6)},
                      {"slip_m", RoundTo(o.slip_m, 1e6)}, {"contacts_acted", acted}});
     }
     trials.push_back({{"seed", t.seed}, {"trial", t.trial}, {"offset", Point(t.offset_W)}, {"belief_error", Point(t.belief_error_W)},

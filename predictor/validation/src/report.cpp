@@ -60,6 +60,10 @@ double RoundTo(double value, double per_unit) {
   return rounded == 0.0 ? 0.0 : rounded;
 }
 
+nlohmann::ordered_json RoundedOrNull(double value, double per_unit) {
+  return std::isfinite(value) ? nlohmann::ordered_json(RoundTo(value, per_unit)) : nlohmann::ordered_json();
+}
+
 std::string FixedText(double value, int digits) {
   if (!std::isfinite(value)) return "—";
   std::ostringstream os;

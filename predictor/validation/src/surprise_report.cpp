@@ -87,7 +87,7 @@ std::string MeanWithInterval(const PairedDifference& d, double scale, int digits
 Json DifferenceJson(const PairedDifference& d) {
   return {{"pairs", d.n},
           {"mean_m", RoundTo(d.mean, 1e6)},
-          {"half_width_95_m", std::isfinite(d.half_width_95) ? Json(RoundTo(d.half_width_95, 1e6)) : Json()},
+          {"half_width_95_m", RoundedOrNull(d.half_width_95, 1e6)},
           {"median_m", RoundTo(d.median, 1e6)},
           {"lower", d.lower},
           {"higher", d.higher}};
@@ -321,8 +321,8 @@ void WriteSurpriseResultsJson(const SurpriseResults& r, const std::string& path)
       touch_errors.push_back({{"seed", t.seed},
                               {"object", t.object},
                               {"touch", t.touch},
-                              {"without_m", std::isfinite(t.without_m) ? Json(RoundTo(t.without_m, 1e6)) : Json()},
-                              {"with_m", std::isfinite(t.with_m) ? Json(RoundTo(t.with_m, 1e6)) : Json()}});
+                              {"without_m", RoundedOrNull(t.without_m, 1e6)},
+                              {"with_m", RoundedOrNull(t.with_m, 1e6)}});
     k["touch_errors"] = touch_errors;
     k["touch_difference"] = DifferenceJson(TouchDifference(c));
     Json objects = Json::array();

@@ -44,6 +44,8 @@ std::string TableText(const ValidationResults& results);
 /// `value` rounded to 1 / per_unit (the results files' rule: float noise below it cannot
 /// change a file); -0 becomes 0, NaN and infinities are kept.
 double RoundTo(double value, double per_unit);
+/// RoundTo(value, per_unit) as JSON; null where `value` is not finite (a row that measured nothing).
+nlohmann::ordered_json RoundedOrNull(double value, double per_unit);
 /// `value` with `digits` decimals for a table, "—" when it is not finite.
 std::string FixedText(double value, int digits);
 
